@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(walker LANGUAGES C CXX)
+
+# A compact OpenGL 3.3 engine mirroring XNA's skeletal-animation chapter, and its demo game.
+# Layout: engine/ (runtime library, never links tinygltf), tools/ (offline content pipeline),
+# game/ (the walker demo), shaders/ (GLSL, embedded into the engine), tests/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(WALKER_CONTENT_DIR ${CMAKE_BINARY_DIR}/content)
+
+option(WALKER_BUILD_TESTS "Build the tests" ON)
+option(WALKER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(WALKER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(WALKER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(Threads REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+include(cmake/EmbedShaders.cmake)
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+add_subdirectory(content)
+add_subdirectory(game)
+if(WALKER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

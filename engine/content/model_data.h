@@ -1,0 +1,73 @@
+#pragma once
+// ModelData: everything a compiled model file holds, ready for upload and animation.
+//
+// Layout: one shared vertex array and one shared 32-bit index array. Each MeshData is one source
+// mesh node and owns a run of MeshParts (one per glTF primitive); a part's indices are relative to
+// its firstVertex. Vertices keep the source file's order (mesh nodes in depth-first scene order,
+// primitives in order, vertices in accessor order) so tools can report per-vertex results in that
+// order. Every vertex has four bone indices and four weights that sum to 1. A model without a skin
+// still has a skeleton: one bone per mesh node, with its vertices bound to it at weight 1.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/content/animated_model_data.h"
+
+namespace engine {
+
+struct SkinnedVertex {
+  glm::vec3 position{0.0f};  // bind pose, model space
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+  glm::vec2 uv{0.0f};
+  uint16_t joints[4] = {0, 0, 0, 0};  // bone indices
+  glm::vec4 weights{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+struct MeshPart {
+  uint32_t firstIndex = 0;
+  uint32_t indexCount = 0;
+  uint32_t firstVertex = 0;
+  uint32_t vertexCount = 0;
+  uint32_t material = 0;  // index into ModelData::materials
+};
+
+struct MeshData {
+  std::string name;
+  uint32_t firstPart = 0;
+  uint32_t partCount = 0;
+};
+
+// The chapter's LightMaterial values plus the diffuse texture of its effect.
+struct MaterialData {
+  std::string name;
+  glm::vec4 diffuseColor{1.0f};
+  glm::vec3 specularColor{0.25f};
+  float specularPower = 32.0f;
+  int32_t texture = -1;  // index into ModelData::textures, or -1 for none
+  glm::vec2 uvTile{1.0f};
+};
+
+// Decoded RGBA8 pixels, top row first.
+struct TextureData {
+  std::string name;
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<uint8_t> rgba;
+};
+
+struct ModelData {
+  std::vector<SkinnedVertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<MeshPart> parts;
+  std::vector<MeshData> meshes;
+  std::vector<MaterialData> materials;
+  std::vector<TextureData> textures;
+  glm::vec3 boundsMin{0.0f};  // bind pose, model space
+  glm::vec3 boundsMax{0.0f};
+  AnimatedModelData skeleton;
+};
+
+}  // namespace engine

@@ -1,0 +1,12 @@
+# Google Benchmark executables; they print figures and are never part of ctest.
+find_package(benchmark REQUIRED)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_definitions(${name} PRIVATE ${TEST_DEFINITIONS})
+  target_link_libraries(${name} PRIVATE engine benchmark::benchmark)
+  if(TARGET pipeline)
+    target_link_libraries(${name} PRIVATE pipeline)
+  endif()
+endforeach()
