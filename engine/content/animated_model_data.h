@@ -8,7 +8,8 @@
 // row-vector XNA code writes the same product the other way round).
 //
 // Bones include the non-joint nodes that sit between or above the skin's joints, so the absolute
-// transforms are in the source scene's space. Vertex joint indices are bone indices.
+// transforms are in the source scene's space. Vertex joint indices are bone indices. bonesIsJoint
+// is 1 for the bones that are joints of the source skin(s) and 0 for those extra nodes.
 
 #include <cstdint>
 #include <string>
@@ -26,6 +27,7 @@ constexpr int32_t kNoParent = -1;
 struct AnimatedModelData {
   std::vector<std::string> boneNames;
   std::vector<int32_t> bonesParent;
+  std::vector<uint8_t> bonesIsJoint;
   std::vector<BoneTransform> bonesBindPose;  // local, TRS
   std::vector<glm::mat4> bonesInverseBindPose;
   std::vector<AnimationData> animations;

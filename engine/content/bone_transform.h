@@ -2,8 +2,8 @@
 // BoneTransform: a bone's local transform split into translation, rotation and scale (TRS).
 //
 // Keyframes and poses are kept as TRS rather than matrices so that two poses can be blended or
-// interpolated component-wise. Rotation is a unit quaternion stored as (x, y, z, w), the glTF order.
-// ToMatrix() composes T * R * S, the glTF node convention.
+// interpolated component-wise. Rotation is a unit quaternion stored as (x, y, z, w), the glTF
+// order. ToMatrix() composes T * R * S, the glTF node convention.
 
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>

@@ -1,0 +1,68 @@
+#pragma once
+// The compiled content file format: constants shared by the offline writers and the runtime
+// readers.
+//
+// Every value is little-endian. A file is a 16-byte header followed by sections:
+//   header:  magic "WKCF" | u16 format version | u16 byte-order mark 0xFEFF
+//            | u32 content type tag | u16 content type version | u16 section count
+//   section: u32 tag | u16 section version | u16 reserved (0) | u32 payload length
+//            | u32 zlib crc32 of the payload | payload bytes
+// A model file (content type "MODL") holds one section of each type below; each section has its own
+// version, so one type's layout can change without touching the others. Readers skip sections with
+// unknown tags (after checking their checksum) and refuse trailing bytes. The limits bound every
+// count read from a file so that a hostile count cannot trigger a huge allocation.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace engine::content_format {
+
+constexpr uint32_t FourCC(char a, char b, char c, char d) {
+  return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
+         uint32_t(uint8_t(d)) << 24;
+}
+
+constexpr uint32_t kMagic = FourCC('W', 'K', 'C', 'F');
+constexpr uint16_t kFormatVersion = 1;
+constexpr uint16_t kByteOrderMark = 0xFEFF;  // reads back as 0xFFFE if the byte order is wrong
+constexpr size_t kHeaderSize = 16;
+constexpr size_t kSectionHeaderSize = 16;
+constexpr uint16_t kMaxSections = 64;
+
+// Content types (the whole file) and their versions.
+constexpr uint32_t kModelType = FourCC('M', 'O', 'D', 'L');
+constexpr uint16_t kModelTypeVersion = 1;
+
+// Section tags and versions, one per type writer/reader pair.
+constexpr uint32_t kMeshSection = FourCC('M', 'E', 'S', 'H');  // vertices, indices, parts, meshes
+constexpr uint16_t kMeshVersion = 1;
+constexpr uint32_t kMaterialSection = FourCC('M', 'A', 'T', 'L');
+constexpr uint16_t kMaterialVersion = 1;
+constexpr uint32_t kTextureSection = FourCC('T', 'E', 'X', 'R');
+constexpr uint16_t kTextureVersion = 1;
+constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedModelData bones
+constexpr uint16_t kSkeletonVersion = 1;
+constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
+constexpr uint16_t kAnimationVersion = 1;
+
+// Sane limits; a file over any of them is refused before anything is allocated.
+constexpr uint64_t kMaxFileSize = uint64_t(1) << 31;
+constexpr uint32_t kMaxStringLength = 4096;
+constexpr uint32_t kMaxVertices = 1u << 24;
+constexpr uint32_t kMaxIndices = 1u << 26;
+constexpr uint32_t kMaxParts = 1u << 16;
+constexpr uint32_t kMaxMeshes = 1u << 16;
+constexpr uint32_t kMaxMaterials = 1u << 12;
+constexpr uint32_t kMaxTextures = 1u << 10;
+constexpr uint32_t kMaxTextureSize = 16384;
+constexpr uint32_t kMaxClips = 1u << 12;
+constexpr uint32_t kMaxTracksPerClip = 1u << 16;
+constexpr uint32_t kMaxKeysPerTrack = 1u << 22;
+constexpr uint32_t kMaxKeyframesPerClip = 1u << 24;
+
+// Fixed record sizes in bytes, as written.
+constexpr size_t kVertexRecordSize = 56;  // 3f position, 3f normal, 2f uv, 4 u16 joints, 4f weights
+constexpr size_t kKeyframeRecordSize = 48;  // f32 time, u32 bone, 3f T, 4f R, 3f S
+constexpr size_t kPartRecordSize = 20;      // 5 u32
+
+}  // namespace engine::content_format

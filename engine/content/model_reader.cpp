@@ -1,0 +1,32 @@
+#include "engine/content/model_reader.h"
+
+#include "engine/content/content_file.h"
+#include "engine/content/content_format.h"
+#include "engine/content/type_readers.h"
+
+namespace engine {
+
+namespace cf = content_format;
+
+ModelData ReadModel(const uint8_t* data, size_t size, const std::string& file) {
+  ContentFile content = OpenContentFile(data, size, file, cf::kModelType, cf::kModelTypeVersion);
+  ModelData model;
+  ByteReader textures = content.Section(cf::kTextureSection, cf::kTextureVersion);
+  ReadTextures(textures, model);
+  ByteReader materials = content.Section(cf::kMaterialSection, cf::kMaterialVersion);
+  ReadMaterials(materials, model);
+  ByteReader skeleton = content.Section(cf::kSkeletonSection, cf::kSkeletonVersion);
+  ReadSkeleton(skeleton, model.skeleton);
+  ByteReader meshes = content.Section(cf::kMeshSection, cf::kMeshVersion);
+  ReadMeshes(meshes, model);
+  ByteReader animations = content.Section(cf::kAnimationSection, cf::kAnimationVersion);
+  ReadAnimations(animations, model.skeleton);
+  return model;
+}
+
+ModelData ReadModelFile(const std::string& path) {
+  std::vector<uint8_t> bytes = ReadFileBytes(path);
+  return ReadModel(bytes.data(), bytes.size(), path);
+}
+
+}  // namespace engine

@@ -1,0 +1,25 @@
+#include "tools/contentc/commands.h"
+
+#include <cstdio>
+
+namespace contentc {
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> commands = {
+      {"build", "IN -o OUT", "compile a .gltf/.glb into a .model file", &RunBuild},
+      {"dump", "FILE [--json]", "list what a compiled .model file holds", &RunDump},
+  };
+  return commands;
+}
+
+int Error(const std::string& message) {
+  std::fprintf(stderr, "contentc: error: %s\n", message.c_str());
+  return 1;
+}
+
+int UsageError(const Command& command) {
+  std::fprintf(stderr, "usage: contentc %s %s\n", command.name, command.usage);
+  return 2;
+}
+
+}  // namespace contentc

@@ -1,0 +1,354 @@
+#include "tools/pipeline/animated_model_processor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "engine/content/content_error.h"
+#include "engine/content/content_format.h"
+#include "engine/graphics/palette_limit.h"
+#include "tools/pipeline/track_sampler.h"
+
+namespace pipeline {
+
+using engine::AnimatedModelData;
+using engine::ModelData;
+
+void AnimatedModelProcessor::Fail(const std::string& problem) const {
+  throw engine::ContentError(scene_.sourcePath, problem);
+}
+
+engine::ModelData AnimatedModelProcessor::Process() {
+  ModelData model;
+  ExtractSkeletonAndAnimations(model.skeleton);
+  textureOfImage_.assign(scene_.images.size(), -1);
+  for (const RawMaterial& material : scene_.materials) {
+    model.materials.push_back(ConvertMaterial(material, model));
+  }
+  ProcessMeshes(model);
+  ComputeBounds(model);
+  return model;
+}
+
+void AnimatedModelProcessor::ExtractSkeletonAndAnimations(AnimatedModelData& skeleton) {
+  const size_t nodeCount = scene_.nodes.size();
+  sceneOrder_.clear();
+  std::vector<int> stack(scene_.roots.rbegin(), scene_.roots.rend());
+  while (!stack.empty()) {
+    int node = stack.back();
+    stack.pop_back();
+    sceneOrder_.push_back(node);
+    const std::vector<int>& children = scene_.nodes[size_t(node)].children;
+    stack.insert(stack.end(), children.rbegin(), children.rend());
+  }
+
+  std::vector<char> needed(nodeCount, 0), isJoint(nodeCount, 0);
+  std::vector<const glm::mat4*> inverseBind(nodeCount, nullptr);
+  for (const RawSkin& skin : scene_.skins) {
+    for (size_t j = 0; j < skin.joints.size(); ++j) {
+      size_t node = size_t(skin.joints[j]);
+      // Two skins may share a joint only if they agree on its bind pose.
+      if (inverseBind[node] && *inverseBind[node] != skin.inverseBind[j]) {
+        Fail("node '" + scene_.nodes[node].name +
+             "' is a joint of several skins with different inverse bind matrices");
+      }
+      needed[node] = isJoint[node] = 1;
+      inverseBind[node] = &skin.inverseBind[j];
+    }
+  }
+  for (int node : sceneOrder_) {
+    const RawNode& n = scene_.nodes[size_t(node)];
+    if (n.mesh >= 0 && n.skin < 0) needed[size_t(node)] = 1;  // rigid mesh: follows its node
+  }
+  for (size_t node = 0; node < nodeCount; ++node) {
+    if (!needed[node]) continue;
+    for (int up = scene_.nodes[node].parent; up != -1 && !needed[size_t(up)];
+         up = scene_.nodes[size_t(up)].parent) {
+      needed[size_t(up)] = 1;
+    }
+  }
+
+  boneOfNode_.assign(nodeCount, -1);
+  for (int node : sceneOrder_) {
+    if (!needed[size_t(node)]) continue;
+    const RawNode& n = scene_.nodes[size_t(node)];
+    if (skeleton.BoneCount() >= size_t(engine::kMaxPaletteBones)) {
+      Fail("the model has more than " + std::to_string(engine::kMaxPaletteBones) +
+           " bones, the palette limit");
+    }
+    boneOfNode_[size_t(node)] = int(skeleton.BoneCount());
+    skeleton.boneNames.push_back(n.name);
+    skeleton.bonesParent.push_back(n.parent == -1 ? engine::kNoParent
+                                                  : boneOfNode_[size_t(n.parent)]);
+    skeleton.bonesIsJoint.push_back(uint8_t(isJoint[size_t(node)]));
+    skeleton.bonesBindPose.push_back(n.local);
+    skeleton.bonesInverseBindPose.push_back(inverseBind[size_t(node)] ? *inverseBind[size_t(node)]
+                                                                      : glm::mat4(1.0f));
+  }
+  for (size_t node = 0; node < nodeCount; ++node) {
+    if (isJoint[node] && boneOfNode_[node] < 0) {
+      Fail("skin joint '" + scene_.nodes[node].name + "' is not in the scene");
+    }
+  }
+  ExtractAnimations(skeleton);
+}
+
+void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
+  for (size_t c = 0; c < scene_.clips.size(); ++c) {
+    const RawClip& raw = scene_.clips[c];
+    engine::AnimationData clip;
+    clip.name = raw.name.empty() ? "clip" + std::to_string(c) : raw.name;
+    bool warnedOutside = false;
+    for (const RawChannel& channel : raw.channels) {
+      int bone = boneOfNode_[size_t(channel.node)];
+      if (bone < 0) {
+        if (!warnedOutside) {
+          warnings_.push_back("clip '" + clip.name + "' animates node '" +
+                              scene_.nodes[size_t(channel.node)].name +
+                              "', which is not part of the skeleton; those channels are ignored");
+          warnedOutside = true;
+        }
+        continue;
+      }
+      engine::AnimationTrack track;
+      track.bone = uint32_t(bone);
+      track.target = channel.target;
+      track.interpolation = channel.interpolation;
+      track.times = channel.times;
+      track.values = channel.values;
+      clip.tracks.push_back(std::move(track));
+    }
+    std::stable_sort(clip.tracks.begin(), clip.tracks.end(), [](const auto& a, const auto& b) {
+      return a.bone != b.bone ? a.bone < b.bone : a.target < b.target;
+    });
+    auto duplicate = std::unique(
+        clip.tracks.begin(), clip.tracks.end(),
+        [](const auto& a, const auto& b) { return a.bone == b.bone && a.target == b.target; });
+    if (duplicate != clip.tracks.end()) {
+      warnings_.push_back("clip '" + clip.name +
+                          "' animates a channel twice; the first one is kept");
+      clip.tracks.erase(duplicate, clip.tracks.end());
+    }
+    for (const engine::AnimationTrack& track : clip.tracks)
+      clip.duration = std::max(clip.duration, track.times.back());
+
+    // The chapter's keyframes: each animated bone's full local pose at each of its key times.
+    size_t first = 0;
+    while (first < clip.tracks.size()) {
+      size_t last = first;
+      while (last < clip.tracks.size() && clip.tracks[last].bone == clip.tracks[first].bone) ++last;
+      const uint32_t bone = clip.tracks[first].bone;
+      std::vector<float> times;
+      for (size_t t = first; t < last; ++t)
+        times.insert(times.end(), clip.tracks[t].times.begin(), clip.tracks[t].times.end());
+      std::sort(times.begin(), times.end());
+      times.erase(std::unique(times.begin(), times.end()), times.end());
+      for (float time : times) {
+        engine::Keyframe key;
+        key.time = time;
+        key.bone = bone;
+        key.transform = skeleton.bonesBindPose[bone];
+        for (size_t t = first; t < last; ++t) {
+          glm::vec4 v = SampleTrack(clip.tracks[t], time);
+          switch (clip.tracks[t].target) {
+            case engine::TrackTarget::kTranslation:
+              key.transform.translation = glm::vec3(v);
+              break;
+            case engine::TrackTarget::kRotation:
+              key.transform.rotation = v;
+              break;
+            case engine::TrackTarget::kScale:
+              key.transform.scale = glm::vec3(v);
+              break;
+          }
+        }
+        clip.keyframes.push_back(key);
+      }
+      first = last;
+    }
+    std::stable_sort(
+        clip.keyframes.begin(), clip.keyframes.end(),
+        [](const engine::Keyframe& a, const engine::Keyframe& b) { return a.time < b.time; });
+    skeleton.animations.push_back(std::move(clip));
+  }
+}
+
+engine::MaterialData AnimatedModelProcessor::ConvertMaterial(const RawMaterial& raw,
+                                                             ModelData& model) {
+  engine::MaterialData material;
+  material.name = raw.name;
+  material.diffuseColor = raw.baseColor;
+  material.uvTile = raw.uvScale;
+  if (raw.baseColorImage >= 0 && size_t(raw.baseColorImage) < scene_.images.size()) {
+    int& texture = textureOfImage_[size_t(raw.baseColorImage)];
+    if (texture < 0) {
+      const RawImage& image = scene_.images[size_t(raw.baseColorImage)];
+      texture = int(model.textures.size());
+      model.textures.push_back({image.name, image.width, image.height, image.rgba});
+    }
+    material.texture = texture;
+  }
+  // Phong needs a specular colour and power. Use KHR_materials_specular when authored; otherwise
+  // derive them from metal/roughness: metals tint their highlight, rough surfaces spread and dim
+  // it.
+  const float roughness = std::clamp(raw.roughness, 0.0f, 1.0f);
+  const float metallic = std::clamp(raw.metallic, 0.0f, 1.0f);
+  if (raw.hasSpecular) {
+    material.specularColor = raw.specularColor * raw.specularFactor;
+  } else {
+    glm::vec3 tint = glm::mix(glm::vec3(0.25f), glm::vec3(raw.baseColor), metallic);
+    material.specularColor = tint * (1.0f - 0.75f * roughness);
+  }
+  const float alpha = std::max(roughness * roughness, 0.03f);
+  material.specularPower = std::clamp(2.0f / (alpha * alpha) - 2.0f, 2.0f, 256.0f);
+  return material;
+}
+
+uint32_t AnimatedModelProcessor::DefaultMaterial(ModelData& model) {
+  if (defaultMaterial_ < 0) {
+    defaultMaterial_ = int(model.materials.size());
+    engine::MaterialData material;
+    material.name = "default";
+    model.materials.push_back(material);
+  }
+  return uint32_t(defaultMaterial_);
+}
+
+namespace {
+
+std::vector<glm::vec3> ComputeNormals(const RawPrimitive& p) {
+  std::vector<glm::vec3> normals(p.positions.size(), glm::vec3(0.0f));
+  for (size_t i = 0; i + 2 < p.indices.size(); i += 3) {
+    uint32_t a = p.indices[i], b = p.indices[i + 1], c = p.indices[i + 2];
+    glm::vec3 n = glm::cross(p.positions[b] - p.positions[a], p.positions[c] - p.positions[a]);
+    normals[a] += n;
+    normals[b] += n;
+    normals[c] += n;
+  }
+  for (glm::vec3& n : normals) {
+    float length = glm::length(n);
+    n = length > 0.0f ? n / length : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+  return normals;
+}
+
+}  // namespace
+
+void AnimatedModelProcessor::ProcessMeshes(ModelData& model) {
+  namespace cf = engine::content_format;
+  for (int nodeIndex : sceneOrder_) {
+    const RawNode& node = scene_.nodes[size_t(nodeIndex)];
+    if (node.mesh < 0) continue;
+    const RawMesh& mesh = scene_.meshes[size_t(node.mesh)];
+    const RawSkin* skin = node.skin >= 0 ? &scene_.skins[size_t(node.skin)] : nullptr;
+    engine::MeshData meshData;
+    meshData.name = node.name;
+    meshData.firstPart = uint32_t(model.parts.size());
+    for (size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const RawPrimitive& prim = mesh.primitives[p];
+      const std::string label = "mesh '" + mesh.name + "' primitive " + std::to_string(p);
+      if (model.vertices.size() + prim.positions.size() > cf::kMaxVertices ||
+          model.indices.size() + prim.indices.size() > cf::kMaxIndices) {
+        Fail("the model has too many vertices or indices");
+      }
+      if (prim.hasMorphTargets) warnings_.push_back(label + " has morph targets; they are ignored");
+      engine::MeshPart part;
+      part.firstIndex = uint32_t(model.indices.size());
+      part.indexCount = uint32_t(prim.indices.size());
+      part.firstVertex = uint32_t(model.vertices.size());
+      part.vertexCount = uint32_t(prim.positions.size());
+      part.material = prim.material >= 0 ? uint32_t(prim.material) : DefaultMaterial(model);
+      model.indices.insert(model.indices.end(), prim.indices.begin(), prim.indices.end());
+
+      const bool skinned = skin && !prim.jointSets.empty();
+      if (skin && !skinned)
+        warnings_.push_back(label + " is skinned but has no joints; it follows the first joint");
+      if (prim.jointSets.size() > 1 && skinned) {
+        warnings_.push_back(label +
+                            " has more than 4 influences per vertex; the 4 largest are kept");
+      }
+      const uint16_t fixedBone =
+          uint16_t(skin ? boneOfNode_[size_t(skin->joints[0])] : boneOfNode_[size_t(nodeIndex)]);
+      std::vector<glm::vec3> computedNormals;
+      if (prim.normals.empty()) computedNormals = ComputeNormals(prim);
+      const std::vector<glm::vec3>& normals = prim.normals.empty() ? computedNormals : prim.normals;
+      bool warnedEmpty = false;
+      std::vector<std::pair<float, uint32_t>> influences;  // weight, skin joint
+      for (size_t v = 0; v < prim.positions.size(); ++v) {
+        engine::SkinnedVertex vertex;
+        vertex.position = prim.positions[v];
+        vertex.normal = normals[v];
+        if (!prim.uv0.empty()) vertex.uv = prim.uv0[v];
+        vertex.joints[0] = fixedBone;
+        vertex.weights = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+        if (skinned) {
+          influences.clear();
+          for (size_t set = 0; set < prim.jointSets.size(); ++set) {
+            for (int k = 0; k < 4; ++k) {
+              float w = prim.weightSets[set][v][k];
+              uint32_t joint = prim.jointSets[set][v][k];
+              if (!(w > 0.0f)) continue;
+              if (joint >= skin->joints.size()) {
+                Fail(label + " vertex " + std::to_string(v) + " uses joint " +
+                     std::to_string(joint) + " but the skin has " +
+                     std::to_string(skin->joints.size()));
+              }
+              auto same = std::find_if(influences.begin(), influences.end(),
+                                       [&](auto& i) { return i.second == joint; });
+              if (same != influences.end()) {
+                same->first += w;
+              } else {
+                influences.emplace_back(w, joint);
+              }
+            }
+          }
+          std::stable_sort(influences.begin(), influences.end(),
+                           [](auto& a, auto& b) { return a.first > b.first; });
+          if (influences.size() > 4) influences.resize(4);
+          float sum = 0.0f;
+          for (auto& i : influences) sum += i.first;
+          if (influences.empty() || !(sum > 0.0f)) {
+            if (!warnedEmpty)
+              warnings_.push_back(label +
+                                  " has vertices without weights; they follow the first joint");
+            warnedEmpty = true;
+          } else {
+            vertex.weights = glm::vec4(0.0f);
+            for (size_t k = 0; k < influences.size(); ++k) {
+              vertex.joints[k] = uint16_t(boneOfNode_[size_t(skin->joints[influences[k].second])]);
+              vertex.weights[int(k)] = influences[k].first / sum;
+            }
+          }
+        }
+        model.vertices.push_back(vertex);
+      }
+      model.parts.push_back(part);
+    }
+    meshData.partCount = uint32_t(model.parts.size()) - meshData.firstPart;
+    model.meshes.push_back(std::move(meshData));
+  }
+}
+
+void AnimatedModelProcessor::ComputeBounds(ModelData& model) const {
+  const AnimatedModelData& s = model.skeleton;
+  std::vector<glm::mat4> palette(s.BoneCount());
+  std::vector<glm::mat4> absolute(s.BoneCount());
+  for (size_t i = 0; i < s.BoneCount(); ++i) {
+    glm::mat4 local = s.bonesBindPose[i].ToMatrix();
+    absolute[i] =
+        s.bonesParent[i] == engine::kNoParent ? local : absolute[size_t(s.bonesParent[i])] * local;
+    palette[i] = absolute[i] * s.bonesInverseBindPose[i];
+  }
+  bool first = true;
+  for (const engine::SkinnedVertex& v : model.vertices) {
+    glm::vec4 p(0.0f);
+    for (int k = 0; k < 4; ++k)
+      p += v.weights[k] * (palette[v.joints[k]] * glm::vec4(v.position, 1.0f));
+    glm::vec3 q(p);
+    model.boundsMin = first ? q : glm::min(model.boundsMin, q);
+    model.boundsMax = first ? q : glm::max(model.boundsMax, q);
+    first = false;
+  }
+}
+
+}  // namespace pipeline

@@ -1,0 +1,45 @@
+#pragma once
+// AnimatedModelProcessor: turns a RawScene into runtime ModelData, after the chapter's processor.
+//
+// Process() runs the whole job: ExtractSkeletonAndAnimations() builds the depth-first bone list
+// (skin joints plus every node above them, plus the node of each rigid mesh), with bind pose,
+// inverse bind pose, parents, names and joint flags, then calls ExtractAnimations() for every clip
+// (authored tracks plus the chapter's flat, time-sorted keyframes); ConvertMaterial() maps each
+// material to the effect's LightMaterial values; the base model processing then emits vertices
+// (position, normal, uv0, four bone indices and renormalised weights), indices and parts in the
+// source's order. Problems the pipeline can live with are collected as warnings; anything else
+// throws ContentError naming the source file.
+
+#include <string>
+#include <vector>
+
+#include "engine/content/model_data.h"
+#include "tools/pipeline/raw_scene.h"
+
+namespace pipeline {
+
+class AnimatedModelProcessor {
+ public:
+  explicit AnimatedModelProcessor(const RawScene& scene) : scene_(scene) {}
+
+  engine::ModelData Process();
+  const std::vector<std::string>& Warnings() const { return warnings_; }
+
+ private:
+  void ExtractSkeletonAndAnimations(engine::AnimatedModelData& skeleton);
+  void ExtractAnimations(engine::AnimatedModelData& skeleton);
+  engine::MaterialData ConvertMaterial(const RawMaterial& material, engine::ModelData& model);
+  void ProcessMeshes(engine::ModelData& model);
+  void ComputeBounds(engine::ModelData& model) const;
+  uint32_t DefaultMaterial(engine::ModelData& model);
+  [[noreturn]] void Fail(const std::string& problem) const;
+
+  const RawScene& scene_;
+  std::vector<int> sceneOrder_;  // nodes reachable from the scene roots, depth-first
+  std::vector<int> boneOfNode_;  // bone index per node, or -1
+  std::vector<int> textureOfImage_;
+  int defaultMaterial_ = -1;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace pipeline

@@ -1,0 +1,605 @@
+#include "tools/pipeline/gltf_importer.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include <stb/stb_image.h>
+#include <tiny_gltf.h>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/matrix_decompose.hpp>
+
+#include "engine/content/content_error.h"
+
+namespace pipeline {
+namespace {
+
+using engine::ContentError;
+
+constexpr size_t kMaxAccessorCount = size_t(1) << 24;
+
+bool DecodeImage(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int,
+                 int, const unsigned char* bytes, int size, void*) {
+  int width = 0, height = 0, channels = 0;
+  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
+  if (!pixels) {
+    if (err)
+      *err += "image " + std::to_string(index) + " cannot be decoded: " + stbi_failure_reason();
+    return false;
+  }
+  image->width = width;
+  image->height = height;
+  image->component = 4;
+  image->bits = 8;
+  image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
+  stbi_image_free(pixels);
+  return true;
+}
+
+// Decodes accessors with every range checked against the document.
+class AccessorDecoder {
+ public:
+  AccessorDecoder(const tinygltf::Model& model, const std::string& file)
+      : model_(model), file_(file) {}
+
+  // count * components floats; integer types are converted, normalised ones scaled to [0,1]/[-1,1].
+  std::vector<float> Floats(int accessorIndex, int components, const std::string& what) const {
+    std::vector<float> out;
+    Decode(
+        accessorIndex, components, what, false, [&](size_t n) { out.assign(n, 0.0f); },
+        [&](size_t i, double v) { out[i] = float(v); });
+    for (float v : out) {
+      if (!std::isfinite(v)) Fail(what + " holds a value that is not finite");
+    }
+    return out;
+  }
+
+  // count * components unsigned integers; only unsigned integer component types are accepted.
+  std::vector<uint32_t> UInts(int accessorIndex, int components, const std::string& what) const {
+    std::vector<uint32_t> out;
+    Decode(
+        accessorIndex, components, what, true, [&](size_t n) { out.assign(n, 0u); },
+        [&](size_t i, double v) { out[i] = uint32_t(v); });
+    return out;
+  }
+
+  size_t Count(int accessorIndex, const std::string& what) const {
+    return Accessor(accessorIndex, what).count;
+  }
+
+  [[noreturn]] void Fail(const std::string& problem) const { throw ContentError(file_, problem); }
+
+ private:
+  const tinygltf::Accessor& Accessor(int index, const std::string& what) const {
+    if (index < 0 || size_t(index) >= model_.accessors.size()) {
+      Fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
+    }
+    return model_.accessors[size_t(index)];
+  }
+
+  static double Component(const uint8_t* p, int type, bool normalized) {
+    switch (type) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float f;
+        std::memcpy(&f, p, 4);
+        return f;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? p[0] / 255.0 : p[0];
+      case TINYGLTF_COMPONENT_TYPE_BYTE: {
+        int8_t v = int8_t(p[0]);
+        return normalized ? std::max(v / 127.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        uint16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? v / 65535.0 : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        int16_t v;
+        std::memcpy(&v, p, 2);
+        return normalized ? std::max(v / 32767.0, -1.0) : v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        return normalized ? v / 4294967295.0 : v;
+      }
+      default:
+        return 0.0;
+    }
+  }
+
+  // Resolves a buffer view run of `count` elements of `elementSize` bytes at `offset` inside it.
+  const uint8_t* ViewRun(int viewIndex, size_t offset, size_t count, size_t elementSize,
+                         size_t* stride, const std::string& what) const {
+    if (viewIndex < 0 || size_t(viewIndex) >= model_.bufferViews.size()) {
+      Fail(what + " refers to buffer view " + std::to_string(viewIndex) + ", which does not exist");
+    }
+    const tinygltf::BufferView& view = model_.bufferViews[size_t(viewIndex)];
+    if (view.buffer < 0 || size_t(view.buffer) >= model_.buffers.size()) {
+      Fail(what + ": buffer view " + std::to_string(viewIndex) + " refers to a missing buffer");
+    }
+    const std::vector<unsigned char>& data = model_.buffers[size_t(view.buffer)].data;
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
+      Fail(what + ": buffer view " + std::to_string(viewIndex) + " runs past its buffer");
+    }
+    size_t step = view.byteStride ? view.byteStride : elementSize;
+    if (step < elementSize) Fail(what + ": byte stride is smaller than one element");
+    if (count > 0) {
+      if (offset > view.byteLength || elementSize > view.byteLength - offset ||
+          (count - 1) > (view.byteLength - offset - elementSize) / step) {
+        Fail(what + " reads past the end of buffer view " + std::to_string(viewIndex));
+      }
+    }
+    *stride = step;
+    return data.data() + view.byteOffset + offset;
+  }
+
+  template <typename Resize, typename Store>
+  void Decode(int accessorIndex, int components, const std::string& what, bool wantUnsigned,
+              Resize resize, Store store) const {
+    const tinygltf::Accessor& a = Accessor(accessorIndex, what);
+    int actualComponents = tinygltf::GetNumComponentsInType(uint32_t(a.type));
+    if (actualComponents != components) {
+      Fail(what + " has " + std::to_string(actualComponents) +
+           " components per element, expected " + std::to_string(components));
+    }
+    int componentSize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
+    if (componentSize <= 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE) {
+      Fail(what + " has an unsupported component type " + std::to_string(a.componentType));
+    }
+    bool isUnsigned = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                      a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+                      a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    if (wantUnsigned && !isUnsigned) Fail(what + " must use an unsigned integer component type");
+    if (a.count > kMaxAccessorCount) Fail(what + " has too many elements");
+    const size_t elementSize = size_t(componentSize) * size_t(components);
+    resize(a.count * size_t(components));
+    const bool normalized = a.normalized && !wantUnsigned;
+    if (a.bufferView >= 0) {
+      size_t stride = 0;
+      const uint8_t* base =
+          ViewRun(a.bufferView, a.byteOffset, a.count, elementSize, &stride, what);
+      for (size_t i = 0; i < a.count; ++i) {
+        for (int c = 0; c < components; ++c) {
+          store(i * size_t(components) + size_t(c),
+                Component(base + i * stride + size_t(c * componentSize), a.componentType,
+                          normalized));
+        }
+      }
+    }
+    if (a.sparse.isSparse) {
+      const size_t sparseCount = size_t(std::max(a.sparse.count, 0));
+      if (sparseCount > a.count) Fail(what + ": sparse count is larger than the accessor");
+      int indexType = a.sparse.indices.componentType;
+      int indexSize = tinygltf::GetComponentSizeInBytes(uint32_t(indexType));
+      if (indexSize <= 0 || indexType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+        Fail(what + ": sparse indices have a bad component type");
+      }
+      size_t indexStride = 0, valueStride = 0;
+      const uint8_t* indices =
+          ViewRun(a.sparse.indices.bufferView, size_t(std::max(a.sparse.indices.byteOffset, 0)),
+                  sparseCount, size_t(indexSize), &indexStride, what + " sparse indices");
+      const uint8_t* values =
+          ViewRun(a.sparse.values.bufferView, size_t(std::max(a.sparse.values.byteOffset, 0)),
+                  sparseCount, elementSize, &valueStride, what + " sparse values");
+      // Sparse runs are tightly packed regardless of the view's stride.
+      for (size_t s = 0; s < sparseCount; ++s) {
+        size_t target = size_t(Component(indices + s * size_t(indexSize), indexType, false));
+        if (target >= a.count) Fail(what + ": sparse index is out of range");
+        for (int c = 0; c < components; ++c) {
+          store(target * size_t(components) + size_t(c),
+                Component(values + s * elementSize + size_t(c * componentSize), a.componentType,
+                          normalized));
+        }
+      }
+    }
+  }
+
+  const tinygltf::Model& model_;
+  const std::string& file_;
+};
+
+double NumberOr(const tinygltf::Value& object, const char* key, double fallback) {
+  if (!object.IsObject() || !object.Has(key)) return fallback;
+  const tinygltf::Value& v = object.Get(key);
+  return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+}
+
+bool FiniteTransform(const engine::BoneTransform& t) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(t.translation[i]) || !std::isfinite(t.scale[i])) return false;
+  }
+  for (int i = 0; i < 4; ++i) {
+    if (!std::isfinite(t.rotation[i])) return false;
+  }
+  return true;
+}
+
+void ImportNodes(const tinygltf::Model& model, const std::string& file, RawScene& scene) {
+  const size_t nodeCount = model.nodes.size();
+  scene.nodes.resize(nodeCount);
+  for (size_t i = 0; i < nodeCount; ++i) {
+    const tinygltf::Node& src = model.nodes[i];
+    RawNode& node = scene.nodes[i];
+    node.name = src.name.empty() ? "node" + std::to_string(i) : src.name;
+    const std::string label = "node " + std::to_string(i) + " ('" + node.name + "')";
+    if (src.matrix.size() == 16) {
+      glm::dmat4 m;
+      for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = src.matrix[size_t(k)];
+      glm::mat4 mf(m);
+      glm::vec3 scale, translation, skew;
+      glm::quat rotation;
+      glm::vec4 perspective;
+      if (!glm::decompose(mf, scale, rotation, translation, skew, perspective)) {
+        throw ContentError(file, label + " has a matrix that cannot be split into TRS");
+      }
+      if (glm::length(skew) > 1e-4f) {
+        scene.warnings.push_back(label + " has a sheared matrix; the shear is dropped");
+      }
+      node.local.translation = translation;
+      node.local.rotation = glm::vec4(rotation.x, rotation.y, rotation.z, rotation.w);
+      node.local.scale = scale;
+    } else {
+      if (src.translation.size() == 3) {
+        node.local.translation =
+            glm::vec3(src.translation[0], src.translation[1], src.translation[2]);
+      }
+      if (src.rotation.size() == 4) {
+        node.local.rotation =
+            glm::vec4(src.rotation[0], src.rotation[1], src.rotation[2], src.rotation[3]);
+      }
+      if (src.scale.size() == 3)
+        node.local.scale = glm::vec3(src.scale[0], src.scale[1], src.scale[2]);
+    }
+    if (!FiniteTransform(node.local))
+      throw ContentError(file, label + " has a transform that is not finite");
+    if (src.mesh >= int(model.meshes.size()))
+      throw ContentError(file, label + " refers to a missing mesh");
+    if (src.skin >= int(model.skins.size()))
+      throw ContentError(file, label + " refers to a missing skin");
+    node.mesh = src.mesh;
+    node.skin = src.skin;
+    for (int child : src.children) {
+      if (child < 0 || size_t(child) >= nodeCount || size_t(child) == i) {
+        throw ContentError(file, label + " has a bad child index " + std::to_string(child));
+      }
+      node.children.push_back(child);
+    }
+  }
+  for (size_t i = 0; i < nodeCount; ++i) {
+    for (int child : scene.nodes[i].children) {
+      if (scene.nodes[size_t(child)].parent != -1) {
+        throw ContentError(file, "node " + std::to_string(child) + " has more than one parent");
+      }
+      scene.nodes[size_t(child)].parent = int(i);
+    }
+  }
+  // Every node must reach a root within nodeCount steps, otherwise the hierarchy has a cycle.
+  for (size_t i = 0; i < nodeCount; ++i) {
+    int at = int(i);
+    for (size_t steps = 0; at != -1; ++steps) {
+      if (steps > nodeCount) throw ContentError(file, "the node hierarchy has a cycle");
+      at = scene.nodes[size_t(at)].parent;
+    }
+  }
+  if (!model.scenes.empty()) {
+    int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+    if (size_t(sceneIndex) >= model.scenes.size())
+      throw ContentError(file, "the default scene does not exist");
+    for (int root : model.scenes[size_t(sceneIndex)].nodes) {
+      if (root < 0 || size_t(root) >= nodeCount || scene.nodes[size_t(root)].parent != -1) {
+        throw ContentError(file, "the scene has a bad root node " + std::to_string(root));
+      }
+      scene.roots.push_back(root);
+    }
+  } else {
+    for (size_t i = 0; i < nodeCount; ++i) {
+      if (scene.nodes[i].parent == -1) scene.roots.push_back(int(i));
+    }
+  }
+}
+
+void ImportMeshes(const tinygltf::Model& model, const AccessorDecoder& decoder, RawScene& scene) {
+  for (size_t m = 0; m < model.meshes.size(); ++m) {
+    const tinygltf::Mesh& src = model.meshes[m];
+    RawMesh mesh;
+    mesh.name = src.name.empty() ? "mesh" + std::to_string(m) : src.name;
+    for (size_t p = 0; p < src.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = src.primitives[p];
+      const std::string label = "mesh '" + mesh.name + "' primitive " + std::to_string(p);
+      int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        scene.warnings.push_back(label + " is not made of triangles and is skipped");
+        continue;
+      }
+      auto attribute = [&](const char* name) {
+        auto it = prim.attributes.find(name);
+        return it == prim.attributes.end() ? -1 : it->second;
+      };
+      RawPrimitive out;
+      int positions = attribute("POSITION");
+      if (positions < 0) decoder.Fail(label + " has no POSITION attribute");
+      std::vector<float> f = decoder.Floats(positions, 3, label + " POSITION");
+      const size_t vertexCount = f.size() / 3;
+      out.positions.resize(vertexCount);
+      std::memcpy(out.positions.data(), f.data(), f.size() * sizeof(float));
+      auto checkCount = [&](size_t count, const char* what) {
+        if (count != vertexCount) {
+          decoder.Fail(label + " " + what + " has " + std::to_string(count) +
+                       " elements but POSITION has " + std::to_string(vertexCount));
+        }
+      };
+      if (int normals = attribute("NORMAL"); normals >= 0) {
+        f = decoder.Floats(normals, 3, label + " NORMAL");
+        checkCount(f.size() / 3, "NORMAL");
+        out.normals.resize(vertexCount);
+        std::memcpy(out.normals.data(), f.data(), f.size() * sizeof(float));
+      }
+      if (int uv = attribute("TEXCOORD_0"); uv >= 0) {
+        f = decoder.Floats(uv, 2, label + " TEXCOORD_0");
+        checkCount(f.size() / 2, "TEXCOORD_0");
+        out.uv0.resize(vertexCount);
+        std::memcpy(out.uv0.data(), f.data(), f.size() * sizeof(float));
+      }
+      for (int set = 0;; ++set) {
+        std::string jointsName = "JOINTS_" + std::to_string(set);
+        std::string weightsName = "WEIGHTS_" + std::to_string(set);
+        int joints = attribute(jointsName.c_str());
+        int weights = attribute(weightsName.c_str());
+        if (joints < 0 && weights < 0) break;
+        if (joints < 0 || weights < 0)
+          decoder.Fail(label + " has " + jointsName + " and " + weightsName + " unpaired");
+        std::vector<uint32_t> j = decoder.UInts(joints, 4, label + " " + jointsName);
+        std::vector<float> w = decoder.Floats(weights, 4, label + " " + weightsName);
+        checkCount(j.size() / 4, jointsName.c_str());
+        checkCount(w.size() / 4, weightsName.c_str());
+        std::vector<glm::uvec4> jointSet(vertexCount);
+        std::vector<glm::vec4> weightSet(vertexCount);
+        for (size_t v = 0; v < vertexCount; ++v) {
+          jointSet[v] = glm::uvec4(j[4 * v], j[4 * v + 1], j[4 * v + 2], j[4 * v + 3]);
+          weightSet[v] = glm::vec4(w[4 * v], w[4 * v + 1], w[4 * v + 2], w[4 * v + 3]);
+        }
+        out.jointSets.push_back(std::move(jointSet));
+        out.weightSets.push_back(std::move(weightSet));
+      }
+      std::vector<uint32_t> indices;
+      if (prim.indices >= 0) {
+        indices = decoder.UInts(prim.indices, 1, label + " indices");
+      } else {
+        indices.resize(vertexCount);
+        for (size_t v = 0; v < vertexCount; ++v) indices[v] = uint32_t(v);
+      }
+      for (uint32_t index : indices) {
+        if (index >= vertexCount) {
+          decoder.Fail(label + " index " + std::to_string(index) + " is past its " +
+                       std::to_string(vertexCount) + " vertices");
+        }
+      }
+      if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (indices.size() % 3 != 0) decoder.Fail(label + " index count is not a multiple of 3");
+        out.indices = std::move(indices);
+      } else {
+        for (size_t k = 2; k < indices.size(); ++k) {
+          uint32_t a = mode == TINYGLTF_MODE_TRIANGLE_FAN ? indices[0] : indices[k - 2];
+          uint32_t b = indices[k - 1], c = indices[k];
+          if (mode == TINYGLTF_MODE_TRIANGLE_STRIP && (k % 2) == 1) std::swap(a, b);
+          out.indices.insert(out.indices.end(), {a, b, c});
+        }
+      }
+      if (prim.material >= int(model.materials.size()))
+        decoder.Fail(label + " refers to a missing material");
+      out.material = prim.material;
+      out.hasMorphTargets = !prim.targets.empty();
+      mesh.primitives.push_back(std::move(out));
+    }
+    scene.meshes.push_back(std::move(mesh));
+  }
+}
+
+void ImportSkins(const tinygltf::Model& model, const AccessorDecoder& decoder, RawScene& scene) {
+  for (size_t s = 0; s < model.skins.size(); ++s) {
+    const tinygltf::Skin& src = model.skins[s];
+    RawSkin skin;
+    skin.name = src.name.empty() ? "skin" + std::to_string(s) : src.name;
+    const std::string label = "skin '" + skin.name + "'";
+    if (src.joints.empty()) decoder.Fail(label + " has no joints");
+    for (int joint : src.joints) {
+      if (joint < 0 || size_t(joint) >= scene.nodes.size()) {
+        decoder.Fail(label + " has a bad joint node " + std::to_string(joint));
+      }
+      skin.joints.push_back(joint);
+    }
+    skin.inverseBind.assign(skin.joints.size(), glm::mat4(1.0f));
+    if (src.inverseBindMatrices >= 0) {
+      std::vector<float> m =
+          decoder.Floats(src.inverseBindMatrices, 16, label + " inverseBindMatrices");
+      if (m.size() / 16 < skin.joints.size())
+        decoder.Fail(label + " has fewer inverse bind matrices than joints");
+      for (size_t j = 0; j < skin.joints.size(); ++j)
+        skin.inverseBind[j] = glm::make_mat4(&m[16 * j]);
+    }
+    scene.skins.push_back(std::move(skin));
+  }
+}
+
+void ImportClips(const tinygltf::Model& model, const AccessorDecoder& decoder, RawScene& scene) {
+  for (size_t a = 0; a < model.animations.size(); ++a) {
+    const tinygltf::Animation& src = model.animations[a];
+    RawClip clip;
+    clip.name = src.name;
+    const std::string label =
+        "clip " + std::to_string(a) + (src.name.empty() ? "" : " ('" + src.name + "')");
+    bool warnedWeights = false;
+    for (size_t c = 0; c < src.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = src.channels[c];
+      const std::string channelLabel = label + " channel " + std::to_string(c);
+      RawChannel channel;
+      if (ch.target_path == "translation") {
+        channel.target = engine::TrackTarget::kTranslation;
+      } else if (ch.target_path == "rotation") {
+        channel.target = engine::TrackTarget::kRotation;
+      } else if (ch.target_path == "scale") {
+        channel.target = engine::TrackTarget::kScale;
+      } else {
+        if (ch.target_path == "weights" && !warnedWeights) {
+          scene.warnings.push_back(label + " animates morph target weights; they are ignored");
+          warnedWeights = true;
+        } else if (ch.target_path != "weights") {
+          scene.warnings.push_back(channelLabel + " has an unknown target path '" + ch.target_path +
+                                   "'");
+        }
+        continue;
+      }
+      if (ch.target_node < 0) continue;  // targets something outside the node tree (an extension)
+      if (size_t(ch.target_node) >= scene.nodes.size())
+        decoder.Fail(channelLabel + " targets a missing node");
+      if (ch.sampler < 0 || size_t(ch.sampler) >= src.samplers.size()) {
+        decoder.Fail(channelLabel + " refers to a missing sampler");
+      }
+      const tinygltf::AnimationSampler& sampler = src.samplers[size_t(ch.sampler)];
+      if (sampler.interpolation.empty() || sampler.interpolation == "LINEAR") {
+        channel.interpolation = engine::Interpolation::kLinear;
+      } else if (sampler.interpolation == "STEP") {
+        channel.interpolation = engine::Interpolation::kStep;
+      } else if (sampler.interpolation == "CUBICSPLINE") {
+        channel.interpolation = engine::Interpolation::kCubicSpline;
+      } else {
+        decoder.Fail(channelLabel + " has an unknown interpolation '" + sampler.interpolation +
+                     "'");
+      }
+      channel.node = ch.target_node;
+      channel.times = decoder.Floats(sampler.input, 1, channelLabel + " key times");
+      if (channel.times.empty()) decoder.Fail(channelLabel + " has no keys");
+      for (size_t k = 0; k < channel.times.size(); ++k) {
+        if (channel.times[k] < 0.0f || (k > 0 && channel.times[k] < channel.times[k - 1])) {
+          decoder.Fail(channelLabel + " key times are negative or not in increasing order");
+        }
+      }
+      const int components = channel.target == engine::TrackTarget::kRotation ? 4 : 3;
+      std::vector<float> values =
+          decoder.Floats(sampler.output, components, channelLabel + " key values");
+      const size_t perKey = channel.interpolation == engine::Interpolation::kCubicSpline ? 3 : 1;
+      if (values.size() / size_t(components) != channel.times.size() * perKey) {
+        decoder.Fail(channelLabel + " has " + std::to_string(values.size() / size_t(components)) +
+                     " values for " + std::to_string(channel.times.size()) + " keys");
+      }
+      channel.values.resize(values.size() / size_t(components));
+      for (size_t v = 0; v < channel.values.size(); ++v) {
+        const float* p = &values[v * size_t(components)];
+        channel.values[v] =
+            components == 4 ? glm::vec4(p[0], p[1], p[2], p[3]) : glm::vec4(p[0], p[1], p[2], 0.0f);
+      }
+      clip.channels.push_back(std::move(channel));
+    }
+    scene.clips.push_back(std::move(clip));
+  }
+}
+
+void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawScene& scene) {
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& src = model.images[i];
+    RawImage image;
+    image.name =
+        src.name.empty() ? (src.uri.empty() ? "image" + std::to_string(i) : src.uri) : src.name;
+    if (src.component == 4 && src.bits == 8 && src.width > 0 && src.height > 0 &&
+        src.image.size() == size_t(src.width) * size_t(src.height) * 4) {
+      image.width = uint32_t(src.width);
+      image.height = uint32_t(src.height);
+      image.rgba = src.image;
+    } else {
+      scene.warnings.push_back("image '" + image.name + "' has no decoded pixels; it is left out");
+    }
+    scene.images.push_back(std::move(image));
+  }
+  for (size_t i = 0; i < model.materials.size(); ++i) {
+    const tinygltf::Material& src = model.materials[i];
+    RawMaterial material;
+    material.name = src.name.empty() ? "material" + std::to_string(i) : src.name;
+    const auto& pbr = src.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() == 4) {
+      material.baseColor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1],
+                                     pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
+    }
+    material.metallic = float(pbr.metallicFactor);
+    material.roughness = float(pbr.roughnessFactor);
+    int texture = pbr.baseColorTexture.index;
+    if (texture >= 0) {
+      if (size_t(texture) >= model.textures.size()) {
+        throw ContentError(file, "material '" + material.name + "' refers to a missing texture");
+      }
+      int source = model.textures[size_t(texture)].source;
+      if (source >= int(model.images.size())) {
+        throw ContentError(file,
+                           "texture " + std::to_string(texture) + " refers to a missing image");
+      }
+      if (source >= 0 && !scene.images[size_t(source)].rgba.empty())
+        material.baseColorImage = source;
+      auto transform = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
+      if (transform != pbr.baseColorTexture.extensions.end() && transform->second.Has("scale")) {
+        const tinygltf::Value& scale = transform->second.Get("scale");
+        if (scale.IsArray() && scale.ArrayLen() == 2 && scale.Get(0).IsNumber() &&
+            scale.Get(1).IsNumber()) {
+          material.uvScale =
+              glm::vec2(scale.Get(0).GetNumberAsDouble(), scale.Get(1).GetNumberAsDouble());
+        }
+      }
+    }
+    auto specular = src.extensions.find("KHR_materials_specular");
+    if (specular != src.extensions.end()) {
+      material.hasSpecular = true;
+      material.specularFactor = float(NumberOr(specular->second, "specularFactor", 1.0));
+      if (specular->second.Has("specularColorFactor")) {
+        const tinygltf::Value& color = specular->second.Get("specularColorFactor");
+        if (color.IsArray() && color.ArrayLen() == 3) {
+          for (int c = 0; c < 3; ++c) {
+            if (color.Get(c).IsNumber())
+              material.specularColor[c] = float(color.Get(c).GetNumberAsDouble());
+          }
+        }
+      }
+    }
+    scene.materials.push_back(material);
+  }
+}
+
+}  // namespace
+
+RawScene ImportGltf(const std::string& path) {
+  char magic[4] = {0, 0, 0, 0};
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw ContentError(path, "cannot open the file");
+    probe.read(magic, 4);
+  }
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&DecodeImage, nullptr);
+  tinygltf::Model model;
+  std::string err, warn;
+  const bool binary = std::memcmp(magic, "glTF", 4) == 0;
+  bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                   : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    throw ContentError(
+        path, "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err));
+  }
+  RawScene scene;
+  scene.sourcePath = path;
+  if (!warn.empty()) {
+    while (!warn.empty() && warn.back() == '\n') warn.pop_back();
+    scene.warnings.push_back(warn);
+  }
+  AccessorDecoder decoder(model, path);
+  ImportNodes(model, path, scene);
+  ImportMeshes(model, decoder, scene);
+  ImportSkins(model, decoder, scene);
+  ImportClips(model, decoder, scene);
+  ImportMaterials(model, path, scene);
+  return scene;
+}
+
+}  // namespace pipeline

@@ -1,0 +1,166 @@
+#include "tools/pipeline/model_writer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include <unistd.h>
+#include <zlib.h>
+
+#include "engine/content/content_error.h"
+#include "engine/content/content_format.h"
+#include "tools/pipeline/byte_writer.h"
+
+namespace pipeline {
+
+namespace cf = engine::content_format;
+
+namespace {
+
+void WriteTransform(ByteWriter& out, const engine::BoneTransform& t) {
+  out.Vec(t.translation);
+  out.Vec(t.rotation);
+  out.Vec(t.scale);
+}
+
+void WriteTextures(ByteWriter& out, const engine::ModelData& model) {
+  out.U32(uint32_t(model.textures.size()));
+  for (const engine::TextureData& texture : model.textures) {
+    out.String(texture.name);
+    out.U32(texture.width);
+    out.U32(texture.height);
+    out.U32(uint32_t(texture.rgba.size()));
+    out.Bytes(texture.rgba.data(), texture.rgba.size());
+  }
+}
+
+void WriteMaterials(ByteWriter& out, const engine::ModelData& model) {
+  out.U32(uint32_t(model.materials.size()));
+  for (const engine::MaterialData& material : model.materials) {
+    out.String(material.name);
+    out.Vec(material.diffuseColor);
+    out.Vec(material.specularColor);
+    out.F32(material.specularPower);
+    out.I32(material.texture);
+    out.Vec(material.uvTile);
+  }
+}
+
+void WriteSkeleton(ByteWriter& out, const engine::AnimatedModelData& skeleton) {
+  out.U32(uint32_t(skeleton.BoneCount()));
+  for (size_t i = 0; i < skeleton.BoneCount(); ++i) {
+    out.String(skeleton.boneNames[i]);
+    out.I32(skeleton.bonesParent[i]);
+    out.U8(i < skeleton.bonesIsJoint.size() ? skeleton.bonesIsJoint[i] : 0);
+    WriteTransform(out, skeleton.bonesBindPose[i]);
+    for (int c = 0; c < 4; ++c) out.Vec(skeleton.bonesInverseBindPose[i][c]);
+  }
+}
+
+void WriteMeshes(ByteWriter& out, const engine::ModelData& model) {
+  out.Vec(model.boundsMin);
+  out.Vec(model.boundsMax);
+  out.U32(uint32_t(model.vertices.size()));
+  for (const engine::SkinnedVertex& v : model.vertices) {
+    out.Vec(v.position);
+    out.Vec(v.normal);
+    out.Vec(v.uv);
+    for (uint16_t joint : v.joints) out.U16(joint);
+    out.Vec(v.weights);
+  }
+  out.U32(uint32_t(model.indices.size()));
+  for (uint32_t index : model.indices) out.U32(index);
+  out.U32(uint32_t(model.parts.size()));
+  for (const engine::MeshPart& part : model.parts) {
+    out.U32(part.firstIndex);
+    out.U32(part.indexCount);
+    out.U32(part.firstVertex);
+    out.U32(part.vertexCount);
+    out.U32(part.material);
+  }
+  out.U32(uint32_t(model.meshes.size()));
+  for (const engine::MeshData& mesh : model.meshes) {
+    out.String(mesh.name);
+    out.U32(mesh.firstPart);
+    out.U32(mesh.partCount);
+  }
+}
+
+void WriteAnimations(ByteWriter& out, const engine::AnimatedModelData& skeleton) {
+  out.U32(uint32_t(skeleton.animations.size()));
+  for (const engine::AnimationData& clip : skeleton.animations) {
+    out.String(clip.name);
+    out.F32(clip.duration);
+    out.U32(uint32_t(clip.keyframes.size()));
+    for (const engine::Keyframe& key : clip.keyframes) {
+      out.F32(key.time);
+      out.U32(key.bone);
+      WriteTransform(out, key.transform);
+    }
+    out.U32(uint32_t(clip.tracks.size()));
+    for (const engine::AnimationTrack& track : clip.tracks) {
+      out.U32(track.bone);
+      out.U8(uint8_t(track.target));
+      out.U8(uint8_t(track.interpolation));
+      out.U16(0);
+      out.U32(uint32_t(track.times.size()));
+      for (float t : track.times) out.F32(t);
+      for (const glm::vec4& v : track.values) out.Vec(v);
+    }
+  }
+}
+
+template <typename WriteBody>
+void Section(ByteWriter& out, uint32_t tag, uint16_t version, WriteBody body) {
+  out.U32(tag);
+  out.U16(version);
+  out.U16(0);
+  const size_t lengthAt = out.Size();
+  out.U32(0);
+  out.U32(0);
+  const size_t start = out.Size();
+  body();
+  const size_t length = out.Size() - start;
+  out.PatchU32(lengthAt, uint32_t(length));
+  out.PatchU32(lengthAt + 4, uint32_t(crc32(0L, out.Bytes().data() + start, uInt(length))));
+}
+
+}  // namespace
+
+std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
+  ByteWriter out;
+  out.U32(cf::kMagic);
+  out.U16(cf::kFormatVersion);
+  out.U16(cf::kByteOrderMark);
+  out.U32(cf::kModelType);
+  out.U16(cf::kModelTypeVersion);
+  out.U16(5);
+  Section(out, cf::kTextureSection, cf::kTextureVersion, [&] { WriteTextures(out, model); });
+  Section(out, cf::kMaterialSection, cf::kMaterialVersion, [&] { WriteMaterials(out, model); });
+  Section(out, cf::kSkeletonSection, cf::kSkeletonVersion,
+          [&] { WriteSkeleton(out, model.skeleton); });
+  Section(out, cf::kMeshSection, cf::kMeshVersion, [&] { WriteMeshes(out, model); });
+  Section(out, cf::kAnimationSection, cf::kAnimationVersion,
+          [&] { WriteAnimations(out, model.skeleton); });
+  return out.Take();
+}
+
+void WriteFileAtomically(const std::vector<uint8_t>& bytes, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const std::string temp = path + ".tmp" + std::to_string(::getpid());
+  FILE* f = std::fopen(temp.c_str(), "wb");
+  if (!f) throw engine::ContentError(path, "cannot create the output file");
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  ok = std::fflush(f) == 0 && ok;
+  ok = ::fsync(fileno(f)) == 0 && ok;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw engine::ContentError(path, "cannot write the output file");
+  }
+}
+
+}  // namespace pipeline

@@ -1,0 +1,36 @@
+#include "tools/pipeline/pipeline.h"
+
+#include "engine/content/content_error.h"
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/animated_model_processor.h"
+#include "tools/pipeline/gltf_importer.h"
+#include "tools/pipeline/model_writer.h"
+
+namespace pipeline {
+
+engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
+  RawScene scene = ImportGltf(inputPath);
+  AnimatedModelProcessor processor(scene);
+  engine::ModelData model = processor.Process();
+  if (warnings) {
+    warnings->insert(warnings->end(), scene.warnings.begin(), scene.warnings.end());
+    warnings->insert(warnings->end(), processor.Warnings().begin(), processor.Warnings().end());
+  }
+  return model;
+}
+
+void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
+                    std::vector<std::string>* warnings) {
+  engine::ModelData model = CompileModel(inputPath, warnings);
+  std::vector<uint8_t> bytes = WriteModel(model);
+  // The runtime reader's checks are stricter than the writer's inputs; refuse to ship a file that
+  // the game would reject, and report it against the source.
+  try {
+    engine::ReadModel(bytes.data(), bytes.size(), outputPath);
+  } catch (const engine::ContentError& e) {
+    throw engine::ContentError(inputPath, "compiled data fails its own check: " + e.Problem());
+  }
+  WriteFileAtomically(bytes, outputPath);
+}
+
+}  // namespace pipeline
