@@ -59,7 +59,9 @@ ContentFile OpenContentFile(const uint8_t* data, size_t size, const std::string&
     ContentSection section;
     section.tag = reader.U32("section tag");
     section.version = reader.U16("section version");
-    reader.U16("section reserved field");
+    if (reader.U16("section reserved field") != 0) {
+      reader.FailAt(headerAt + 6, "section reserved field is not 0");
+    }
     uint32_t length = reader.U32("section length");
     uint32_t crc = reader.U32("section checksum");
     if (length > reader.Remaining()) {

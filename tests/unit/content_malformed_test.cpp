@@ -1,0 +1,241 @@
+// Hostile and corrupt .model files: every case gives a ContentError (file, problem, offset) and
+// never a crash or an out-of-bounds read (run these under the sanitizer build too).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "content_test_model.h"
+#include "engine/content/content_format.h"
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/model_writer.h"
+
+namespace {
+
+namespace cf = engine::content_format;
+using content_test::FindSection;
+using content_test::MakeSampleModel;
+using content_test::PutU32;
+using content_test::Reseal;
+
+engine::ModelData Read(const std::vector<uint8_t>& bytes) {
+  return engine::ReadModel(bytes.data(), bytes.size(), "test.model");
+}
+
+// Expects a ContentError for test.model whose problem mentions `words`; returns its offset.
+uint64_t ExpectError(const std::vector<uint8_t>& bytes, const std::string& words) {
+  try {
+    Read(bytes);
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), "test.model");
+    EXPECT_NE(e.Problem().find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.model"), std::string::npos);
+    return e.Offset();
+  }
+  ADD_FAILURE() << "no error for a file that should mention '" << words << "'";
+  return engine::ContentError::kNoOffset;
+}
+
+// What a successful read must always satisfy, whatever the bytes were.
+void ExpectConsistent(const engine::ModelData& m) {
+  const size_t bones = m.skeleton.BoneCount();
+  for (size_t i = 0; i < bones; ++i) EXPECT_LT(m.skeleton.bonesParent[i], int32_t(i));
+  for (const auto& v : m.vertices) {
+    for (uint16_t j : v.joints) EXPECT_LT(j, bones);
+  }
+  for (const auto& p : m.parts) {
+    ASSERT_LE(uint64_t(p.firstIndex) + p.indexCount, m.indices.size());
+    for (uint32_t i = 0; i < p.indexCount; ++i) EXPECT_LT(m.indices[p.firstIndex + i], p.vertexCount);
+    EXPECT_LT(p.material, m.materials.size());
+  }
+  for (const auto& t : m.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
+  for (const auto& clip : m.skeleton.animations) {
+    for (const auto& k : clip.keyframes) EXPECT_LT(k.bone, bones);
+    for (const auto& t : clip.tracks) EXPECT_EQ(t.values.size(), t.times.size() * t.ValuesPerKey());
+  }
+}
+
+TEST(ContentMalformed, EveryTruncationIsAnError) {
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  for (size_t size = 0; size < bytes.size(); ++size) {
+    std::vector<uint8_t> cut(bytes.begin(), bytes.begin() + long(size));
+    EXPECT_THROW(Read(cut), engine::ContentError) << "size " << size;
+  }
+}
+
+TEST(ContentMalformed, FlippedBytesAreCaughtByTheChecksum) {
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  for (size_t at = cf::kHeaderSize; at < bytes.size(); ++at) {
+    std::vector<uint8_t> flipped = bytes;
+    flipped[at] ^= 0x5A;
+    EXPECT_THROW(Read(flipped), engine::ContentError) << "byte " << at;
+  }
+}
+
+TEST(ContentMalformed, FlippedBytesBehindAValidChecksumNeverCrash) {
+  // Resealing after the flip gets past the checksum into the type readers' own checks: each file
+  // must then be either refused or, when the flip is harmless, read into consistent data.
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  size_t refused = 0;
+  for (uint8_t mask : {uint8_t(0x01), uint8_t(0x80), uint8_t(0xFF)}) {
+    for (size_t at = 0; at < bytes.size(); ++at) {
+      std::vector<uint8_t> flipped = bytes;
+      flipped[at] ^= mask;
+      Reseal(flipped);
+      try {
+        ExpectConsistent(Read(flipped));
+      } catch (const engine::ContentError& e) {
+        ++refused;
+        EXPECT_FALSE(e.Problem().empty());
+      }
+    }
+  }
+  // Both outcomes occur: flips in counts, indices and tags are refused; flips inside names, pixels
+  // or float values give a different but consistent model.
+  EXPECT_GT(refused, 0u);
+  EXPECT_LT(refused, 3 * bytes.size());
+}
+
+TEST(ContentMalformed, WrongMagicVersionAndByteOrder) {
+  const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel());
+  std::vector<uint8_t> bytes = good;
+  bytes[0] = 'X';
+  EXPECT_EQ(ExpectError(bytes, "magic"), 0u);
+  bytes = good;
+  bytes[4] = cf::kFormatVersion + 1;
+  EXPECT_EQ(ExpectError(bytes, "format version"), 4u);
+  bytes = good;
+  std::swap(bytes[6], bytes[7]);
+  EXPECT_EQ(ExpectError(bytes, "byte order"), 6u);
+  bytes = good;
+  bytes[8] = 'X';
+  EXPECT_EQ(ExpectError(bytes, "content type"), 8u);
+  bytes = good;
+  bytes[12] = 9;
+  EXPECT_EQ(ExpectError(bytes, "version 9"), 12u);
+  // A section written by a newer type writer.
+  bytes = good;
+  size_t mesh = FindSection(bytes, cf::kMeshSection);
+  bytes[mesh - 12] = cf::kMeshVersion + 1;
+  EXPECT_EQ(ExpectError(bytes, "section version"), mesh);
+}
+
+TEST(ContentMalformed, HugeCountsAreRefusedBeforeAllocating) {
+  const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel());
+  struct Case {
+    uint32_t section;
+    size_t offset;  // of the count within the section payload
+    const char* words;
+  };
+  const Case cases[] = {
+      {cf::kMeshSection, 24, "vertex count"},
+      {cf::kSkeletonSection, 0, "bone count"},
+      {cf::kAnimationSection, 0, "clip count"},
+      {cf::kMaterialSection, 0, "material count"},
+      {cf::kTextureSection, 0, "texture count"},
+  };
+  for (const Case& c : cases) {
+    for (uint32_t count : {0xFFFFFFFFu, 0x7FFFFFFFu, 1000u}) {
+      std::vector<uint8_t> bytes = good;
+      size_t at = FindSection(bytes, c.section) + c.offset;
+      PutU32(bytes, at, count);
+      Reseal(bytes);
+      EXPECT_EQ(ExpectError(bytes, c.words), at) << c.words << " " << count;
+    }
+  }
+  // A section length past the end of the file.
+  std::vector<uint8_t> bytes = good;
+  PutU32(bytes, FindSection(bytes, cf::kTextureSection) - 8, 0xFFFFFFF0u);
+  ExpectError(bytes, "runs past the end");
+}
+
+TEST(ContentMalformed, OutOfRangeJointIndex) {
+  engine::ModelData m = MakeSampleModel();
+  m.vertices[3].joints[2] = 3;  // three bones
+  std::vector<uint8_t> bytes = pipeline::WriteModel(m);
+  uint64_t at = ExpectError(bytes, "joint index 3 is out of range");
+  size_t vertices = FindSection(bytes, cf::kMeshSection) + 28;
+  EXPECT_EQ(at, vertices + 3 * cf::kVertexRecordSize + 32 + 2 * 2);
+}
+
+TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  engine::ModelData m = MakeSampleModel();
+  m.skeleton.animations[0].keyframes[1].time = nan;
+  ExpectError(pipeline::WriteModel(m), "not finite");
+  m = MakeSampleModel();
+  m.skeleton.animations[0].keyframes[2].transform.rotation.y = inf;
+  ExpectError(pipeline::WriteModel(m), "not finite");
+  m = MakeSampleModel();
+  m.skeleton.animations[0].tracks[0].times[1] = nan;
+  ExpectError(pipeline::WriteModel(m), "key time");
+  m = MakeSampleModel();
+  m.skeleton.animations[0].tracks[1].values[4].x = nan;
+  ExpectError(pipeline::WriteModel(m), "not finite");
+  m = MakeSampleModel();
+  m.skeleton.bonesBindPose[1].scale.z = nan;
+  ExpectError(pipeline::WriteModel(m), "bind pose");
+  m = MakeSampleModel();
+  m.skeleton.bonesInverseBindPose[2][3][0] = -inf;
+  ExpectError(pipeline::WriteModel(m), "inverse bind");
+  m = MakeSampleModel();
+  m.vertices[0].position.x = nan;
+  ExpectError(pipeline::WriteModel(m), "vertex 0");
+}
+
+TEST(ContentMalformed, SemanticRanges) {
+  engine::ModelData m = MakeSampleModel();
+  m.skeleton.bonesParent[1] = 1;
+  ExpectError(pipeline::WriteModel(m), "not an earlier bone");
+  m = MakeSampleModel();
+  m.indices[4] = 3;  // the second part has 3 vertices
+  ExpectError(pipeline::WriteModel(m), "past its part");
+  m = MakeSampleModel();
+  m.parts[1].firstVertex = 4;
+  ExpectError(pipeline::WriteModel(m), "vertex range");
+  m = MakeSampleModel();
+  m.parts[0].material = 2;
+  ExpectError(pipeline::WriteModel(m), "material 2");
+  m = MakeSampleModel();
+  m.materials[1].texture = 1;
+  ExpectError(pipeline::WriteModel(m), "texture index 1");
+  m = MakeSampleModel();
+  m.textures[0].rgba.pop_back();
+  ExpectError(pipeline::WriteModel(m), "byte count");
+  m = MakeSampleModel();
+  m.meshes[1].partCount = 2;
+  ExpectError(pipeline::WriteModel(m), "part range");
+  m = MakeSampleModel();
+  m.skeleton.animations[0].keyframes[3].bone = 7;
+  ExpectError(pipeline::WriteModel(m), "keyframe bone 7");
+  m = MakeSampleModel();
+  std::swap(m.skeleton.animations[0].keyframes[0], m.skeleton.animations[0].keyframes[3]);
+  ExpectError(pipeline::WriteModel(m), "time order");
+  m = MakeSampleModel();
+  m.skeleton.animations[0].tracks[0].bone = 3;
+  ExpectError(pipeline::WriteModel(m), "track bone 3");
+}
+
+TEST(ContentMalformed, TrailingAndDuplicateSections) {
+  std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  bytes.push_back(0);
+  ExpectError(bytes, "unexpected bytes");
+  bytes = pipeline::WriteModel(MakeSampleModel());
+  // Rename the material section to the texture tag: now one is duplicated and one missing.
+  size_t material = FindSection(bytes, cf::kMaterialSection);
+  PutU32(bytes, material - 16, cf::kTextureSection);
+  ExpectError(bytes, "duplicate section");
+}
+
+TEST(ContentMalformed, MissingFileIsAContentError) {
+  try {
+    engine::ReadModelFile("/nonexistent/folder/x.model");
+    FAIL();
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), "/nonexistent/folder/x.model");
+    EXPECT_FALSE(e.HasOffset());
+  }
+}
+
+}  // namespace

@@ -1,0 +1,229 @@
+#pragma once
+// Test helpers for the compiled content format: a small ModelData with every field set to a
+// distinct value, a deep equality check, temporary folders, and byte-level helpers that find a
+// section in a compiled file and recompute section checksums after a test has edited the bytes.
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/content/byte_reader.h"
+#include "engine/content/content_format.h"
+#include "engine/content/model_data.h"
+
+namespace content_test {
+
+inline engine::ModelData MakeSampleModel() {
+  engine::ModelData m;
+  engine::AnimatedModelData& s = m.skeleton;
+  s.boneNames = {"root", "spine", "arm"};
+  s.bonesParent = {engine::kNoParent, 0, 1};
+  s.bonesIsJoint = {0, 1, 1};
+  for (int i = 0; i < 3; ++i) {
+    engine::BoneTransform t;
+    t.translation = glm::vec3(0.5f * i, 1.0f + i, -0.25f * i);
+    t.rotation = glm::normalize(glm::vec4(0.1f * i, 0.2f, 0.0f, 1.0f));
+    t.scale = glm::vec3(1.0f + 0.5f * i);
+    s.bonesBindPose.push_back(t);
+    glm::mat4 inv(1.0f);
+    inv[3] = glm::vec4(-0.5f * i, -1.0f - i, 0.25f * i, 1.0f);
+    inv[0][1] = 0.125f * i;
+    s.bonesInverseBindPose.push_back(inv);
+  }
+  engine::AnimationData clip;
+  clip.name = "wave";
+  clip.duration = 2.0f;
+  for (int k = 0; k < 4; ++k) {
+    engine::Keyframe key;
+    key.time = 0.5f * k;
+    key.bone = uint32_t(k % 3);
+    key.transform.translation = glm::vec3(k, 0.0f, 1.0f);
+    clip.keyframes.push_back(key);
+  }
+  engine::AnimationTrack linear;
+  linear.bone = 1;
+  linear.target = engine::TrackTarget::kRotation;
+  linear.interpolation = engine::Interpolation::kLinear;
+  linear.times = {0.0f, 1.0f, 2.0f};
+  linear.values = {{0, 0, 0, 1}, {0, 0.7071f, 0, 0.7071f}, {0, 1, 0, 0}};
+  engine::AnimationTrack cubic;
+  cubic.bone = 2;
+  cubic.target = engine::TrackTarget::kTranslation;
+  cubic.interpolation = engine::Interpolation::kCubicSpline;
+  cubic.times = {0.0f, 2.0f};
+  cubic.values = {{0, 0, 0, 0}, {1, 2, 3, 0}, {0.5f, 0, 0, 0}, {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}};
+  clip.tracks = {linear, cubic};
+  s.animations.push_back(clip);
+  engine::AnimationData empty;
+  empty.name = "still";
+  s.animations.push_back(empty);
+
+  for (int v = 0; v < 5; ++v) {
+    engine::SkinnedVertex vertex;
+    vertex.position = glm::vec3(v, 2.0f * v, -1.0f);
+    vertex.normal = glm::vec3(0.0f, 0.0f, 1.0f);
+    vertex.uv = glm::vec2(0.25f * v, 1.0f - 0.25f * v);
+    vertex.joints[0] = uint16_t(v % 3);
+    vertex.joints[1] = 2;
+    vertex.weights = glm::vec4(0.75f, 0.25f, 0.0f, 0.0f);
+    m.vertices.push_back(vertex);
+  }
+  m.indices = {0, 1, 2, 0, 2, 1};
+  m.parts = {{0, 3, 0, 3, 0}, {3, 3, 2, 3, 1}};
+  m.meshes = {{"body", 0, 1}, {"hat", 1, 1}};
+  engine::MaterialData plain;
+  plain.name = "plain";
+  plain.diffuseColor = glm::vec4(0.1f, 0.2f, 0.3f, 1.0f);
+  engine::MaterialData textured;
+  textured.name = "textured";
+  textured.texture = 0;
+  textured.specularPower = 8.0f;
+  textured.uvTile = glm::vec2(2.0f, 3.0f);
+  m.materials = {plain, textured};
+  engine::TextureData texture;
+  texture.name = "checker";
+  texture.width = 2;
+  texture.height = 1;
+  texture.rgba = {255, 0, 0, 255, 0, 255, 0, 128};
+  m.textures = {texture};
+  m.boundsMin = glm::vec3(0.0f, 0.0f, -1.0f);
+  m.boundsMax = glm::vec3(4.0f, 8.0f, -1.0f);
+  return m;
+}
+
+inline bool SameTransform(const engine::BoneTransform& a, const engine::BoneTransform& b) {
+  return a.translation == b.translation && a.rotation == b.rotation && a.scale == b.scale;
+}
+
+inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData& b) {
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (size_t i = 0; i < a.vertices.size(); ++i) {
+    const auto &x = a.vertices[i], &y = b.vertices[i];
+    EXPECT_EQ(x.position, y.position);
+    EXPECT_EQ(x.normal, y.normal);
+    EXPECT_EQ(x.uv, y.uv);
+    EXPECT_EQ(0, std::memcmp(x.joints, y.joints, sizeof x.joints));
+    EXPECT_EQ(x.weights, y.weights);
+  }
+  EXPECT_EQ(a.indices, b.indices);
+  ASSERT_EQ(a.parts.size(), b.parts.size());
+  for (size_t i = 0; i < a.parts.size(); ++i) {
+    EXPECT_EQ(a.parts[i].firstIndex, b.parts[i].firstIndex);
+    EXPECT_EQ(a.parts[i].indexCount, b.parts[i].indexCount);
+    EXPECT_EQ(a.parts[i].firstVertex, b.parts[i].firstVertex);
+    EXPECT_EQ(a.parts[i].vertexCount, b.parts[i].vertexCount);
+    EXPECT_EQ(a.parts[i].material, b.parts[i].material);
+  }
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  for (size_t i = 0; i < a.meshes.size(); ++i) {
+    EXPECT_EQ(a.meshes[i].name, b.meshes[i].name);
+    EXPECT_EQ(a.meshes[i].firstPart, b.meshes[i].firstPart);
+    EXPECT_EQ(a.meshes[i].partCount, b.meshes[i].partCount);
+  }
+  ASSERT_EQ(a.materials.size(), b.materials.size());
+  for (size_t i = 0; i < a.materials.size(); ++i) {
+    EXPECT_EQ(a.materials[i].name, b.materials[i].name);
+    EXPECT_EQ(a.materials[i].diffuseColor, b.materials[i].diffuseColor);
+    EXPECT_EQ(a.materials[i].specularColor, b.materials[i].specularColor);
+    EXPECT_EQ(a.materials[i].specularPower, b.materials[i].specularPower);
+    EXPECT_EQ(a.materials[i].texture, b.materials[i].texture);
+    EXPECT_EQ(a.materials[i].uvTile, b.materials[i].uvTile);
+  }
+  ASSERT_EQ(a.textures.size(), b.textures.size());
+  for (size_t i = 0; i < a.textures.size(); ++i) {
+    EXPECT_EQ(a.textures[i].name, b.textures[i].name);
+    EXPECT_EQ(a.textures[i].width, b.textures[i].width);
+    EXPECT_EQ(a.textures[i].height, b.textures[i].height);
+    EXPECT_EQ(a.textures[i].rgba, b.textures[i].rgba);
+  }
+  EXPECT_EQ(a.boundsMin, b.boundsMin);
+  EXPECT_EQ(a.boundsMax, b.boundsMax);
+  const auto &s = a.skeleton, &t = b.skeleton;
+  EXPECT_EQ(s.boneNames, t.boneNames);
+  EXPECT_EQ(s.bonesParent, t.bonesParent);
+  EXPECT_EQ(s.bonesIsJoint, t.bonesIsJoint);
+  ASSERT_EQ(s.bonesBindPose.size(), t.bonesBindPose.size());
+  for (size_t i = 0; i < s.bonesBindPose.size(); ++i) {
+    EXPECT_TRUE(SameTransform(s.bonesBindPose[i], t.bonesBindPose[i])) << "bone " << i;
+  }
+  EXPECT_EQ(s.bonesInverseBindPose, t.bonesInverseBindPose);
+  ASSERT_EQ(s.animations.size(), t.animations.size());
+  for (size_t c = 0; c < s.animations.size(); ++c) {
+    const auto &x = s.animations[c], &y = t.animations[c];
+    EXPECT_EQ(x.name, y.name);
+    EXPECT_EQ(x.duration, y.duration);
+    ASSERT_EQ(x.keyframes.size(), y.keyframes.size());
+    for (size_t k = 0; k < x.keyframes.size(); ++k) {
+      EXPECT_EQ(x.keyframes[k].time, y.keyframes[k].time);
+      EXPECT_EQ(x.keyframes[k].bone, y.keyframes[k].bone);
+      EXPECT_TRUE(SameTransform(x.keyframes[k].transform, y.keyframes[k].transform));
+    }
+    ASSERT_EQ(x.tracks.size(), y.tracks.size());
+    for (size_t k = 0; k < x.tracks.size(); ++k) {
+      EXPECT_EQ(x.tracks[k].bone, y.tracks[k].bone);
+      EXPECT_EQ(x.tracks[k].target, y.tracks[k].target);
+      EXPECT_EQ(x.tracks[k].interpolation, y.tracks[k].interpolation);
+      EXPECT_EQ(x.tracks[k].times, y.tracks[k].times);
+      EXPECT_EQ(x.tracks[k].values, y.tracks[k].values);
+    }
+  }
+}
+
+// Offset of the payload of the section with `tag`, or 0 when absent.
+inline size_t FindSection(const std::vector<uint8_t>& bytes, uint32_t tag, uint32_t* length = nullptr) {
+  size_t at = engine::content_format::kHeaderSize;
+  while (at + engine::content_format::kSectionHeaderSize <= bytes.size()) {
+    uint32_t sectionTag = engine::LoadU32(&bytes[at]);
+    uint32_t sectionLength = engine::LoadU32(&bytes[at + 8]);
+    if (sectionTag == tag) {
+      if (length) *length = sectionLength;
+      return at + engine::content_format::kSectionHeaderSize;
+    }
+    at += engine::content_format::kSectionHeaderSize + sectionLength;
+  }
+  return 0;
+}
+
+// Recomputes every section checksum, so that edits reach the type readers' own checks.
+inline void Reseal(std::vector<uint8_t>& bytes) {
+  size_t at = engine::content_format::kHeaderSize;
+  while (at + engine::content_format::kSectionHeaderSize <= bytes.size()) {
+    uint32_t length = engine::LoadU32(&bytes[at + 8]);
+    size_t payload = at + engine::content_format::kSectionHeaderSize;
+    if (length > bytes.size() - payload) return;
+    uint32_t crc = uint32_t(crc32(0L, bytes.data() + payload, uInt(length)));
+    for (int i = 0; i < 4; ++i) bytes[at + 12 + size_t(i)] = uint8_t(crc >> (8 * i));
+    at = payload + length;
+  }
+}
+
+inline void PutU32(std::vector<uint8_t>& bytes, size_t at, uint32_t v) {
+  for (int i = 0; i < 4; ++i) bytes[at + size_t(i)] = uint8_t(v >> (8 * i));
+}
+
+// A fresh, empty folder under the system temp folder, removed when the test ends.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("walker-") + (info ? info->test_suite_name() + std::string("-") + info->name() : "test");
+    path_ = std::filesystem::temp_directory_path() / name;
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& Path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace content_test
