@@ -45,7 +45,8 @@ void ExpectConsistent(const engine::ModelData& m) {
   }
   for (const auto& p : m.parts) {
     ASSERT_LE(uint64_t(p.firstIndex) + p.indexCount, m.indices.size());
-    for (uint32_t i = 0; i < p.indexCount; ++i) EXPECT_LT(m.indices[p.firstIndex + i], p.vertexCount);
+    for (uint32_t i = 0; i < p.indexCount; ++i)
+      EXPECT_LT(m.indices[p.firstIndex + i], p.vertexCount);
     EXPECT_LT(p.material, m.materials.size());
   }
   for (const auto& t : m.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
@@ -128,10 +129,8 @@ TEST(ContentMalformed, HugeCountsAreRefusedBeforeAllocating) {
     const char* words;
   };
   const Case cases[] = {
-      {cf::kMeshSection, 24, "vertex count"},
-      {cf::kSkeletonSection, 0, "bone count"},
-      {cf::kAnimationSection, 0, "clip count"},
-      {cf::kMaterialSection, 0, "material count"},
+      {cf::kMeshSection, 24, "vertex count"},    {cf::kSkeletonSection, 0, "bone count"},
+      {cf::kAnimationSection, 0, "clip count"},  {cf::kMaterialSection, 0, "material count"},
       {cf::kTextureSection, 0, "texture count"},
   };
   for (const Case& c : cases) {

@@ -20,7 +20,8 @@ TEST(ContentManagerNames, NormalisesSlashesDotsAndExtension) {
 
 TEST(ContentManager, SameNameGivesSameInstanceUntilUnload) {
   content_test::TempDir dir;
-  pipeline::WriteFileAtomically(pipeline::WriteModel(content_test::MakeSampleModel()), dir / "chars/hero.model");
+  pipeline::WriteFileAtomically(pipeline::WriteModel(content_test::MakeSampleModel()),
+                                dir / "chars/hero.model");
   ContentManager content(dir.Path().string() + "/");
   auto first = content.Load<engine::ModelData>("chars/hero");
   auto second = content.Load<engine::ModelData>("./chars\\hero.model");

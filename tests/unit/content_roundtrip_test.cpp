@@ -35,9 +35,10 @@ TEST(ContentRoundTrip, HeaderCarriesMagicVersionsAndByteOrder) {
   EXPECT_EQ(bytes[7], 0xFE);
   EXPECT_EQ(engine::LoadU32(&bytes[8]), cf::kModelType);
   EXPECT_EQ(engine::LoadU16(&bytes[14]), 5u);
-  for (uint32_t tag : {cf::kMeshSection, cf::kMaterialSection, cf::kTextureSection, cf::kSkeletonSection,
-                       cf::kAnimationSection}) {
-    EXPECT_NE(content_test::FindSection(bytes, tag), 0u) << engine::LoadU32(reinterpret_cast<const uint8_t*>(&tag));
+  for (uint32_t tag : {cf::kMeshSection, cf::kMaterialSection, cf::kTextureSection,
+                       cf::kSkeletonSection, cf::kAnimationSection}) {
+    EXPECT_NE(content_test::FindSection(bytes, tag), 0u)
+        << engine::LoadU32(reinterpret_cast<const uint8_t*>(&tag));
   }
 }
 

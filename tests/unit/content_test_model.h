@@ -55,7 +55,8 @@ inline engine::ModelData MakeSampleModel() {
   cubic.target = engine::TrackTarget::kTranslation;
   cubic.interpolation = engine::Interpolation::kCubicSpline;
   cubic.times = {0.0f, 2.0f};
-  cubic.values = {{0, 0, 0, 0}, {1, 2, 3, 0}, {0.5f, 0, 0, 0}, {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}};
+  cubic.values = {{0, 0, 0, 0},    {1, 2, 3, 0}, {0.5f, 0, 0, 0},
+                  {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}};
   clip.tracks = {linear, cubic};
   s.animations.push_back(clip);
   engine::AnimationData empty;
@@ -174,7 +175,8 @@ inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData&
 }
 
 // Offset of the payload of the section with `tag`, or 0 when absent.
-inline size_t FindSection(const std::vector<uint8_t>& bytes, uint32_t tag, uint32_t* length = nullptr) {
+inline size_t FindSection(const std::vector<uint8_t>& bytes, uint32_t tag,
+                          uint32_t* length = nullptr) {
   size_t at = engine::content_format::kHeaderSize;
   while (at + engine::content_format::kSectionHeaderSize <= bytes.size()) {
     uint32_t sectionTag = engine::LoadU32(&bytes[at]);
@@ -210,7 +212,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("walker-") + (info ? info->test_suite_name() + std::string("-") + info->name() : "test");
+    std::string name = std::string("walker-") +
+                       (info ? info->test_suite_name() + std::string("-") + info->name() : "test");
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
