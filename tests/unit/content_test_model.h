@@ -214,6 +214,9 @@ class TempDir {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string("walker-") +
                        (info ? info->test_suite_name() + std::string("-") + info->name() : "test");
+    for (char& c : name) {
+      if (c == '/') c = '_';
+    }
     path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# contentc build: success on a good source; on failure a non-zero exit, a message naming the file
+# and the problem, no output left behind, and the last good output kept.
+set -u
+CONTENTC="$BIN/contentc"
+rm -rf "$WORK" && mkdir -p "$WORK"
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$CONTENTC" build "$SRC/tests/data/three_joint.gltf" -o "$WORK/out/three.model" || fail "good source did not build"
+[ -s "$WORK/out/three.model" ] || fail "no output written"
+cp "$WORK/out/three.model" "$WORK/good.model"
+
+# A source that does not exist.
+if "$CONTENTC" build "$WORK/missing.glb" -o "$WORK/missing.model" 2>"$WORK/err.txt"; then fail "missing source gave exit 0"; fi
+grep -q "missing.glb" "$WORK/err.txt" || fail "error does not name the file: $(cat "$WORK/err.txt")"
+[ ! -e "$WORK/missing.model" ] || fail "output left behind for a missing source"
+
+# A corrupt source over an existing good output: the output must stay as it was.
+printf '{"asset":{"version":"2.0"},"nodes":[{"children":[0]}]}' >"$WORK/bad.gltf"
+cp "$WORK/good.model" "$WORK/out/bad.model"
+if "$CONTENTC" build "$WORK/bad.gltf" -o "$WORK/out/bad.model" 2>"$WORK/err.txt"; then fail "corrupt source gave exit 0"; fi
+grep -q "bad.gltf" "$WORK/err.txt" || fail "error does not name the file: $(cat "$WORK/err.txt")"
+cmp -s "$WORK/good.model" "$WORK/out/bad.model" || fail "a failed build changed the previous output"
+if ls "$WORK/out" | grep -q tmp; then fail "temporary file left behind: $(ls "$WORK/out")"; fi
+
+# A truncated binary glTF.
+if [ -f "$ASSETS/greenman_hat.glb" ]; then
+  head -c 5000 "$ASSETS/greenman_hat.glb" >"$WORK/cut.glb"
+  if "$CONTENTC" build "$WORK/cut.glb" -o "$WORK/cut.model" 2>"$WORK/err.txt"; then fail "truncated glb gave exit 0"; fi
+  grep -q "cut.glb" "$WORK/err.txt" || fail "error does not name the file"
+  [ ! -e "$WORK/cut.model" ] || fail "output left behind for a truncated glb"
+fi
+
+# Usage errors.
+"$CONTENTC" build "$SRC/tests/data/three_joint.gltf" 2>/dev/null && fail "missing -o accepted"
+"$CONTENTC" frobnicate 2>/dev/null && fail "unknown command accepted"
+echo "ok"

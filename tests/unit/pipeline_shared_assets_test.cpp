@@ -1,0 +1,118 @@
+// Every real-world model in ../shared/assets compiles, writes, and loads back through the
+// ContentManager, with the joint counts and clip names its README lists, and with counts that
+// agree with what tinygltf reads from the same file. Skips when the folder is absent.
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <filesystem>
+
+#include "content_test_model.h"
+#include "engine/content/content_manager.h"
+#include "tools/pipeline/pipeline.h"
+
+namespace {
+
+struct AssetFacts {
+  const char* file;
+  size_t joints;
+  std::vector<std::string> clips;
+  size_t vertices;
+  size_t primitives;
+  size_t images;
+};
+
+// From ../shared/assets/README.md. rigged_figure's one clip is unnamed, so it gets "clip0".
+const std::vector<AssetFacts>& Facts() {
+  static const std::vector<AssetFacts> facts = {
+      {"girl", 23, {"IdleTrack", "RunTrack"}, 496, 2, 1},
+      {"greenman", 12, {"0_pose", "1_idle", "2_move", "3_attack"}, 196, 1, 1},
+      {"greenman_hat", 0, {}, 49, 1, 1},
+      {"greenman_shield", 0, {}, 64, 1, 1},
+      {"greenman_sword", 0, {}, 88, 1, 1},
+      {"rigged_figure", 19, {"clip0"}, 370, 1, 0},
+      {"robot", 43,
+       {"Robot_Dance", "Robot_Death", "Robot_Idle", "Robot_Jump", "Robot_No", "Robot_Punch", "Robot_Running",
+        "Robot_Sitting", "Robot_Standing", "Robot_ThumbsUp", "Robot_Walking", "Robot_WalkJump", "Robot_Wave",
+        "Robot_Yes"},
+       7218, 19, 0},
+  };
+  return facts;
+}
+
+std::string AssetPath(const std::string& name) { return std::string(WALKER_SHARED_ASSETS) + "/" + name + ".glb"; }
+
+class SharedAssets : public ::testing::TestWithParam<AssetFacts> {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(AssetPath(GetParam().file))) {
+      GTEST_SKIP() << "shared test models not found at " << WALKER_SHARED_ASSETS << " (a fresh clone has none)";
+    }
+  }
+};
+
+TEST_P(SharedAssets, CompilesAndLoadsWithTheListedContents) {
+  const AssetFacts& facts = GetParam();
+  content_test::TempDir dir;
+  std::vector<std::string> warnings;
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / (std::string(facts.file) + ".model"), &warnings);
+  engine::ContentManager content(dir.Path().string());
+  std::shared_ptr<const engine::ModelData> model = content.Load<engine::ModelData>(facts.file);
+  const engine::AnimatedModelData& s = model->skeleton;
+
+  size_t joints = 0;
+  for (uint8_t j : s.bonesIsJoint) joints += j;
+  EXPECT_EQ(joints, facts.joints);
+  std::vector<std::string> clips;
+  for (const engine::AnimationData& clip : s.animations) clips.push_back(clip.name);
+  EXPECT_EQ(clips, facts.clips);
+  EXPECT_EQ(model->vertices.size(), facts.vertices);
+  EXPECT_EQ(model->parts.size(), facts.primitives);
+  EXPECT_EQ(model->textures.size(), facts.images);
+  for (const engine::TextureData& t : model->textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
+  for (const engine::AnimationData& clip : s.animations) {
+    EXPECT_GT(clip.duration, 0.0f) << clip.name;
+    EXPECT_FALSE(clip.tracks.empty()) << clip.name;
+    EXPECT_FALSE(clip.keyframes.empty()) << clip.name;
+  }
+  EXPECT_LE(model->boundsMin.x, model->boundsMax.x);
+  EXPECT_LT(model->boundsMin.y, model->boundsMax.y);
+  for (const engine::SkinnedVertex& v : model->vertices) {
+    EXPECT_NEAR(v.weights.x + v.weights.y + v.weights.z + v.weights.w, 1.0f, 1e-5f);
+  }
+}
+
+TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
+  const AssetFacts& facts = GetParam();
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model gltf;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&gltf, &err, &warn, AssetPath(facts.file))) << err;
+  engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
+  size_t indices = 0, keys = 0, channels = 0;
+  for (const tinygltf::Mesh& mesh : gltf.meshes) {
+    for (const tinygltf::Primitive& p : mesh.primitives) indices += gltf.accessors[size_t(p.indices)].count;
+  }
+  for (const tinygltf::Animation& a : gltf.animations) {
+    for (const tinygltf::AnimationChannel& c : a.channels) {
+      keys += gltf.accessors[size_t(a.samplers[size_t(c.sampler)].input)].count;
+      ++channels;
+    }
+  }
+  size_t trackKeys = 0, tracks = 0;
+  for (const engine::AnimationData& clip : model.skeleton.animations) {
+    tracks += clip.tracks.size();
+    for (const engine::AnimationTrack& t : clip.tracks) trackKeys += t.KeyCount();
+  }
+  // Each mesh node is used once in these files, so the index totals match exactly.
+  EXPECT_EQ(model.indices.size(), indices);
+  EXPECT_EQ(tracks, channels);
+  EXPECT_EQ(trackKeys, keys);
+  EXPECT_EQ(model.materials.size(), gltf.materials.empty() ? 1u : gltf.materials.size());
+  size_t skinJoints = gltf.skins.empty() ? 0 : gltf.skins[0].joints.size();
+  EXPECT_EQ(skinJoints, facts.joints);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SharedAssets, ::testing::ValuesIn(Facts()),
+                         [](const auto& info) { return std::string(info.param.file); });
+
+}  // namespace
