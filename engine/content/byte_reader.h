@@ -32,6 +32,33 @@ inline float LoadF32(const uint8_t* p) {
   return value;
 }
 
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+constexpr bool kHostLittleEndian = true;
+#else
+constexpr bool kHostLittleEndian = false;
+#endif
+
+// Copies `count` little-endian 4-byte words (floats or u32) into host order.
+inline void CopyWords(void* dst, const uint8_t* src, size_t count) {
+  if (kHostLittleEndian) {
+    std::memcpy(dst, src, count * 4);
+  } else {
+    uint32_t* out = static_cast<uint32_t*>(dst);
+    for (size_t i = 0; i < count; ++i) out[i] = LoadU32(src + 4 * i);
+  }
+}
+
+// True when none of `count` host-order floats is NaN or infinite (exponent bits all ones).
+inline bool AllFinite(const float* values, size_t count) {
+  uint32_t bad = 0;
+  for (size_t i = 0; i < count; ++i) {
+    uint32_t bits;
+    std::memcpy(&bits, &values[i], 4);
+    bad |= uint32_t((bits & 0x7F800000u) == 0x7F800000u);
+  }
+  return bad == 0;
+}
+
 class ByteReader {
  public:
   ByteReader(const uint8_t* data, size_t size, const std::string& file, uint64_t fileOffset = 0)

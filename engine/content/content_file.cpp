@@ -3,7 +3,15 @@
 #include <cstdio>
 #include <memory>
 
-#include <zlib.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#define WALKER_HAVE_MMAP 1
+#endif
+
+#include "engine/content/crc32.h"
 
 #include "engine/content/content_format.h"
 
@@ -71,7 +79,7 @@ ContentFile OpenContentFile(const uint8_t* data, size_t size, const std::string&
     section.offset = reader.Offset();
     section.size = length;
     section.data = reader.Take(length, "section payload");
-    uint32_t actual = uint32_t(crc32(0L, section.data, uInt(length)));
+    uint32_t actual = Crc32(section.data, length);
     if (actual != crc) {
       reader.FailAt(section.offset,
                     "checksum mismatch in section '" + TagName(section.tag) + "' (file corrupt)");
@@ -115,6 +123,41 @@ std::vector<uint8_t> ReadFileBytes(const std::string& path) {
     throw ContentError(path, "cannot read the file");
   }
   return bytes;
+}
+
+FileView::FileView(const std::string& path) {
+#ifdef WALKER_HAVE_MMAP
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ContentError(path, "cannot open the file");
+  struct stat info;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw ContentError(path, "not a regular file");
+  }
+  if (uint64_t(info.st_size) > cf::kMaxFileSize) {
+    ::close(fd);
+    throw ContentError(path, "the file is too large");
+  }
+  size_ = size_t(info.st_size);
+  if (size_ > 0) {
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p != MAP_FAILED) {
+      data_ = static_cast<const uint8_t*>(p);
+      mapped_ = true;
+    }
+  }
+  ::close(fd);
+  if (mapped_ || size_ == 0) return;
+#endif
+  fallback_ = ReadFileBytes(path);
+  data_ = fallback_.data();
+  size_ = fallback_.size();
+}
+
+FileView::~FileView() {
+#ifdef WALKER_HAVE_MMAP
+  if (mapped_) ::munmap(const_cast<uint8_t*>(data_), size_);
+#endif
 }
 
 }  // namespace engine

@@ -40,4 +40,23 @@ std::string TagName(uint32_t tag);
 // Reads a whole file into memory, refusing files over content_format::kMaxFileSize.
 std::vector<uint8_t> ReadFileBytes(const std::string& path);
 
+// A read-only view of a whole file: memory-mapped where the platform allows (no copy, no zero
+// fill), otherwise read into memory. Same size limit and errors as ReadFileBytes().
+class FileView {
+ public:
+  explicit FileView(const std::string& path);
+  ~FileView();
+  FileView(const FileView&) = delete;
+  FileView& operator=(const FileView&) = delete;
+
+  const uint8_t* Data() const { return data_; }
+  size_t Size() const { return size_; }
+
+ private:
+  const uint8_t* data_ = nullptr;
+  size_t size_ = 0;
+  bool mapped_ = false;
+  std::vector<uint8_t> fallback_;
+};
+
 }  // namespace engine

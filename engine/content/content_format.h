@@ -11,6 +11,11 @@
 // version, so one type's layout can change without touching the others. Readers skip sections with
 // unknown tags (after checking their checksum) and refuse trailing bytes. The limits bound every
 // count read from a file so that a hostile count cannot trigger a huge allocation.
+//
+// The animation section stores, per clip, the distinct key time arrays once, the keyframe records,
+// then each track with the index of its time array and its values: 4 floats per rotation value,
+// 3 per translation or scale value (read back with w = 0). Fixed-size records match the in-memory
+// structs on little-endian hosts, so readers copy them in bulk and then validate every field.
 
 #include <cstddef>
 #include <cstdint>

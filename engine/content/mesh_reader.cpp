@@ -1,5 +1,5 @@
 // Type reader for the mesh section: vertices, indices, parts and meshes.
-#include <cmath>
+#include <cstring>
 
 #include "engine/content/content_format.h"
 #include "engine/content/type_readers.h"
@@ -8,16 +8,7 @@ namespace engine {
 
 namespace cf = content_format;
 
-namespace {
-
-bool Finite(const float* v, int n) {
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(v[i])) return false;
-  }
-  return true;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void ReadMeshes(ByteReader& in, ModelData& model) {
   const uint32_t boneCount = uint32_t(model.skeleton.BoneCount());
@@ -28,30 +19,35 @@ void ReadMeshes(ByteReader& in, ModelData& model) {
   uint64_t verticesAt = in.Offset();
   const uint8_t* records = in.Take(size_t(vertexCount) * cf::kVertexRecordSize, "vertices");
   model.vertices.resize(vertexCount);
+  if (kHostLittleEndian && sizeof(SkinnedVertex) == cf::kVertexRecordSize) {
+    std::memcpy(model.vertices.data(), records, size_t(vertexCount) * cf::kVertexRecordSize);
+  } else {
+    for (uint32_t i = 0; i < vertexCount; ++i) {
+      const uint8_t* p = records + size_t(i) * cf::kVertexRecordSize;
+      SkinnedVertex& v = model.vertices[i];
+      CopyWords(&v.position.x, p, 3);
+      CopyWords(&v.normal.x, p + 12, 3);
+      CopyWords(&v.uv.x, p + 24, 2);
+      for (int c = 0; c < 4; ++c) v.joints[c] = LoadU16(p + 32 + 2 * c);
+      CopyWords(&v.weights.x, p + 40, 4);
+    }
+  }
   for (uint32_t i = 0; i < vertexCount; ++i) {
-    const uint8_t* p = records + size_t(i) * cf::kVertexRecordSize;
-    uint64_t at = verticesAt + uint64_t(i) * cf::kVertexRecordSize;
-    SkinnedVertex& v = model.vertices[i];
-    float f[8];
-    for (int c = 0; c < 8; ++c) f[c] = LoadF32(p + 4 * c);
-    float w[4];
-    for (int c = 0; c < 4; ++c) w[c] = LoadF32(p + 40 + 4 * c);
-    if (!Finite(f, 8) || !Finite(w, 4)) {
+    const SkinnedVertex& v = model.vertices[i];
+    const uint64_t at = verticesAt + uint64_t(i) * cf::kVertexRecordSize;
+    if (!AllFinite(&v.position.x, 3) || !AllFinite(&v.normal.x, 3) || !AllFinite(&v.uv.x, 2) ||
+        !AllFinite(&v.weights.x, 4)) {
       in.FailAt(at, "vertex " + std::to_string(i) + " is not finite");
     }
-    v.position = glm::vec3(f[0], f[1], f[2]);
-    v.normal = glm::vec3(f[3], f[4], f[5]);
-    v.uv = glm::vec2(f[6], f[7]);
     for (int c = 0; c < 4; ++c) {
-      v.joints[c] = LoadU16(p + 32 + 2 * c);
       if (v.joints[c] >= boneCount) {
         in.FailAt(at + 32 + 2 * c, "vertex " + std::to_string(i) + " joint index " +
                                        std::to_string(v.joints[c]) + " is out of range (" +
                                        std::to_string(boneCount) + " bones)");
       }
-      if (w[c] < 0.0f) in.FailAt(at + 40, "vertex " + std::to_string(i) + " has a negative weight");
+      if (v.weights[c] < 0.0f)
+        in.FailAt(at + 40, "vertex " + std::to_string(i) + " has a negative weight");
     }
-    v.weights = glm::vec4(w[0], w[1], w[2], w[3]);
   }
 
   uint32_t indexCount = in.Count("index count", cf::kMaxIndices, 4);

@@ -25,8 +25,8 @@ ModelData ReadModel(const uint8_t* data, size_t size, const std::string& file) {
 }
 
 ModelData ReadModelFile(const std::string& path) {
-  std::vector<uint8_t> bytes = ReadFileBytes(path);
-  return ReadModel(bytes.data(), bytes.size(), path);
+  FileView file(path);
+  return ReadModel(file.Data(), file.Size(), path);
 }
 
 }  // namespace engine

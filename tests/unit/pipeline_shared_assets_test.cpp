@@ -30,22 +30,28 @@ const std::vector<AssetFacts>& Facts() {
       {"greenman_shield", 0, {}, 64, 1, 1},
       {"greenman_sword", 0, {}, 88, 1, 1},
       {"rigged_figure", 19, {"clip0"}, 370, 1, 0},
-      {"robot", 43,
-       {"Robot_Dance", "Robot_Death", "Robot_Idle", "Robot_Jump", "Robot_No", "Robot_Punch", "Robot_Running",
-        "Robot_Sitting", "Robot_Standing", "Robot_ThumbsUp", "Robot_Walking", "Robot_WalkJump", "Robot_Wave",
-        "Robot_Yes"},
-       7218, 19, 0},
+      {"robot",
+       43,
+       {"Robot_Dance", "Robot_Death", "Robot_Idle", "Robot_Jump", "Robot_No", "Robot_Punch",
+        "Robot_Running", "Robot_Sitting", "Robot_Standing", "Robot_ThumbsUp", "Robot_Walking",
+        "Robot_WalkJump", "Robot_Wave", "Robot_Yes"},
+       7218,
+       19,
+       0},
   };
   return facts;
 }
 
-std::string AssetPath(const std::string& name) { return std::string(WALKER_SHARED_ASSETS) + "/" + name + ".glb"; }
+std::string AssetPath(const std::string& name) {
+  return std::string(WALKER_SHARED_ASSETS) + "/" + name + ".glb";
+}
 
 class SharedAssets : public ::testing::TestWithParam<AssetFacts> {
  protected:
   void SetUp() override {
     if (!std::filesystem::exists(AssetPath(GetParam().file))) {
-      GTEST_SKIP() << "shared test models not found at " << WALKER_SHARED_ASSETS << " (a fresh clone has none)";
+      GTEST_SKIP() << "shared test models not found at " << WALKER_SHARED_ASSETS
+                   << " (a fresh clone has none)";
     }
   }
 };
@@ -54,7 +60,8 @@ TEST_P(SharedAssets, CompilesAndLoadsWithTheListedContents) {
   const AssetFacts& facts = GetParam();
   content_test::TempDir dir;
   std::vector<std::string> warnings;
-  pipeline::BuildModelFile(AssetPath(facts.file), dir / (std::string(facts.file) + ".model"), &warnings);
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / (std::string(facts.file) + ".model"),
+                           &warnings);
   engine::ContentManager content(dir.Path().string());
   std::shared_ptr<const engine::ModelData> model = content.Load<engine::ModelData>(facts.file);
   const engine::AnimatedModelData& s = model->skeleton;
@@ -68,7 +75,8 @@ TEST_P(SharedAssets, CompilesAndLoadsWithTheListedContents) {
   EXPECT_EQ(model->vertices.size(), facts.vertices);
   EXPECT_EQ(model->parts.size(), facts.primitives);
   EXPECT_EQ(model->textures.size(), facts.images);
-  for (const engine::TextureData& t : model->textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
+  for (const engine::TextureData& t : model->textures)
+    EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
   for (const engine::AnimationData& clip : s.animations) {
     EXPECT_GT(clip.duration, 0.0f) << clip.name;
     EXPECT_FALSE(clip.tracks.empty()) << clip.name;
@@ -90,7 +98,8 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
   engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
   size_t indices = 0, keys = 0, channels = 0;
   for (const tinygltf::Mesh& mesh : gltf.meshes) {
-    for (const tinygltf::Primitive& p : mesh.primitives) indices += gltf.accessors[size_t(p.indices)].count;
+    for (const tinygltf::Primitive& p : mesh.primitives)
+      indices += gltf.accessors[size_t(p.indices)].count;
   }
   for (const tinygltf::Animation& a : gltf.animations) {
     for (const tinygltf::AnimationChannel& c : a.channels) {

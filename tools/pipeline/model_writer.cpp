@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <system_error>
 
 #include <unistd.h>
@@ -91,6 +92,19 @@ void WriteAnimations(ByteWriter& out, const engine::AnimatedModelData& skeleton)
   for (const engine::AnimationData& clip : skeleton.animations) {
     out.String(clip.name);
     out.F32(clip.duration);
+    // Tracks that share their key times (exporters usually sample every channel of a clip at the
+    // same times) share one stored array.
+    std::map<std::vector<float>, uint32_t> arrayOf;
+    std::vector<const std::vector<float>*> arrays;
+    for (const engine::AnimationTrack& track : clip.tracks) {
+      if (arrayOf.emplace(track.times, uint32_t(arrays.size())).second)
+        arrays.push_back(&track.times);
+    }
+    out.U32(uint32_t(arrays.size()));
+    for (const std::vector<float>* times : arrays) {
+      out.U32(uint32_t(times->size()));
+      for (float t : *times) out.F32(t);
+    }
     out.U32(uint32_t(clip.keyframes.size()));
     for (const engine::Keyframe& key : clip.keyframes) {
       out.F32(key.time);
@@ -103,9 +117,15 @@ void WriteAnimations(ByteWriter& out, const engine::AnimatedModelData& skeleton)
       out.U8(uint8_t(track.target));
       out.U8(uint8_t(track.interpolation));
       out.U16(0);
-      out.U32(uint32_t(track.times.size()));
-      for (float t : track.times) out.F32(t);
-      for (const glm::vec4& v : track.values) out.Vec(v);
+      out.U32(arrayOf.at(track.times));
+      const bool rotation = track.target == engine::TrackTarget::kRotation;
+      for (const glm::vec4& v : track.values) {
+        if (rotation) {
+          out.Vec(v);
+        } else {
+          out.Vec(glm::vec3(v));
+        }
+      }
     }
   }
 }
