@@ -40,6 +40,7 @@ constexpr bool kHostLittleEndian = false;
 
 // Copies `count` little-endian 4-byte words (floats or u32) into host order.
 inline void CopyWords(void* dst, const uint8_t* src, size_t count) {
+  if (count == 0) return;  // an empty vector's data() may be null
   if (kHostLittleEndian) {
     std::memcpy(dst, src, count * 4);
   } else {

@@ -19,7 +19,9 @@ void ReadMeshes(ByteReader& in, ModelData& model) {
   uint64_t verticesAt = in.Offset();
   const uint8_t* records = in.Take(size_t(vertexCount) * cf::kVertexRecordSize, "vertices");
   model.vertices.resize(vertexCount);
-  if (kHostLittleEndian && sizeof(SkinnedVertex) == cf::kVertexRecordSize) {
+  if (vertexCount == 0) {
+    // nothing to copy (and data() may be null)
+  } else if (kHostLittleEndian && sizeof(SkinnedVertex) == cf::kVertexRecordSize) {
     std::memcpy(model.vertices.data(), records, size_t(vertexCount) * cf::kVertexRecordSize);
   } else {
     for (uint32_t i = 0; i < vertexCount; ++i) {

@@ -326,7 +326,7 @@ void ImportMeshes(const tinygltf::Model& model, const AccessorDecoder& decoder, 
       std::vector<float> f = decoder.Floats(positions, 3, label + " POSITION");
       const size_t vertexCount = f.size() / 3;
       out.positions.resize(vertexCount);
-      std::memcpy(out.positions.data(), f.data(), f.size() * sizeof(float));
+      if (!f.empty()) std::memcpy(out.positions.data(), f.data(), f.size() * sizeof(float));
       auto checkCount = [&](size_t count, const char* what) {
         if (count != vertexCount) {
           decoder.Fail(label + " " + what + " has " + std::to_string(count) +
@@ -337,13 +337,13 @@ void ImportMeshes(const tinygltf::Model& model, const AccessorDecoder& decoder, 
         f = decoder.Floats(normals, 3, label + " NORMAL");
         checkCount(f.size() / 3, "NORMAL");
         out.normals.resize(vertexCount);
-        std::memcpy(out.normals.data(), f.data(), f.size() * sizeof(float));
+        if (!f.empty()) std::memcpy(out.normals.data(), f.data(), f.size() * sizeof(float));
       }
       if (int uv = attribute("TEXCOORD_0"); uv >= 0) {
         f = decoder.Floats(uv, 2, label + " TEXCOORD_0");
         checkCount(f.size() / 2, "TEXCOORD_0");
         out.uv0.resize(vertexCount);
-        std::memcpy(out.uv0.data(), f.data(), f.size() * sizeof(float));
+        if (!f.empty()) std::memcpy(out.uv0.data(), f.data(), f.size() * sizeof(float));
       }
       for (int set = 0;; ++set) {
         std::string jointsName = "JOINTS_" + std::to_string(set);
