@@ -2,10 +2,10 @@
 // with tinygltf: LoadBinaryFromFile alone (JSON parse and buffer load), and the importer's parse
 // plus decode of every accessor into plain arrays (what a runtime without the pipeline would
 // need at least); the whole offline compile is listed for reference. At the end it prints how
-// many times faster the compiled load is, by wall and CPU time. Skips when ../shared/assets is
-// absent.
+// many times faster the compiled load is, by wall and CPU time (fastest repetition of each). Skips
+// when ../shared/assets is absent.
 //
-//   build/bin/bench_content_load
+//   build/bin/bench_content_load --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 #include <tiny_gltf.h>
 
@@ -88,11 +88,15 @@ BENCHMARK(BM_PipelineCompile)->Unit(benchmark::kMillisecond);
 // Prints the usual table, then the speed-up of the compiled load over each tinygltf reference.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
+  // Keeps the fastest repetition of each benchmark: on a busy machine the minimum is the
+  // steadiest estimate of the work itself.
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs) {
-      if (!run.error_occurred && run.iterations > 0) {
-        times_[run.benchmark_name()] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
-      }
+      if (run.error_occurred || run.iterations == 0 || run.run_type != Run::RT_Iteration) continue;
+      auto& best = times_[run.run_name.function_name];
+      const double wall = run.GetAdjustedRealTime(), cpu = run.GetAdjustedCPUTime();
+      if (best.first == 0 || wall < best.first) best.first = wall;
+      if (best.second == 0 || cpu < best.second) best.second = cpu;
     }
     ConsoleReporter::ReportRuns(runs);
   }
