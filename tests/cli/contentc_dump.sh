@@ -24,6 +24,7 @@ assert d["joint_count"] == 3
 clip = d["clips"][0]
 assert clip["name"] == "Bend" and abs(clip["duration"] - 1.0) < 1e-6 and clip["keyframes"] == 4, clip
 assert d["meshes"][0]["vertices"] == 4 and d["meshes"][0]["indices"] == 6
+assert d["meshes"][0]["material"] == "Skin"
 assert d["materials"][0]["name"] == "Skin"
 PY
 fi

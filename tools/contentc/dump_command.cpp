@@ -47,6 +47,7 @@ nlohmann::json ToJson(const engine::ModelData& model) {
                       {"parts", mesh.partCount},
                       {"vertices", vertices},
                       {"indices", indices},
+                      {"material", materials.empty() ? json() : materials[0]},
                       {"materials", materials}});
   }
   json materials = json::array();
