@@ -1,0 +1,30 @@
+#pragma once
+// Image: RGBA8 pixels in memory, top row first, and PNG reading and writing.
+//
+// Layout: width * height * 4 bytes, row-major from the top-left pixel. SavePng writes to a
+// temporary file beside the target and renames it, so a failed or interrupted write never leaves a
+// half-written PNG and never destroys an earlier good one.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace engine {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;
+
+  bool Empty() const { return width <= 0 || height <= 0; }
+  const uint8_t* Pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+// Throws std::runtime_error naming the file on failure.
+void SavePng(const Image& image, const std::string& path);
+Image LoadPng(const std::string& path);
+
+// Writes `bytes` to `path` through a temporary file and a rename. Throws naming the file.
+void WriteFileAtomically(const std::string& path, const void* bytes, size_t size);
+
+}  // namespace engine

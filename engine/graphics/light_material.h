@@ -1,0 +1,28 @@
+#pragma once
+// LightMaterial, PointLight and SceneLights: the chapter's lighting inputs.
+//
+// A LightMaterial is how a surface answers light (diffuse colour, specular colour and power). A
+// PointLight is an omni light: a world position and a colour, no falloff, as in the chapter. The
+// scene has an ambient colour plus exactly two omni lights, which both effects consume.
+
+#include <glm/glm.hpp>
+
+namespace engine {
+
+struct LightMaterial {
+  glm::vec4 diffuseColor{1.0f};
+  glm::vec3 specularColor{0.25f};
+  float specularPower = 32.0f;
+};
+
+struct PointLight {
+  glm::vec3 position{0.0f, 10.0f, 0.0f};
+  glm::vec3 color{1.0f};
+};
+
+struct SceneLights {
+  glm::vec3 ambient{0.15f};
+  PointLight lights[2];
+};
+
+}  // namespace engine

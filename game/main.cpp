@@ -1,0 +1,25 @@
+// walker: the demo game. See --help and README.md.
+
+#include <cstdio>
+
+#include "game/options.h"
+#include "game/walker_game.h"
+
+int main(int argc, char** argv) {
+  std::string error;
+  auto options = walker::ParseOptions(argc, argv, &error);
+  if (!options) {
+    std::fprintf(stderr, "walker: %s\n%s", error.c_str(), walker::UsageText());
+    return 2;
+  }
+  if (options->showHelp) {
+    std::fputs(walker::UsageText(), stdout);
+    return 0;
+  }
+  // A headless run with no --frames still ends: two seconds of game time.
+  if (options->game.device.headless && options->game.maxUpdates < 0) {
+    options->game.maxUpdates = static_cast<long long>(2.0 / options->game.timing.targetElapsed);
+  }
+  walker::WalkerGame game(*options);
+  return game.Run();
+}

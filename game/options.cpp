@@ -1,0 +1,145 @@
+#include "game/options.h"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace walker {
+namespace {
+
+bool ParseNumber(const char* text, double* value) {
+  char* end = nullptr;
+  *value = std::strtod(text, &end);
+  return end != text && *end == '\0';
+}
+
+bool ParseSize(const std::string& text, int* width, int* height) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  double w = 0, h = 0;
+  if (!ParseNumber(text.substr(0, x).c_str(), &w) || !ParseNumber(text.substr(x + 1).c_str(), &h)) {
+    return false;
+  }
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) return false;
+  *width = static_cast<int>(w);
+  *height = static_cast<int>(h);
+  return true;
+}
+
+}  // namespace
+
+const char* UsageText() {
+  return "usage: walker [options]\n"
+         "  --headless             render offscreen with the first headless backend that works\n"
+         "  --backend glfw|egl|osmesa  pick a backend (egl and osmesa imply --headless)\n"
+         "  --size WxH             drawable size (default 1280x720)\n"
+         "  --frames N             run N updates, then exit\n"
+         "  --dt S                 fixed step in seconds (default 1/60)\n"
+         "  --variable-step        one update per frame with the measured frame time\n"
+         "  --no-vsync             do not wait for the display's refresh\n"
+         "  --screenshot FILE.png  write the last frame as PNG\n"
+         "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero)\n"
+         "  --clip NAME            the clip to play or pose\n"
+         "  --time T               freeze the clip at T seconds; the camera frames the model\n"
+         "  --input SCRIPT         hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0\n"
+         "  --stats FILE.json      write position, heading, clips and timings at exit\n"
+         "  --crowd N              N independently animated characters\n"
+         "  --help                 this text\n";
+}
+
+std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
+  Options options;
+  options.game.device.title = "walker";
+  bool backendNamed = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&](const char** out) {
+      if (i + 1 >= argc) {
+        *error = flag + " needs a value";
+        return false;
+      }
+      *out = argv[++i];
+      return true;
+    };
+    const char* text = nullptr;
+    double number = 0;
+    if (flag == "--help" || flag == "-h") {
+      options.showHelp = true;
+    } else if (flag == "--headless") {
+      options.game.device.headless = true;
+    } else if (flag == "--backend") {
+      if (!value(&text)) return std::nullopt;
+      if (!engine::ParseBackend(text, &options.game.device.backend)) {
+        *error = std::string("unknown backend '") + text + "' (expected glfw, egl or osmesa)";
+        return std::nullopt;
+      }
+      backendNamed = true;
+    } else if (flag == "--size") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseSize(text, &options.game.device.width, &options.game.device.height)) {
+        *error = std::string("bad --size '") + text + "' (expected WxH, e.g. 1280x720)";
+        return std::nullopt;
+      }
+    } else if (flag == "--frames") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) || number < 1 || number != static_cast<long long>(number)) {
+        *error = std::string("bad --frames '") + text + "' (expected a whole number >= 1)";
+        return std::nullopt;
+      }
+      options.game.maxUpdates = static_cast<long long>(number);
+    } else if (flag == "--dt") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) || !(number > 0.0) || number > 1.0) {
+        *error = std::string("bad --dt '") + text + "' (expected seconds in (0, 1])";
+        return std::nullopt;
+      }
+      options.game.timing.targetElapsed = number;
+    } else if (flag == "--variable-step") {
+      options.game.timing.fixedTimeStep = false;
+    } else if (flag == "--no-vsync") {
+      options.game.device.vsync = false;
+    } else if (flag == "--screenshot") {
+      if (!value(&text)) return std::nullopt;
+      options.game.screenshotPath = text;
+    } else if (flag == "--model") {
+      if (!value(&text)) return std::nullopt;
+      options.modelPath = text;
+    } else if (flag == "--clip") {
+      if (!value(&text)) return std::nullopt;
+      options.clipName = text;
+    } else if (flag == "--time") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) || !(number >= 0.0) || number > 1e6) {
+        *error = std::string("bad --time '") + text + "' (expected seconds >= 0)";
+        return std::nullopt;
+      }
+      options.poseTime = number;
+    } else if (flag == "--input") {
+      if (!value(&text)) return std::nullopt;
+      options.inputScript = text;
+    } else if (flag == "--stats") {
+      if (!value(&text)) return std::nullopt;
+      options.statsPath = text;
+    } else if (flag == "--crowd") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) || number < 1 || number > 100000) {
+        *error = std::string("bad --crowd '") + text + "' (expected 1 to 100000)";
+        return std::nullopt;
+      }
+      options.crowd = static_cast<int>(number);
+    } else {
+      *error = "unknown option '" + flag + "'";
+      return std::nullopt;
+    }
+  }
+  auto& device = options.game.device;
+  if (backendNamed && device.backend != engine::Backend::kGlfw) device.headless = true;
+  if (backendNamed && device.backend == engine::Backend::kGlfw && device.headless) {
+    *error = "--backend glfw opens a window and cannot be combined with --headless";
+    return std::nullopt;
+  }
+  // Headless runs are reproducible: exactly one fixed step per frame, whatever the wall clock.
+  if (device.headless) options.game.lockstep = true;
+  return options;
+}
+
+}  // namespace walker

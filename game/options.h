@@ -1,0 +1,27 @@
+#pragma once
+// Options: walker's command line, parsed into settings. The flags are a contract that tests and
+// users rely on; see README.md and docs/ARCHITECTURE.md.
+
+#include <optional>
+#include <string>
+
+#include "engine/core/game.h"
+
+namespace walker {
+
+struct Options {
+  engine::GameSettings game;
+  std::string modelPath;   // --model FILE (.glb/.gltf or a compiled .model)
+  std::string clipName;    // --clip NAME
+  std::optional<double> poseTime;  // --time T
+  std::string inputScript;  // --input KEY:START-END,...
+  std::string statsPath;    // --stats FILE.json
+  int crowd = 0;            // --crowd N
+  bool showHelp = false;
+};
+
+// Parses argv. On a bad flag returns std::nullopt and fills `error`.
+std::optional<Options> ParseOptions(int argc, char** argv, std::string* error);
+const char* UsageText();
+
+}  // namespace walker
