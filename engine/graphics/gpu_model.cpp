@@ -1,0 +1,65 @@
+#include "engine/graphics/gpu_model.h"
+
+#include <cstdio>
+
+#include "engine/graphics/gl.h"
+
+namespace engine {
+
+GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
+  mesh_ = std::make_unique<MeshBuffer>(model.vertices, model.indices);
+  std::unique_ptr<Texture2D> missing;
+  for (const TextureData& texture : model.textures) {
+    const bool valid = texture.width > 0 && texture.height > 0 &&
+                       texture.rgba.size() == static_cast<size_t>(texture.width) * texture.height * 4;
+    if (valid) {
+      textures_.push_back(std::make_unique<Texture2D>(texture.width, texture.height, texture.rgba.data()));
+    } else {
+      std::fprintf(stderr, "warning: %s: texture '%s' has no usable pixels; showing a checker\n",
+                   sourceName.c_str(), texture.name.c_str());
+      textures_.push_back(Texture2D::MissingTexture());
+    }
+  }
+  for (const MaterialData& source : model.materials) {
+    Material material;
+    material.light.diffuseColor = source.diffuseColor;
+    material.light.specularColor = source.specularColor;
+    material.light.specularPower = source.specularPower;
+    material.uvTile = source.uvTile;
+    if (source.texture >= 0) {
+      if (static_cast<size_t>(source.texture) < textures_.size()) {
+        material.texture = textures_[source.texture].get();
+      } else {
+        std::fprintf(stderr, "warning: %s: material '%s' names missing texture %d; showing a checker\n",
+                     sourceName.c_str(), source.name.c_str(), source.texture);
+        if (!missing) missing = Texture2D::MissingTexture();
+        material.texture = missing.get();
+      }
+    }
+    materials_.push_back(material);
+  }
+  if (missing) textures_.push_back(std::move(missing));
+  if (materials_.empty()) materials_.push_back(Material{});
+  for (const MeshPart& part : model.parts) {
+    const uint32_t material = part.material < materials_.size() ? part.material : 0;
+    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material});
+  }
+}
+
+void GpuModel::Draw(AnimatedModelEffect& effect) const {
+  effect.Apply();
+  mesh_->Bind();
+  for (const Part& part : parts_) {
+    const Material& material = materials_[part.material];
+    effect.Lighting().SetMaterial(material.light);
+    effect.Lighting().SetTexture(material.texture, material.uvTile);
+    mesh_->DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
+  }
+}
+
+void GpuModel::DrawGeometry() const {
+  mesh_->Bind();
+  for (const Part& part : parts_) mesh_->DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
+}
+
+}  // namespace engine

@@ -1,0 +1,48 @@
+#pragma once
+// GpuModel: a ModelData's meshes, materials and textures uploaded for drawing.
+//
+// One MeshBuffer holds every vertex and index of the model; each MeshPart is drawn with its
+// material's LightMaterial values and texture. A material whose texture is missing or undecodable
+// gets the engine's magenta checker and a warning naming it, so the problem shows instead of
+// hiding. The bone palette is the caller's business: set it on the effect before Draw().
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/content/model_data.h"
+#include "engine/graphics/animated_model_effect.h"
+#include "engine/graphics/light_material.h"
+#include "engine/graphics/mesh_buffer.h"
+#include "engine/graphics/texture2d.h"
+
+namespace engine {
+
+class GpuModel {
+ public:
+  // `sourceName` names the model in warnings.
+  GpuModel(const ModelData& model, const std::string& sourceName);
+
+  // Draws every part with `effect`, whose camera, lights and palette are already set.
+  void Draw(AnimatedModelEffect& effect) const;
+  // Draws the parts with whatever program and material are current (debug passes).
+  void DrawGeometry() const;
+
+  const MeshBuffer& Mesh() const { return *mesh_; }
+
+ private:
+  struct Material {
+    LightMaterial light;
+    const Texture2D* texture = nullptr;
+    glm::vec2 uvTile{1.0f};
+  };
+  struct Part {
+    uint32_t firstIndex, indexCount, firstVertex, material;
+  };
+  std::unique_ptr<MeshBuffer> mesh_;
+  std::vector<std::unique_ptr<Texture2D>> textures_;
+  std::vector<Material> materials_;
+  std::vector<Part> parts_;
+};
+
+}  // namespace engine
