@@ -1,0 +1,217 @@
+#include "engine/animation/animated_model.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "engine/animation/pose.h"
+#include "engine/animation/pose_blend.h"
+#include "engine/animation/skeleton_validation.h"
+
+namespace engine {
+
+AnimatedModel::AnimatedModel(Game* game) : DrawableGameComponent(game) {}
+
+void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
+  if (!model) throw std::invalid_argument("AnimatedModel::Load: no model");
+  const std::string error = ValidateSkeleton(model->skeleton);
+  if (!error.empty()) throw std::invalid_argument("AnimatedModel::Load: " + error);
+
+  model_ = std::move(model);
+  skeleton_ = &model_->skeleton;
+  const size_t count = skeleton_->BoneCount();
+  boneIndexByName_.clear();
+  for (size_t i = 0; i < skeleton_->boneNames.size(); ++i) {
+    boneIndexByName_.emplace(skeleton_->boneNames[i], static_cast<int>(i));
+  }
+  bones_.assign(count, glm::mat4(1.0f));
+  bonesAbsolute_.assign(count, glm::mat4(1.0f));
+  bonesAnimation_.assign(count, glm::mat4(1.0f));
+  bonesTransform_.assign(count, glm::mat4(1.0f));
+  anyCustomTransform_ = false;
+  pose_.assign(skeleton_->bonesBindPose.begin(), skeleton_->bonesBindPose.end());
+  scratchPose_ = pose_;
+  layerMask_.assign(count, 1.0f);
+
+  // Every sampler's cursors get the capacity of the largest clip, so switching clips later does
+  // not allocate either.
+  size_t maxTracks = 0;
+  for (const AnimationData& clip : skeleton_->animations) {
+    maxTracks = std::max(maxTracks, clip.tracks.size());
+  }
+  for (TrackSampler* sampler : {&activeSampler_, &fadeSampler_, &layerSampler_}) {
+    sampler->Reserve(maxTracks);
+    sampler->Bind(nullptr);
+  }
+  active_ = ClipState{};
+  fadeFrom_ = ClipState{};
+  layer_ = ClipState{};
+  fadeElapsed_ = fadeDuration_ = 0.0f;
+  UpdateAnimation();
+}
+
+int AnimatedModel::BoneIndex(const std::string& name) const {
+  const auto found = boneIndexByName_.find(name);
+  return found == boneIndexByName_.end() ? -1 : found->second;
+}
+
+int AnimatedModel::ClipIndex(const std::string& name) const {
+  if (!skeleton_) return -1;
+  for (size_t i = 0; i < skeleton_->animations.size(); ++i) {
+    if (skeleton_->animations[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int AnimatedModel::ClipCount() const {
+  return skeleton_ ? static_cast<int>(skeleton_->animations.size()) : 0;
+}
+
+const AnimationData* AnimatedModel::ClipData(int clip) const {
+  return clip >= 0 && clip < ClipCount() ? &skeleton_->animations[clip] : nullptr;
+}
+
+bool AnimatedModel::Play(int clip, bool loop) {
+  const AnimationData* data = ClipData(clip);
+  if (!data) return false;
+  active_ = ClipState{};
+  active_.clip = clip;
+  active_.duration = data->duration;
+  active_.loop = loop;
+  activeSampler_.Bind(data);
+  fadeFrom_.clip = -1;
+  return true;
+}
+
+bool AnimatedModel::Play(const std::string& name, bool loop) {
+  return Play(ClipIndex(name), loop);
+}
+
+bool AnimatedModel::CrossFade(int clip, float seconds, bool loop) {
+  if (!ClipData(clip)) return false;
+  if (!active_.Active() || !(seconds > 0.0f) || sampler_ == SamplerKind::kReference) {
+    return Play(clip, loop);
+  }
+  // The outgoing clip keeps playing, with its cursors, while it fades out.
+  fadeFrom_ = active_;
+  std::swap(fadeSampler_, activeSampler_);
+  fadeElapsed_ = 0.0f;
+  fadeDuration_ = seconds;
+  active_ = ClipState{};
+  active_.clip = clip;
+  active_.duration = ClipData(clip)->duration;
+  active_.loop = loop;
+  activeSampler_.Bind(ClipData(clip));
+  return true;
+}
+
+bool AnimatedModel::CrossFade(const std::string& name, float seconds, bool loop) {
+  return CrossFade(ClipIndex(name), seconds, loop);
+}
+
+bool AnimatedModel::SetLayer(int clip, const std::vector<float>& mask, float weight, bool loop) {
+  const AnimationData* data = ClipData(clip);
+  if (!data || (!mask.empty() && mask.size() != BoneCount())) return false;
+  if (mask.empty()) {
+    layerMask_.assign(BoneCount(), 1.0f);
+  } else {
+    layerMask_.assign(mask.begin(), mask.end());
+  }
+  layer_ = ClipState{};
+  layer_.clip = clip;
+  layer_.duration = data->duration;
+  layer_.loop = loop;
+  layerWeight_ = weight;
+  layerSampler_.Bind(data);
+  return true;
+}
+
+void AnimatedModel::Stop() {
+  active_.clip = -1;
+  fadeFrom_.clip = -1;
+  layer_.clip = -1;
+}
+
+float AnimatedModel::FadeWeight() const {
+  if (!fadeFrom_.Active() || !(fadeDuration_ > 0.0f)) return 1.0f;
+  const float weight = fadeElapsed_ / fadeDuration_;
+  return weight < 1.0f ? weight : 1.0f;
+}
+
+void AnimatedModel::SetBoneTransform(int bone, const glm::mat4& transform) {
+  if (bone < 0 || static_cast<size_t>(bone) >= bonesTransform_.size()) return;
+  bonesTransform_[bone] = transform;
+  if (transform != glm::mat4(1.0f)) anyCustomTransform_ = true;
+}
+
+glm::mat4 AnimatedModel::CustomBoneTransform(int bone) const {
+  if (bone < 0 || static_cast<size_t>(bone) >= bonesTransform_.size()) return glm::mat4(1.0f);
+  return bonesTransform_[bone];
+}
+
+glm::mat4 AnimatedModel::BoneAbsolute(int bone) const {
+  if (bone < 0 || static_cast<size_t>(bone) >= bonesAbsolute_.size()) return glm::mat4(1.0f);
+  return bonesAbsolute_[bone];
+}
+
+void AnimatedModel::Update(const GameTime& time) {
+  if (!skeleton_) return;
+  if (!paused_) {
+    const float step = time.ElapsedSeconds() * speed_;
+    active_.Advance(step);
+    layer_.Advance(step);
+    if (fadeFrom_.Active()) {
+      fadeFrom_.Advance(step);
+      fadeElapsed_ += step < 0.0f ? -step : step;
+      if (fadeElapsed_ >= fadeDuration_) fadeFrom_.clip = -1;
+    }
+  }
+  UpdateAnimation();
+}
+
+void AnimatedModel::UpdateAnimation() {
+  if (!skeleton_) return;
+  if (sampler_ == SamplerKind::kReference) {
+    SampleReference();
+  } else {
+    SampleInterpolated();
+  }
+  const size_t count = bones_.size();
+  LocalToAbsolute(skeleton_->bonesParent.data(), bones_.data(), count, parent_,
+                  bonesAbsolute_.data());
+  ComputePalette(bonesAbsolute_.data(), skeleton_->bonesInverseBindPose.data(), count,
+                 bonesAnimation_.data());
+}
+
+void AnimatedModel::SampleInterpolated() {
+  const size_t count = pose_.size();
+  const BoneTransform* bind = skeleton_->bonesBindPose.data();
+  std::copy(bind, bind + count, pose_.begin());
+  if (active_.Active()) activeSampler_.Sample(active_.time, pose_.data(), count);
+  if (fadeFrom_.Active()) {
+    std::copy(bind, bind + count, scratchPose_.begin());
+    fadeSampler_.Sample(fadeFrom_.time, scratchPose_.data(), count);
+    BlendPoses(scratchPose_.data(), pose_.data(), nullptr, FadeWeight(), count, pose_.data());
+  }
+  if (layer_.Active()) {
+    std::copy(bind, bind + count, scratchPose_.begin());
+    layerSampler_.Sample(layer_.time, scratchPose_.data(), count);
+    BlendPoses(pose_.data(), scratchPose_.data(), layerMask_.data(), layerWeight_, count,
+               pose_.data());
+  }
+  PoseToMatrices(pose_.data(), anyCustomTransform_ ? bonesTransform_.data() : nullptr, count,
+                 bones_.data());
+}
+
+void AnimatedModel::SampleReference() {
+  const size_t count = bones_.size();
+  const glm::mat4* custom = anyCustomTransform_ ? bonesTransform_.data() : nullptr;
+  if (active_.Active()) {
+    referenceSampler_.Sample(skeleton_->animations[active_.clip], active_.time,
+                             skeleton_->bonesBindPose.data(), custom, count, bones_.data());
+  } else {
+    PoseToMatrices(skeleton_->bonesBindPose.data(), custom, count, bones_.data());
+  }
+}
+
+}  // namespace engine

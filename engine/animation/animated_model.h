@@ -1,0 +1,147 @@
+#pragma once
+// AnimatedModel: the chapter's component that plays a skinned model's clips, made allocation-free
+// and interpolating.
+//
+// Each Update advances the playing clips by the elapsed game time times the speed, then
+// UpdateAnimation() rebuilds three arrays, indexed by bone in depth-first order:
+//   bones          local matrices: the sampled pose times the custom transform of each bone;
+//   bonesAbsolute  model-space matrices: absolute[parent] * bones, roots under the parent matrix;
+//   bonesAnimation the skinning palette: bonesAbsolute * inverse bind pose.
+// bonesTransform holds a custom matrix per bone (identity by default), applied in the bone's own
+// frame on top of the animation: bones[i] = sampled[i] * bonesTransform[i].
+//
+// Besides the active clip it can cross-fade from the previous clip over a time, and blend one
+// layer clip on top through a per-bone mask. The sampler is the interpolating TrackSampler by
+// default or the chapter's ReferenceSampler (which ignores fades and layers). Load() sizes every
+// buffer; Update() and UpdateAnimation() never allocate. Name look-ups (BoneIndex, ClipIndex) are
+// for set-up time, not for every frame.
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/animation/clip_state.h"
+#include "engine/animation/reference_sampler.h"
+#include "engine/animation/track_sampler.h"
+#include "engine/content/model_data.h"
+#include "engine/core/game_component.h"
+
+namespace engine {
+
+enum class SamplerKind { kInterpolating, kReference };
+
+class AnimatedModel : public DrawableGameComponent {
+ public:
+  explicit AnimatedModel(Game* game);
+
+  // Takes the model and resets playback to the bind pose. Throws std::invalid_argument naming the
+  // problem when the skeleton or its clips are inconsistent. (Loading by content name will wrap a
+  // ContentManager look-up around this.)
+  void Load(std::shared_ptr<const ModelData> model);
+  const ModelData* Model() const { return model_.get(); }
+  size_t BoneCount() const { return bones_.size(); }
+
+  // -1 when there is no such bone or clip.
+  int BoneIndex(const std::string& name) const;
+  int ClipIndex(const std::string& name) const;
+  int ClipCount() const;
+  const AnimationData* ClipData(int clip) const;
+
+  // Starts a clip from time 0, ending any fade. False (and nothing changes) for an unknown clip.
+  bool Play(int clip, bool loop = true);
+  bool Play(const std::string& name, bool loop = true);
+  // Starts `clip` from time 0 and fades to it from the current pose over `seconds`.
+  bool CrossFade(int clip, float seconds, bool loop = true);
+  bool CrossFade(const std::string& name, float seconds, bool loop = true);
+  // Plays `clip` on top of the others, each bone weighted by weight * mask[bone] (mask has one
+  // entry per bone; see SubtreeMask). An empty mask means every bone.
+  bool SetLayer(int clip, const std::vector<float>& mask, float weight = 1.0f, bool loop = true);
+  void SetLayerWeight(float weight) { layerWeight_ = weight; }
+  void ClearLayer() { layer_.clip = -1; }
+  void Stop();
+
+  void SetSpeed(float speed) { speed_ = speed; }
+  float Speed() const { return speed_; }
+  void Pause() { paused_ = true; }
+  void Resume() { paused_ = false; }
+  bool Paused() const { return paused_; }
+  void SetLooping(bool loop) { active_.loop = loop; }
+  bool Looping() const { return active_.loop; }
+  void Seek(float time) { active_.Seek(time); }
+
+  int CurrentClip() const { return active_.clip; }
+  float CurrentTime() const { return active_.time; }
+  // Time of the previous clip while a cross-fade runs, and the weight of the new clip (1 when no
+  // fade runs).
+  bool Fading() const { return fadeFrom_.Active(); }
+  float FadeWeight() const;
+  int FadeFromClip() const { return fadeFrom_.clip; }
+  int LayerClip() const { return layer_.clip; }
+  float LayerTime() const { return layer_.time; }
+  float LayerWeight() const { return layerWeight_; }
+
+  void SetSampler(SamplerKind kind) { sampler_ = kind; }
+  SamplerKind Sampler() const { return sampler_; }
+
+  // The matrix the skeleton's roots hang from (identity by default).
+  void SetParent(const glm::mat4& parent) { parent_ = parent; }
+  const glm::mat4& Parent() const { return parent_; }
+
+  // Custom transform of one bone, applied in the bone's own frame on top of the animation.
+  void SetBoneTransform(int bone, const glm::mat4& transform);
+  glm::mat4 CustomBoneTransform(int bone) const;
+
+  // Model-space transform of a bone after the last UpdateAnimation (identity out of range).
+  glm::mat4 BoneAbsolute(int bone) const;
+
+  const std::vector<glm::mat4>& Bones() const { return bones_; }
+  const std::vector<glm::mat4>& BonesAbsolute() const { return bonesAbsolute_; }
+  const std::vector<glm::mat4>& BonesAnimation() const { return bonesAnimation_; }
+  const std::vector<glm::mat4>& BonesTransform() const { return bonesTransform_; }
+
+  // Advances time, then calls UpdateAnimation().
+  void Update(const GameTime& time) override;
+  // Samples the clips at their current times and rebuilds bones, bonesAbsolute, bonesAnimation.
+  void UpdateAnimation();
+  // Rendering is connected by the graphics module (the skinning effect reads BonesAnimation()).
+  void Draw(const GameTime& time) override {}
+
+ private:
+  void SampleInterpolated();
+  void SampleReference();
+
+  std::shared_ptr<const ModelData> model_;
+  const AnimatedModelData* skeleton_ = nullptr;
+  std::unordered_map<std::string, int> boneIndexByName_;
+
+  std::vector<glm::mat4> bones_;
+  std::vector<glm::mat4> bonesAbsolute_;
+  std::vector<glm::mat4> bonesAnimation_;
+  std::vector<glm::mat4> bonesTransform_;
+  bool anyCustomTransform_ = false;
+  glm::mat4 parent_{1.0f};
+
+  std::vector<BoneTransform> pose_;
+  std::vector<BoneTransform> scratchPose_;
+
+  ClipState active_;
+  ClipState fadeFrom_;
+  ClipState layer_;
+  TrackSampler activeSampler_;
+  TrackSampler fadeSampler_;
+  TrackSampler layerSampler_;
+  ReferenceSampler referenceSampler_;
+  float fadeElapsed_ = 0.0f;
+  float fadeDuration_ = 0.0f;
+  std::vector<float> layerMask_;
+  float layerWeight_ = 1.0f;
+
+  float speed_ = 1.0f;
+  bool paused_ = false;
+  SamplerKind sampler_ = SamplerKind::kInterpolating;
+};
+
+}  // namespace engine

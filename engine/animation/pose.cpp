@@ -1,0 +1,42 @@
+#include "engine/animation/pose.h"
+
+#include "engine/content/animated_model_data.h"
+
+namespace engine {
+
+std::string ValidateHierarchy(const int32_t* parents, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    const int32_t parent = parents[i];
+    if (parent == kNoParent) continue;
+    if (parent < 0 || static_cast<size_t>(parent) >= i) {
+      return "bone " + std::to_string(i) + " has parent " + std::to_string(parent) +
+             ", which does not come before it";
+    }
+  }
+  return {};
+}
+
+void LocalToAbsolute(const int32_t* parents, const glm::mat4* local, size_t count,
+                     const glm::mat4& parentMatrix, glm::mat4* absolute) {
+  for (size_t i = 0; i < count; ++i) {
+    const int32_t parent = parents[i];
+    const glm::mat4& base = parent < 0 ? parentMatrix : absolute[parent];
+    absolute[i] = base * local[i];
+  }
+}
+
+void ComputePalette(const glm::mat4* absolute, const glm::mat4* inverseBind, size_t count,
+                    glm::mat4* palette) {
+  for (size_t i = 0; i < count; ++i) palette[i] = absolute[i] * inverseBind[i];
+}
+
+void PoseToMatrices(const BoneTransform* pose, const glm::mat4* custom, size_t count,
+                    glm::mat4* local) {
+  if (custom == nullptr) {
+    for (size_t i = 0; i < count; ++i) local[i] = pose[i].ToMatrix();
+    return;
+  }
+  for (size_t i = 0; i < count; ++i) local[i] = pose[i].ToMatrix() * custom[i];
+}
+
+}  // namespace engine

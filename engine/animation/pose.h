@@ -1,0 +1,38 @@
+#pragma once
+// Pose jobs: local bone matrices to model-space (absolute) matrices, and absolute matrices to the
+// skinning palette.
+//
+// Inputs and outputs are flat arrays indexed by bone, in the skeleton's depth-first order, so each
+// job is one forward loop: absolute[i] = absolute[parent[i]] * local[i] (roots use the parent
+// matrix instead), then palette[i] = absolute[i] * inverseBind[i]. Products are in GLM's
+// column-vector order. Neither job allocates; both expect arrays of `count` elements and a skeleton
+// whose parents come before their children (ValidateHierarchy checks that once, at load).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "engine/content/bone_transform.h"
+
+namespace engine {
+
+// Returns an empty string when every parent index is kNoParent or smaller than its bone's index,
+// otherwise a message naming the first bad bone.
+std::string ValidateHierarchy(const int32_t* parents, size_t count);
+
+// absolute[i] = (parents[i] < 0 ? parentMatrix : absolute[parents[i]]) * local[i].
+void LocalToAbsolute(const int32_t* parents, const glm::mat4* local, size_t count,
+                     const glm::mat4& parentMatrix, glm::mat4* absolute);
+
+// palette[i] = absolute[i] * inverseBind[i]: takes a bind-pose vertex into the animated pose.
+void ComputePalette(const glm::mat4* absolute, const glm::mat4* inverseBind, size_t count,
+                    glm::mat4* palette);
+
+// local[i] = pose[i].ToMatrix() * custom[i]; custom is applied in the bone's own frame, before its
+// animated transform (see docs/animation.md). custom may be null for none.
+void PoseToMatrices(const BoneTransform* pose, const glm::mat4* custom, size_t count,
+                    glm::mat4* local);
+
+}  // namespace engine

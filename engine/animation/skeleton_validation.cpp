@@ -1,0 +1,80 @@
+#include "engine/animation/skeleton_validation.h"
+
+#include <cmath>
+
+#include "engine/animation/pose.h"
+
+namespace engine {
+
+namespace {
+
+std::string ValidateClip(const AnimationData& clip, size_t clipIndex, size_t boneCount) {
+  const std::string where = "clip " + std::to_string(clipIndex) + " '" + clip.name + "'";
+  if (!std::isfinite(clip.duration) || clip.duration < 0.0f) {
+    return where + " has an invalid duration";
+  }
+  for (size_t t = 0; t < clip.tracks.size(); ++t) {
+    const AnimationTrack& track = clip.tracks[t];
+    const std::string trackWhere = where + " track " + std::to_string(t);
+    if (track.bone >= boneCount)
+      return trackWhere + " names bone " + std::to_string(track.bone) + " of " +
+             std::to_string(boneCount);
+    if (static_cast<uint8_t>(track.target) > 2) return trackWhere + " has an unknown target";
+    if (static_cast<uint8_t>(track.interpolation) > 2) {
+      return trackWhere + " has an unknown interpolation";
+    }
+    if (track.values.size() != track.times.size() * track.ValuesPerKey()) {
+      return trackWhere + " has " + std::to_string(track.values.size()) + " values for " +
+             std::to_string(track.times.size()) + " keys";
+    }
+    for (size_t k = 0; k < track.times.size(); ++k) {
+      if (!std::isfinite(track.times[k]) || (k > 0 && track.times[k] < track.times[k - 1])) {
+        return trackWhere + " has unsorted or non-finite key times";
+      }
+    }
+  }
+  for (size_t k = 0; k < clip.keyframes.size(); ++k) {
+    const Keyframe& key = clip.keyframes[k];
+    if (key.bone >= boneCount)
+      return where + " keyframe " + std::to_string(k) + " names bone " + std::to_string(key.bone) +
+             " of " + std::to_string(boneCount);
+    if (!std::isfinite(key.time) || (k > 0 && key.time < clip.keyframes[k - 1].time)) {
+      return where + " has unsorted or non-finite keyframe times";
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string ValidateSkeleton(const AnimatedModelData& skeleton) {
+  const size_t count = skeleton.BoneCount();
+  if (skeleton.bonesBindPose.size() != count || skeleton.bonesInverseBindPose.size() != count ||
+      (!skeleton.boneNames.empty() && skeleton.boneNames.size() != count)) {
+    return "skeleton arrays disagree on the bone count (" + std::to_string(count) + " parents)";
+  }
+  std::string error = ValidateHierarchy(skeleton.bonesParent.data(), count);
+  if (!error.empty()) return "skeleton: " + error;
+  for (size_t c = 0; c < skeleton.animations.size(); ++c) {
+    error = ValidateClip(skeleton.animations[c], c, count);
+    if (!error.empty()) return error;
+  }
+  return {};
+}
+
+std::string ValidateModel(const ModelData& model) {
+  std::string error = ValidateSkeleton(model.skeleton);
+  if (!error.empty()) return error;
+  const size_t count = model.skeleton.BoneCount();
+  for (size_t v = 0; v < model.vertices.size(); ++v) {
+    for (uint16_t joint : model.vertices[v].joints) {
+      if (joint >= count) {
+        return "vertex " + std::to_string(v) + " names bone " + std::to_string(joint) + " of " +
+               std::to_string(count);
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace engine

@@ -1,0 +1,48 @@
+#pragma once
+// TrackSampler: the default, interpolating sampler. It evaluates a clip's authored tracks at a time
+// and writes each bone's local TRS.
+//
+// Interpolation follows the track: Linear lerps translation and scale and blends rotation by
+// normalised lerp on the shorter arc; Step holds the key it has passed; CubicSpline is the glTF
+// Hermite curve (tangents scaled by the key interval; rotations normalised afterwards). Before the
+// first key a track holds its first value, after the last key its last value.
+//
+// Layout: one cursor per track of the bound clip (the index of the key at or before the last
+// sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
+// O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
+// search, O(log keys). Bind() sizes the cursors (it may allocate); Sample() never allocates.
+// One TrackSampler belongs to one playing clip of one character.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/content/animation_data.h"
+#include "engine/content/bone_transform.h"
+
+namespace engine {
+
+class TrackSampler {
+ public:
+  // Prepares cursors for `clip`. Call when the clip changes; cheap when the track count is
+  // unchanged.
+  void Bind(const AnimationData* clip);
+  const AnimationData* Clip() const { return clip_; }
+  // Sizes the cursor storage for clips of up to `tracks` tracks, so later Bind() calls do not
+  // allocate.
+  void Reserve(size_t tracks) { cursors_.reserve(tracks); }
+
+  // Overwrites the channels that the clip animates in `pose` (indexed by bone; `boneCount` long)
+  // with their values at `time` seconds. Channels the clip does not animate are left untouched, so
+  // callers start from the bind pose. Tracks naming a bone >= boneCount are skipped.
+  void Sample(float time, BoneTransform* pose, size_t boneCount);
+
+ private:
+  const AnimationData* clip_ = nullptr;
+  std::vector<uint32_t> cursors_;
+};
+
+// The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first
+// key and count - 1 from the last key on. Exposed for tests.
+uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint);
+
+}  // namespace engine
