@@ -221,9 +221,9 @@ TEST(AnimationPlayback, PoseIsContinuousAcrossTheLoopSeam) {
   engine::AnimatedModel model(nullptr);
   model.Load(rig::ArmModel());
   ASSERT_TRUE(model.Play("bend", true));
-  // The lower joint moves on a unit circle at up to a quarter turn per second; in a 1/60 s frame it
-  // travels about (pi/2)/60 per 1/60 s frame; normalised lerp runs up to ~6% faster mid-arc, so allow
-  // 10%. A pop at the seam would be a jump of up to the full arc. Check three loops, seams included.
+  // The lower joint moves on a unit circle at a quarter turn per second, about (pi/2)/60 per 1/60 s
+  // frame; normalised lerp runs up to ~6% faster mid-arc, so allow 10%. A pop at the seam would be
+  // a jump of up to the full arc. Check three loops, seams included.
   const double dt = 1.0 / 60.0;
   const float maxStep = rig::kQuarterTurn * static_cast<float>(dt) * 1.10f;
   glm::vec3 previous = rig::Position(model.BoneAbsolute(2));
