@@ -1,0 +1,116 @@
+// Cross-fades and masked layers on the arm rig: a fade starts as the old clip and ends as the new
+// one, a masked layer changes only the bones in its mask.
+
+#include <gtest/gtest.h>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/pose_blend.h"
+#include "unit/animation_rig.h"
+
+namespace {
+
+engine::GameTime Step(double seconds) {
+  engine::GameTime time;
+  time.elapsed = seconds;
+  return time;
+}
+
+float MaxPaletteDifference(const engine::AnimatedModel& a, const engine::AnimatedModel& b) {
+  float worst = 0.0f;
+  for (size_t i = 0; i < a.BoneCount(); ++i) {
+    worst = std::max(worst, rig::MaxDifference(a.BonesAnimation()[i], b.BonesAnimation()[i]));
+  }
+  return worst;
+}
+
+TEST(AnimationBlend, BlendBoneEndpointsAndHemisphere) {
+  const engine::BoneTransform a = rig::Bone({0, 0, 0}, 0.0f);
+  const engine::BoneTransform b = rig::Bone({2, 4, 0}, rig::kQuarterTurn, {0, 0, 1}, {3, 3, 3});
+  engine::BoneTransform out = engine::BlendBone(a, b, 0.0f);
+  EXPECT_EQ(out.translation, a.translation);
+  EXPECT_EQ(out.rotation, a.rotation);
+  out = engine::BlendBone(a, b, 1.0f);
+  EXPECT_EQ(out.translation, b.translation);
+  EXPECT_EQ(out.scale, b.scale);
+  out = engine::BlendBone(a, b, 0.5f);
+  EXPECT_NEAR(out.translation.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(out.scale.y, 2.0f, 1e-6f);
+  EXPECT_NEAR(2.0f * std::acos(out.rotation.w), rig::kQuarterTurn / 2, 1e-4f);
+
+  // -q is the same rotation as q: blending toward it must not swing through the long way round.
+  engine::BoneTransform negated = b;
+  negated.rotation = -b.rotation;
+  const engine::BoneTransform viaNegated = engine::BlendBone(a, negated, 0.5f);
+  EXPECT_LT(rig::MaxDifference(viaNegated.ToMatrix(), out.ToMatrix()), 1e-5f);
+}
+
+TEST(AnimationBlend, CrossFadeEndpointsEqualThePureClips) {
+  auto data = rig::ArmModel();
+  engine::AnimatedModel fading(nullptr), pureOld(nullptr), pureNew(nullptr);
+  fading.Load(data);
+  pureOld.Load(data);
+  pureNew.Load(data);
+  ASSERT_TRUE(fading.Play("bend"));
+  ASSERT_TRUE(pureOld.Play("bend"));
+  fading.Update(Step(0.5));
+  pureOld.Update(Step(0.5));
+
+  ASSERT_TRUE(fading.CrossFade("slide", 1.0f));
+  ASSERT_TRUE(pureNew.Play("slide"));
+  fading.UpdateAnimation();
+  pureNew.UpdateAnimation();
+  EXPECT_TRUE(fading.Fading());
+  EXPECT_FLOAT_EQ(fading.FadeWeight(), 0.0f);
+  EXPECT_LT(MaxPaletteDifference(fading, pureOld), 1e-6f);  // start: the old clip
+  EXPECT_GT(MaxPaletteDifference(fading, pureNew), 0.1f);
+
+  // Halfway it is neither clip.
+  fading.Update(Step(0.5));
+  pureOld.Update(Step(0.5));
+  pureNew.Update(Step(0.5));
+  EXPECT_NEAR(fading.FadeWeight(), 0.5f, 1e-6f);
+  EXPECT_GT(MaxPaletteDifference(fading, pureOld), 0.05f);
+  EXPECT_GT(MaxPaletteDifference(fading, pureNew), 0.05f);
+  // Halfway the root is halfway between slide (x = 0.5 at t = 0.5) and bend's root (x = 0).
+  EXPECT_NEAR(rig::Position(fading.BoneAbsolute(0)).x, 0.25f, 1e-5f);
+
+  // End: the new clip, and the old one is gone.
+  fading.Update(Step(0.5));
+  pureNew.Update(Step(0.5));
+  EXPECT_FALSE(fading.Fading());
+  EXPECT_EQ(fading.CurrentClip(), 1);
+  EXPECT_NEAR(fading.CurrentTime(), pureNew.CurrentTime(), 1e-6f);
+  EXPECT_LT(MaxPaletteDifference(fading, pureNew), 1e-6f);
+}
+
+TEST(AnimationBlend, MaskedLayerChangesOnlyTheMaskedBones) {
+  auto data = rig::ArmModel();
+  const std::vector<float> lowerOnly = engine::SubtreeMask(data->skeleton, 2);
+  EXPECT_EQ(lowerOnly, (std::vector<float>{0.0f, 0.0f, 1.0f}));
+  EXPECT_EQ(engine::SubtreeMask(data->skeleton, 1, 0.5f), (std::vector<float>{0.0f, 0.5f, 0.5f}));
+  EXPECT_EQ(engine::SubtreeMask(data->skeleton, 7), (std::vector<float>{0.0f, 0.0f, 0.0f}));
+
+  engine::AnimatedModel layered(nullptr), base(nullptr), wave(nullptr);
+  for (engine::AnimatedModel* model : {&layered, &base, &wave}) model->Load(data);
+  ASSERT_TRUE(layered.Play("bend"));
+  ASSERT_TRUE(base.Play("bend"));
+  ASSERT_TRUE(wave.Play("wave"));
+  ASSERT_TRUE(layered.SetLayer(2, lowerOnly));
+  EXPECT_FALSE(layered.SetLayer(2, {1.0f}));  // wrong mask size
+  for (int frame = 0; frame < 20; ++frame) {
+    for (engine::AnimatedModel* model : {&layered, &base, &wave}) model->Update(Step(0.037));
+    // Bones outside the mask move with the base clip, the masked bone with the layer's local pose.
+    EXPECT_LT(rig::MaxDifference(layered.Bones()[0], base.Bones()[0]), 1e-6f);
+    EXPECT_LT(rig::MaxDifference(layered.Bones()[1], base.Bones()[1]), 1e-6f);
+    EXPECT_LT(rig::MaxDifference(layered.Bones()[2], wave.Bones()[2]), 1e-6f);
+  }
+  EXPECT_GT(rig::MaxDifference(wave.Bones()[2], base.Bones()[2]), 0.1f);  // the test can tell
+
+  layered.SetLayerWeight(0.0f);
+  layered.UpdateAnimation();
+  EXPECT_LT(rig::MaxDifference(layered.Bones()[2], base.Bones()[2]), 1e-6f);
+  layered.ClearLayer();
+  EXPECT_EQ(layered.LayerClip(), -1);
+}
+
+}  // namespace
