@@ -1,0 +1,102 @@
+// Update and Draw of an AnimatedModel allocate nothing. This file replaces the global operator new
+// for the whole unit-test executable, but it only counts while `gCounting` is set, so other tests
+// are unaffected.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/pose_blend.h"
+#include "unit/animation_rig.h"
+
+namespace {
+std::atomic<bool> gCounting{false};
+std::atomic<long> gAllocations{0};
+
+void* CountedAllocate(std::size_t size) {
+  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1);
+  void* memory = std::malloc(size == 0 ? 1 : size);
+  if (!memory) throw std::bad_alloc();
+  return memory;
+}
+
+// Counts the allocations made while it is alive.
+class AllocationCounter {
+ public:
+  AllocationCounter() {
+    gAllocations = 0;
+    gCounting = true;
+  }
+  ~AllocationCounter() { gCounting = false; }
+  long Count() const { return gAllocations.load(); }
+};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  return CountedAllocate(size);
+}
+void* operator new[](std::size_t size) {
+  return CountedAllocate(size);
+}
+void operator delete(void* memory) noexcept {
+  std::free(memory);
+}
+void operator delete[](void* memory) noexcept {
+  std::free(memory);
+}
+void operator delete(void* memory, std::size_t) noexcept {
+  std::free(memory);
+}
+void operator delete[](void* memory, std::size_t) noexcept {
+  std::free(memory);
+}
+
+namespace {
+
+engine::GameTime Step(double seconds) {
+  engine::GameTime time;
+  time.elapsed = seconds;
+  return time;
+}
+
+TEST(AnimationAllocation, CounterSeesAllocations) {
+  long count = 0;
+  {
+    AllocationCounter counter;
+    std::vector<int> values(100);
+    values[7] = 1;
+    count = counter.Count();
+  }
+  EXPECT_GE(count, 1);
+}
+
+TEST(AnimationAllocation, UpdateAndDrawAllocateNothing) {
+  auto data = rig::ArmModel();
+  for (engine::SamplerKind kind :
+       {engine::SamplerKind::kInterpolating, engine::SamplerKind::kReference}) {
+    engine::AnimatedModel model(nullptr);
+    model.Load(data);
+    model.SetSampler(kind);
+    ASSERT_TRUE(model.Play("bend"));
+    model.Update(Step(0.3));
+    ASSERT_TRUE(model.CrossFade("slide", 0.5f));
+    ASSERT_TRUE(model.SetLayer(2, engine::SubtreeMask(data->skeleton, 2)));
+    model.SetBoneTransform(1, glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(1, 0, 0)));
+    const glm::mat4 before = model.BoneAbsolute(2);
+
+    AllocationCounter counter;
+    for (int frame = 0; frame < 300; ++frame) {
+      model.Update(Step(1.0 / 60.0));
+      model.Draw(Step(1.0 / 60.0));
+      if (frame == 100) model.Seek(0.1f);  // a seek takes the binary-search path
+    }
+    EXPECT_EQ(counter.Count(), 0) << "sampler " << static_cast<int>(kind);
+    EXPECT_GT(rig::MaxDifference(before, model.BoneAbsolute(2)), 1e-3f);  // it did animate
+  }
+}
+
+}  // namespace
