@@ -1,0 +1,130 @@
+// The cost of one character's animation update (sampling, hierarchy and palette) in ns per joint,
+// for the chapter's reference sampler and for the default interpolating sampler, in one run.
+//
+// The character is synthetic and shaped like robot.glb: 43 joints (a spine with a head, two arms
+// and two legs of several joints each), a translation, rotation and scale track per joint with 300
+// linear keys each (10 s at 30 keys per second), and the matching keyframe list for the reference.
+// Each iteration is one 60 Hz Update of a looping clip.
+
+#include <cmath>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/pose.h"
+
+namespace {
+
+constexpr int kJoints = 43;
+constexpr int kKeys = 300;
+constexpr float kKeyRate = 30.0f;
+
+std::shared_ptr<engine::ModelData> SyntheticCharacter() {
+  auto model = std::make_shared<engine::ModelData>();
+  engine::AnimatedModelData& skeleton = model->skeleton;
+  // Joint 0 is the hips; 1-6 the spine to the head; the rest are five limbs of 7-8 joints hanging
+  // from spine joints or the hips, each a chain.
+  const int limbRoots[] = {0, 0, 3, 3, 5};
+  skeleton.bonesParent.push_back(engine::kNoParent);
+  for (int i = 1; i <= 6; ++i) skeleton.bonesParent.push_back(i - 1);
+  for (int limb = 0; static_cast<int>(skeleton.bonesParent.size()) < kJoints;
+       limb = (limb + 1) % 5) {
+    int parent = limbRoots[limb];
+    for (int j = 0; j < 8 && static_cast<int>(skeleton.bonesParent.size()) < kJoints; ++j) {
+      skeleton.bonesParent.push_back(parent);
+      parent = static_cast<int>(skeleton.bonesParent.size()) - 1;
+    }
+  }
+  for (int i = 0; i < kJoints; ++i) {
+    skeleton.boneNames.push_back("joint" + std::to_string(i));
+    engine::BoneTransform bind;
+    bind.translation = glm::vec3(0.0f, 0.1f, 0.02f * (i % 3));
+    skeleton.bonesBindPose.push_back(bind);
+  }
+  std::vector<glm::mat4> local(kJoints), absolute(kJoints);
+  engine::PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, kJoints, local.data());
+  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), kJoints, glm::mat4(1.0f),
+                          absolute.data());
+  for (const glm::mat4& m : absolute) skeleton.bonesInverseBindPose.push_back(glm::inverse(m));
+
+  engine::AnimationData clip;
+  clip.name = "walk";
+  clip.duration = (kKeys - 1) / kKeyRate;
+  for (int joint = 0; joint < kJoints; ++joint) {
+    for (engine::TrackTarget target :
+         {engine::TrackTarget::kTranslation, engine::TrackTarget::kRotation,
+          engine::TrackTarget::kScale}) {
+      engine::AnimationTrack track;
+      track.bone = joint;
+      track.target = target;
+      for (int k = 0; k < kKeys; ++k) {
+        const float t = k / kKeyRate;
+        const float phase = t * 6.2831853f / clip.duration * 4.0f + joint;
+        track.times.push_back(t);
+        if (target == engine::TrackTarget::kRotation) {
+          const glm::quat q =
+              glm::angleAxis(0.5f * std::sin(phase), glm::normalize(glm::vec3(1, joint % 2, 0.5f)));
+          track.values.emplace_back(q.x, q.y, q.z, q.w);
+        } else if (target == engine::TrackTarget::kTranslation) {
+          track.values.emplace_back(0.01f * std::sin(phase), 0.1f, 0.01f * std::cos(phase), 0);
+        } else {
+          track.values.emplace_back(1.0f + 0.01f * std::sin(phase), 1.0f, 1.0f, 0);
+        }
+      }
+      clip.tracks.push_back(std::move(track));
+    }
+  }
+  // The chapter's keyframes: every joint's full transform at every key time, sorted by time.
+  for (int k = 0; k < kKeys; ++k) {
+    for (int joint = 0; joint < kJoints; ++joint) {
+      engine::Keyframe key;
+      key.time = k / kKeyRate;
+      key.bone = joint;
+      key.transform.translation = glm::vec3(clip.tracks[joint * 3].values[k]);
+      key.transform.rotation = clip.tracks[joint * 3 + 1].values[k];
+      key.transform.scale = glm::vec3(clip.tracks[joint * 3 + 2].values[k]);
+      clip.keyframes.push_back(key);
+    }
+  }
+  skeleton.animations.push_back(std::move(clip));
+  return model;
+}
+
+void RunUpdates(benchmark::State& state, engine::SamplerKind kind, bool crossFade) {
+  engine::AnimatedModel model(nullptr);
+  model.Load(SyntheticCharacter());
+  model.SetSampler(kind);
+  model.Play(0, true);
+  engine::GameTime step;
+  step.elapsed = 1.0 / 60.0;
+  for (auto _ : state) {
+    if (crossFade && !model.Fading()) model.CrossFade(0, 1.0f);
+    model.Update(step);
+    benchmark::DoNotOptimize(model.BonesAnimation().data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["joints"] = kJoints;
+  state.counters["ns_per_joint"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kJoints * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ReferenceSampler(benchmark::State& state) {
+  RunUpdates(state, engine::SamplerKind::kReference, false);
+}
+void BM_DefaultSampler(benchmark::State& state) {
+  RunUpdates(state, engine::SamplerKind::kInterpolating, false);
+}
+void BM_DefaultSamplerCrossFade(benchmark::State& state) {
+  RunUpdates(state, engine::SamplerKind::kInterpolating, true);
+}
+
+BENCHMARK(BM_ReferenceSampler);
+BENCHMARK(BM_DefaultSampler);
+BENCHMARK(BM_DefaultSamplerCrossFade);
+
+}  // namespace
+
+BENCHMARK_MAIN();
