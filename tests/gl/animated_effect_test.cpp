@@ -1,0 +1,150 @@
+// The animated-model effect: GPU bone-palette skinning agrees with the CPU reference skinning
+// drawn through the static effect, on a synthetic chain of more bones than shader model 2.0's 58
+// and than 200, on both headless backends.
+
+#include <gtest/gtest.h>
+
+#include "engine/animation/cpu_skinning.h"
+#include "engine/graphics/animated_model_effect.h"
+#include "engine/graphics/camera.h"
+#include "engine/graphics/gl.h"
+#include "engine/graphics/gpu_model.h"
+#include "engine/graphics/graphics_device.h"
+#include "engine/graphics/mesh_buffer.h"
+#include "engine/graphics/palette_limit.h"
+#include "engine/graphics/static_model_effect.h"
+#include "support/image_compare.h"
+#include "support/synthetic_models.h"
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+struct Scene {
+  engine::Camera camera;
+  engine::SceneLights lights;
+};
+
+Scene MakeScene(const engine::ModelData& model) {
+  Scene scene;
+  scene.camera.position = glm::vec3(-0.3f, 0.5f, 5.0f);
+  scene.camera.target = glm::vec3(-0.6f, 0.35f, 0.0f);
+  scene.camera.aspect = static_cast<float>(kWidth) / kHeight;
+  scene.lights.ambient = glm::vec3(0.2f);
+  scene.lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.7f)};
+  scene.lights.lights[1] = {glm::vec3(-4.0f, 1.0f, 2.0f), glm::vec3(0.3f, 0.35f, 0.6f)};
+  return scene;
+}
+
+void ClearFrame(engine::GraphicsDevice& device) {
+  device.BeginFrame();
+  glClearColor(0.05f, 0.05f, 0.08f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+}
+
+engine::Image RenderGpu(engine::GraphicsDevice& device, const engine::ModelData& model,
+                        const std::vector<glm::mat4>& palette, const Scene& scene) {
+  engine::AnimatedModelEffect effect;
+  engine::GpuModel gpuModel(model, "chain");
+  ClearFrame(device);
+  effect.SetView(scene.camera.View());
+  effect.SetProjection(scene.camera.Projection());
+  effect.SetWorld(glm::mat4(1.0f));
+  effect.SetBonePalette(palette.data(), palette.size());
+  effect.Apply();
+  effect.Lighting().SetLights(scene.lights, scene.camera.position);
+  gpuModel.Draw(effect);
+  EXPECT_EQ(effect.UploadCount(), 1u);
+  EXPECT_EQ(engine::GlErrorString(), "");
+  return device.ReadPixels();
+}
+
+engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData& model,
+                        const std::vector<glm::mat4>& palette, const Scene& scene) {
+  std::vector<glm::vec3> positions(model.vertices.size()), normals(model.vertices.size());
+  engine::SkinVertices(model.vertices.data(), model.vertices.size(), palette.data(), palette.size(),
+                       positions.data(), normals.data());
+  std::vector<engine::SkinnedVertex> skinned = model.vertices;
+  for (size_t i = 0; i < skinned.size(); ++i) {
+    skinned[i].position = positions[i];
+    skinned[i].normal = normals[i];
+  }
+  engine::StaticModelEffect effect;
+  engine::MeshBuffer mesh(skinned, model.indices);
+  ClearFrame(device);
+  effect.Begin(scene.camera, scene.lights);
+  effect.SetWorld(glm::mat4(1.0f));
+  engine::LightMaterial material;
+  material.diffuseColor = model.materials[0].diffuseColor;
+  material.specularColor = model.materials[0].specularColor;
+  material.specularPower = model.materials[0].specularPower;
+  effect.Lighting().SetMaterial(material);
+  effect.Lighting().SetTexture(nullptr, glm::vec2(1.0f));
+  mesh.Bind();
+  for (const auto& part : model.parts) mesh.DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
+  EXPECT_EQ(engine::GlErrorString(), "");
+  return device.ReadPixels();
+}
+
+// Fraction of pixels that are not the clear colour.
+double CoveredFraction(const engine::Image& image) {
+  size_t covered = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
+  return static_cast<double>(covered) / (image.rgba.size() / 4);
+}
+
+class AnimatedEffect : public ::testing::TestWithParam<engine::Backend> {
+ protected:
+  std::unique_ptr<engine::GraphicsDevice> MakeDevice() {
+    engine::DeviceSettings settings;
+    settings.backend = GetParam();
+    settings.headless = true;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    return engine::GraphicsDevice::Create(settings);
+  }
+};
+
+TEST_P(AnimatedEffect, ChainOf240BonesMatchesCpuSkinning) {
+  constexpr int kBones = 240;
+  static_assert(kBones <= engine::kMaxPaletteBones);
+  const auto model = testing_support::MakeChainTube(kBones, 0.02f, 0.15f, glm::vec4(0.3f, 0.7f, 0.9f, 1.0f));
+  const auto pose = testing_support::CurlPose(model, 6.2831853f * 0.85f / kBones, 0.006f);
+  const auto palette = testing_support::PaletteFor(model, pose);
+  const Scene scene = MakeScene(model);
+  auto device = MakeDevice();
+  const engine::Image gpu = RenderGpu(*device, model, palette, scene);
+  const engine::Image cpu = RenderCpu(*device, model, palette, scene);
+  const std::string backend = engine::BackendName(GetParam());
+  engine::SavePng(gpu, testing_support::TestOutputPath("chain240_gpu_" + backend + ".png"));
+  engine::SavePng(cpu, testing_support::TestOutputPath("chain240_cpu_" + backend + ".png"));
+
+  // The curled tube covers a good part of the frame, and the last bones moved: the top of the
+  // straight bind-pose tube (x = 0, y = 4.8 m) is far from the curled one.
+  EXPECT_GT(CoveredFraction(gpu), 0.05);
+  const testing_support::Tolerance tolerance{24, 0.005};
+  const auto result = testing_support::CompareImages(gpu, cpu, tolerance);
+  EXPECT_TRUE(result.Passed(tolerance))
+      << result.differentFraction * 100.0 << "% of pixels differ between GPU and CPU skinning";
+  EXPECT_EQ(testing_support::CheckGolden(gpu, "chain240_curl"), "");
+
+  const std::vector<glm::mat4> bindPalette(kBones, glm::mat4(1.0f));
+  const engine::Image bind = RenderGpu(*device, model, bindPalette, scene);
+  const auto bindResult = testing_support::CompareImages(gpu, bind, tolerance);
+  EXPECT_GT(bindResult.differentFraction, 0.05) << "the palette did not move the mesh";
+}
+
+TEST_P(AnimatedEffect, PaletteOverTheLimitIsRefused) {
+  auto device = MakeDevice();
+  engine::AnimatedModelEffect effect;
+  const std::vector<glm::mat4> tooMany(engine::kMaxPaletteBones + 1, glm::mat4(1.0f));
+  EXPECT_THROW(effect.SetBonePalette(tooMany.data(), tooMany.size()), std::length_error);
+}
+
+INSTANTIATE_TEST_SUITE_P(Headless, AnimatedEffect,
+                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
+                         [](const auto& info) { return std::string(engine::BackendName(info.param)); });
+
+}  // namespace

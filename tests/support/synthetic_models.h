@@ -1,0 +1,26 @@
+#pragma once
+// Synthetic skinned models built in code, for tests that need exact, known geometry.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/content/model_data.h"
+
+namespace testing_support {
+
+// A tube standing on the origin along +y, made of `boneCount` bones in one chain, each `segment`
+// metres long. Ring k sits at the joint between bones k-1 and k and is weighted half to each, so
+// bending is smooth. One untextured material of the given colour.
+engine::ModelData MakeChainTube(int boneCount, float segment, float radius, const glm::vec4& color);
+
+// Local poses that bend every bone of the chain by `bendPerBone` radians about z and twist it by
+// `twistPerBone` about y: a long chain curls into a helix.
+std::vector<engine::BoneTransform> CurlPose(const engine::ModelData& chain, float bendPerBone,
+                                            float twistPerBone);
+
+// The skinning palette (absolute * inverse bind) of `pose` for `model`'s skeleton.
+std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
+                                  const std::vector<engine::BoneTransform>& pose);
+
+}  // namespace testing_support
