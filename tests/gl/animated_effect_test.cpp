@@ -148,3 +148,22 @@ INSTANTIATE_TEST_SUITE_P(Headless, AnimatedEffect,
                          [](const auto& info) { return std::string(engine::BackendName(info.param)); });
 
 }  // namespace
+
+namespace {
+
+// A real compile error is reported with the shader file and line it came from. The extra define
+// breaks the first line of lighting.glsl that uses vec3.
+TEST(ShaderProgram, CompileErrorNamesFileAndLine) {
+  engine::DeviceSettings settings;
+  settings.headless = true;
+  settings.width = settings.height = 8;
+  auto device = engine::GraphicsDevice::Create(settings);
+  try {
+    engine::ShaderProgram program("static_model.vert", "static_model.frag", {"ambientLightColor 1.0 +"});
+    FAIL() << "expected a compile error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("lighting.glsl:"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
