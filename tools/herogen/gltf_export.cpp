@@ -1,5 +1,6 @@
 #include "gltf_export.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -34,7 +35,8 @@ class ModelBuilder {
   }
 
   // A float accessor over `count` elements of `components` floats each.
-  int AddFloats(const float* data, size_t count, int type, int components, int target, bool bounds) {
+  int AddFloats(const float* data, size_t count, int type, int components, int target,
+                bool bounds) {
     tinygltf::Accessor accessor;
     accessor.bufferView = AddView(data, count * components * sizeof(float), target);
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -167,7 +169,8 @@ void AddAnimation(tinygltf::Model& model, ModelBuilder& b, const Clip& clip) {
   tinygltf::Animation animation;
   animation.name = clip.name;
   tinygltf::Value::Object extras;
-  extras["groundSpeed"] = tinygltf::Value(static_cast<double>(clip.ground_speed));
+  // Rounded to millimetres per second so the JSON shows 1.4, not the float 1.39999997.
+  extras["groundSpeed"] = tinygltf::Value(std::round(clip.ground_speed * 1000.0) / 1000.0);
   animation.extras = tinygltf::Value(extras);
 
   const size_t keys = clip.times.size();
@@ -188,8 +191,8 @@ void AddAnimation(tinygltf::Model& model, ModelBuilder& b, const Clip& clip) {
   if (clip.moves_hips) {
     std::vector<float> translations;
     for (const Pose& pose : clip.poses) {
-      translations.insert(translations.end(),
-                          {pose.hips_translation.x, pose.hips_translation.y, pose.hips_translation.z});
+      translations.insert(translations.end(), {pose.hips_translation.x, pose.hips_translation.y,
+                                               pose.hips_translation.z});
     }
     add_channel(kHips, "translation",
                 b.AddFloats(translations.data(), keys, TINYGLTF_TYPE_VEC3, 3, 0, false));
@@ -201,11 +204,13 @@ void AddAnimation(tinygltf::Model& model, ModelBuilder& b, const Clip& clip) {
       glm::quat q = glm::normalize(clip.poses[k].rotation[joint]);
       // Keep neighbouring keys in one hemisphere so interpolation takes the short way round.
       if (glm::dot(q, previous) < 0.0f) q = -q;
-      if (clip.looping && k + 1 == keys) q = glm::quat(rotations[3], rotations[0], rotations[1], rotations[2]);
+      if (clip.looping && k + 1 == keys)
+        q = glm::quat(rotations[3], rotations[0], rotations[1], rotations[2]);
       rotations.insert(rotations.end(), {q.x, q.y, q.z, q.w});
       previous = q;
     }
-    add_channel(joint, "rotation", b.AddFloats(rotations.data(), keys, TINYGLTF_TYPE_VEC4, 4, 0, false));
+    add_channel(joint, "rotation",
+                b.AddFloats(rotations.data(), keys, TINYGLTF_TYPE_VEC4, 4, 0, false));
   }
   model.animations.push_back(animation);
 }

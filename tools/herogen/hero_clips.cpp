@@ -14,11 +14,19 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kTwoPi = 2.0f * kPi;
 const glm::vec3 kX(1.0f, 0.0f, 0.0f), kY(0.0f, 1.0f, 0.0f), kZ(0.0f, 0.0f, 1.0f);
 
-float Rad(float degrees) { return degrees * kPi / 180.0f; }
-glm::quat Axis(float degrees, const glm::vec3& axis) { return glm::angleAxis(Rad(degrees), axis); }
+float Rad(float degrees) {
+  return degrees * kPi / 180.0f;
+}
+glm::quat Axis(float degrees, const glm::vec3& axis) {
+  return glm::angleAxis(Rad(degrees), axis);
+}
 // Pitch of a foot or toe: positive lifts the toes (a negative turn about X).
-glm::quat ToesUp(float degrees) { return Axis(-degrees, kX); }
-float Wrap(float phase) { return phase - std::floor(phase); }
+glm::quat ToesUp(float degrees) {
+  return Axis(-degrees, kX);
+}
+float Wrap(float phase) {
+  return phase - std::floor(phase);
+}
 
 // Rotation taking unit vector `from` onto unit vector `to` by the shortest arc.
 glm::quat Between(const glm::vec3& from, const glm::vec3& to) {
@@ -48,12 +56,14 @@ constexpr float kThigh = 0.44f, kShin = 0.40f;
 constexpr float kMaxReach = 0.985f * (kThigh + kShin);  // keep a little knee bend always
 
 struct FootTarget {
-  glm::vec3 ankle;    // model space
-  float pitch = 0.0f; // degrees, toes up positive, relative to the ground
-  float toes = 0.0f;  // degrees the toes bend up relative to the foot
+  glm::vec3 ankle;     // model space
+  float pitch = 0.0f;  // degrees, toes up positive, relative to the ground
+  float toes = 0.0f;   // degrees the toes bend up relative to the foot
 };
 
-int Side(int left, int right, int side) { return side == 0 ? left : right; }
+int Side(int left, int right, int side) {
+  return side == 0 ? left : right;
+}
 
 // Two-bone IK: turns the thigh and shin so the ankle reaches the target (knee pointing forward),
 // then turns the foot and toes to the target pitch in model space.
@@ -68,8 +78,8 @@ void SolveLeg(Pose& pose, int side, const FootTarget& target) {
   const float dist = std::clamp(glm::length(d), kThigh - kShin + 0.02f, kThigh + kShin - 0.001f);
   const glm::vec3 n = glm::normalize(d);
   const glm::vec3 pole = glm::normalize(kZ - n * glm::dot(kZ, n));
-  const float hip_angle =
-      std::acos(std::clamp((kThigh * kThigh + dist * dist - kShin * kShin) / (2.0f * kThigh * dist), -1.0f, 1.0f));
+  const float hip_angle = std::acos(std::clamp(
+      (kThigh * kThigh + dist * dist - kShin * kShin) / (2.0f * kThigh * dist), -1.0f, 1.0f));
   const glm::vec3 thigh = n * std::cos(hip_angle) + pole * std::sin(hip_angle);
   const glm::quat q_upper = Between(-kY, thigh);
   const glm::vec3 knee = hip + thigh * kThigh;
@@ -77,7 +87,8 @@ void SolveLeg(Pose& pose, int side, const FootTarget& target) {
   const glm::quat q_lower = Between(-kY, glm::inverse(q_upper) * shin);
   pose.rotation[upper] = q_upper;
   pose.rotation[lower] = q_lower;
-  pose.rotation[foot] = glm::normalize(glm::inverse(hips_rotation * q_upper * q_lower) * ToesUp(target.pitch));
+  pose.rotation[foot] =
+      glm::normalize(glm::inverse(hips_rotation * q_upper * q_lower) * ToesUp(target.pitch));
   pose.rotation[toes] = ToesUp(target.toes);
 }
 
@@ -120,7 +131,8 @@ const glm::vec3 kHeelToToeJoint = kToeJoint - kHeelContact;
 // Where the foot is at a phase of its own cycle (0 = heel strike). During stance every ground
 // contact point moves backwards at exactly the gait speed.
 FootTarget GaitFoot(const Gait& g, float phase, float x) {
-  const float travel = g.speed * g.cycle * g.stance;  // distance the ground moves under a planted foot
+  const float travel =
+      g.speed * g.cycle * g.stance;  // distance the ground moves under a planted foot
   auto planted = [&](float s) {
     // s in [0, 1] through stance: pivot on the heel, then flat, then on the ball.
     const float heel_z = g.contact_ahead - travel * s;
@@ -180,7 +192,8 @@ Pose GaitPose(const Gait& g, float t) {
   auto stance_arc = [&](float p) { return p < g.stance ? std::sin(kPi * p / g.stance) : 0.0f; };
   const float dip = stance_arc(phase) + stance_arc(Wrap(phase + 0.5f));
   pose.hips_translation = glm::vec3(sway, g.hips_height - g.bob * dip, 0.0f);
-  const float reach = std::min(ReachableHipsHeight(pose, 0, left.ankle), ReachableHipsHeight(pose, 1, right.ankle));
+  const float reach =
+      std::min(ReachableHipsHeight(pose, 0, left.ankle), ReachableHipsHeight(pose, 1, right.ankle));
   pose.hips_translation.y = std::min(pose.hips_translation.y, reach);
   SolveLeg(pose, 0, left);
   SolveLeg(pose, 1, right);
@@ -204,7 +217,8 @@ std::vector<int> AllJoints() {
 }
 
 template <typename PoseAt>
-Clip Sample(std::string name, float duration, int key_count, bool looping, float speed, PoseAt pose_at) {
+Clip Sample(std::string name, float duration, int key_count, bool looping, float speed,
+            PoseAt pose_at) {
   Clip clip;
   clip.name = std::move(name);
   clip.duration = duration;
@@ -222,7 +236,7 @@ Clip Sample(std::string name, float duration, int key_count, bool looping, float
 Clip Idle() {
   const float duration = 4.0f;
   return Sample("idle", duration, 60, true, 0.0f, [&](float t) {
-    const float shift = std::sin(kTwoPi * t / duration);      // weight from foot to foot
+    const float shift = std::sin(kTwoPi * t / duration);          // weight from foot to foot
     const float breath = std::sin(kTwoPi * 2.0f * t / duration);  // two breaths per loop
     Pose pose = BindPose();
     pose.hips_translation = glm::vec3(0.018f * shift, 0.972f - 0.004f * std::abs(shift), 0.0f);
@@ -230,11 +244,13 @@ Clip Idle() {
     pose.rotation[kSpine] = Axis(1.2f * shift, kZ) * Axis(-0.6f * breath, kX);
     pose.rotation[kChest] = Axis(0.8f * shift, kZ) * Axis(-1.2f * breath, kX);
     pose.rotation[kNeck] = Axis(0.5f * breath, kX);
-    pose.rotation[kHead] = Axis(6.0f * std::sin(kTwoPi * t / duration + 1.0f), kY) * Axis(0.5f * breath, kX);
+    pose.rotation[kHead] =
+        Axis(6.0f * std::sin(kTwoPi * t / duration + 1.0f), kY) * Axis(0.5f * breath, kX);
     for (int side = 0; side < 2; ++side) {
       const float s = side == 0 ? 1.0f : -1.0f;
       pose.rotation[Side(kShoulderL, kShoulderR, side)] = Axis(s * 1.5f * (breath + 1.0f), kZ);
-      PoseArm(pose, side, 2.0f * std::sin(kTwoPi * t / duration + side), 10.0f + 2.0f * breath, -3.0f);
+      PoseArm(pose, side, 2.0f * std::sin(kTwoPi * t / duration + side), 10.0f + 2.0f * breath,
+              -3.0f);
       pose.rotation[Side(kHandL, kHandR, side)] = Axis(-8.0f, kX);
       SolveLeg(pose, side, FootTarget{glm::vec3(s * kFootX, 0.08f, 0.0f), 0.0f, 0.0f});
     }
@@ -303,8 +319,13 @@ Clip Jump() {
     } else {
       hips_y = Ease({{touchdown, launch_height}, {1.08f, 0.82f}, {duration, 0.975f}}, t);
     }
-    const float crouch = Ease({{0.0f, 0.0f}, {0.38f, 1.0f}, {0.52f, 0.0f}, {touchdown, 0.0f},
-                               {1.08f, 0.8f}, {duration, 0.0f}}, t);
+    const float crouch = Ease({{0.0f, 0.0f},
+                               {0.38f, 1.0f},
+                               {0.52f, 0.0f},
+                               {touchdown, 0.0f},
+                               {1.08f, 0.8f},
+                               {duration, 0.0f}},
+                              t);
     pose.hips_translation = glm::vec3(0.0f, hips_y, 0.02f * crouch);
     pose.rotation[kHips] = Axis(22.0f * crouch, kX);
     pose.rotation[kSpine] = Axis(8.0f * crouch, kX);
@@ -312,14 +333,27 @@ Clip Jump() {
     pose.rotation[kNeck] = Axis(-14.0f * crouch, kX);
     pose.rotation[kHead] = Axis(-12.0f * crouch, kX);
     // Arms: back in the crouch, flung up at launch, forward for balance on landing.
-    const float swing = Ease({{0.0f, 0.0f}, {0.38f, 45.0f}, {0.60f, -140.0f}, {0.85f, -90.0f},
-                              {1.05f, -35.0f}, {duration, 0.0f}}, t);
-    const float elbow = Ease({{0.0f, 8.0f}, {0.38f, 15.0f}, {0.60f, 25.0f}, {1.05f, 35.0f}, {duration, 8.0f}}, t);
+    const float swing = Ease({{0.0f, 0.0f},
+                              {0.38f, 45.0f},
+                              {0.60f, -140.0f},
+                              {0.85f, -90.0f},
+                              {1.05f, -35.0f},
+                              {duration, 0.0f}},
+                             t);
+    const float elbow =
+        Ease({{0.0f, 8.0f}, {0.38f, 15.0f}, {0.60f, 25.0f}, {1.05f, 35.0f}, {duration, 8.0f}}, t);
     const float spread = Ease({{0.0f, 0.0f}, {0.60f, 12.0f}, {duration, 0.0f}}, t);
     // Feet: planted, then pushing off the balls, pointing down in the air, landing toes first.
-    const float pitch = Ease({{0.0f, 0.0f}, {0.42f, 0.0f}, {takeoff, -32.0f}, {0.75f, -20.0f},
-                              {touchdown, -30.0f}, {1.02f, 0.0f}, {duration, 0.0f}}, t);
-    const float tuck = t > takeoff && t < touchdown ? 0.14f * std::sin(kPi * (t - takeoff) / flight) : 0.0f;
+    const float pitch = Ease({{0.0f, 0.0f},
+                              {0.42f, 0.0f},
+                              {takeoff, -32.0f},
+                              {0.75f, -20.0f},
+                              {touchdown, -30.0f},
+                              {1.02f, 0.0f},
+                              {duration, 0.0f}},
+                             t);
+    const float tuck =
+        t > takeoff && t < touchdown ? 0.14f * std::sin(kPi * (t - takeoff) / flight) : 0.0f;
     std::array<FootTarget, 2> feet;
     for (int side = 0; side < 2; ++side) {
       PoseArm(pose, side, swing, elbow, spread);
@@ -346,7 +380,8 @@ Clip Wave() {
   const float duration = 2.4f;
   Clip clip = Sample("wave", duration, 72, false, 0.0f, [=](float t) {
     const float raise = Ease({{0.0f, 0.0f}, {0.5f, 1.0f}, {1.9f, 1.0f}, {duration, 0.0f}}, t);
-    const float waving = Ease({{0.0f, 0.0f}, {0.45f, 0.0f}, {0.6f, 1.0f}, {1.8f, 1.0f}, {1.95f, 0.0f}}, t);
+    const float waving =
+        Ease({{0.0f, 0.0f}, {0.45f, 0.0f}, {0.6f, 1.0f}, {1.8f, 1.0f}, {1.95f, 0.0f}}, t);
     const float beat = std::sin(kTwoPi * 2.0f * (t - 0.5f));  // two waves a second
     Pose pose = BindPose();
     pose.rotation[kShoulderR] = Axis(-12.0f * raise, kZ);
@@ -367,8 +402,10 @@ std::vector<Clip> AuthorClips() {
   const Gait walk = WalkGait(), run = RunGait();
   std::vector<Clip> clips;
   clips.push_back(Idle());
-  clips.push_back(Sample("walk", walk.cycle, 30, true, walk.speed, [&](float t) { return GaitPose(walk, t); }));
-  clips.push_back(Sample("run", run.cycle, 28, true, run.speed, [&](float t) { return GaitPose(run, t); }));
+  clips.push_back(
+      Sample("walk", walk.cycle, 30, true, walk.speed, [&](float t) { return GaitPose(walk, t); }));
+  clips.push_back(
+      Sample("run", run.cycle, 28, true, run.speed, [&](float t) { return GaitPose(run, t); }));
   clips.push_back(Jump());
   clips.push_back(Wave());
   return clips;

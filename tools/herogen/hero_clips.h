@@ -18,12 +18,12 @@ namespace herogen {
 struct Clip {
   std::string name;
   float duration = 0.0f;
-  float ground_speed = 0.0f;     // metres per second the game should move the character
+  float ground_speed = 0.0f;  // metres per second the game should move the character
   bool looping = false;
-  std::vector<int> joints;       // joints with rotation channels, in skeleton order
-  bool moves_hips = true;        // whether the hips get a translation channel
-  std::vector<float> times;      // ascending, first 0, last = duration
-  std::vector<Pose> poses;       // one per time
+  std::vector<int> joints;   // joints with rotation channels, in skeleton order
+  bool moves_hips = true;    // whether the hips get a translation channel
+  std::vector<float> times;  // ascending, first 0, last = duration
+  std::vector<Pose> poses;   // one per time
 };
 
 // idle, walk, run, jump, wave (in that order).

@@ -49,10 +49,10 @@ class MeshBuilder {
         const float around = static_cast<float>(k) / tube.segments;
         const float a = around * 2.0f * kPi;
         const float c = -std::cos(a), s = std::sin(a);
-        const glm::vec3 p = centre + tube.side * (s * ring.half_width) +
-                            tube.front * (c * ring.half_depth);
-        const glm::vec3 n = glm::normalize(tube.side * (s / ring.half_width) +
-                                           tube.front * (c / ring.half_depth));
+        const glm::vec3 p =
+            centre + tube.side * (s * ring.half_width) + tube.front * (c * ring.half_depth);
+        const glm::vec3 n =
+            glm::normalize(tube.side * (s / ring.half_width) + tube.front * (c / ring.half_depth));
         AddVertex(p, n, Uv(tube.rect, around, along), tube.weights(p, ring.along_m));
       }
     }
@@ -116,7 +116,9 @@ class MeshBuilder {
 
 // Ring profiles are tables of (distance, half width, half depth) measured from real proportions
 // of a 1.8 m adult and smoothed by eye.
-std::vector<Ring> Profile(std::initializer_list<Ring> rings) { return std::vector<Ring>(rings); }
+std::vector<Ring> Profile(std::initializer_list<Ring> rings) {
+  return std::vector<Ring>(rings);
+}
 
 SkinWeights Only(int joint) {
   SkinWeights w;
@@ -134,9 +136,9 @@ void AddTorso(MeshBuilder& b) {
   t.segments = 28;
   // Top (neck base) to bottom (crotch); distances are metres below y = 1.50.
   t.rings = Profile({{0.00f, 0.060f, 0.055f},
-                     {0.02f, 0.110f, 0.075f},
-                     {0.05f, 0.170f, 0.090f},
-                     {0.08f, 0.190f, 0.100f, {0.0f, 0.0f, 0.005f}},
+                     {0.015f, 0.120f, 0.078f},
+                     {0.035f, 0.172f, 0.092f},
+                     {0.065f, 0.190f, 0.100f, {0.0f, 0.0f, 0.005f}},
                      {0.13f, 0.185f, 0.110f, {0.0f, 0.0f, 0.012f}},
                      {0.20f, 0.170f, 0.118f, {0.0f, 0.0f, 0.018f}},
                      {0.28f, 0.155f, 0.112f, {0.0f, 0.0f, 0.014f}},
@@ -154,13 +156,15 @@ void AddTorso(MeshBuilder& b) {
     const float bands[] = {0.06f, 0.07f, 0.03f};
     SkinWeights w = ChainWeights(p.y, chain, heights, bands, 4);
     // The tops of the shoulders follow the collar bones.
-    const float shoulder = 0.8f * SmoothStep(1.30f, 1.44f, p.y) * SmoothStep(0.08f, 0.17f, std::abs(p.x));
+    const float shoulder =
+        0.8f * SmoothStep(1.30f, 1.44f, p.y) * SmoothStep(0.08f, 0.17f, std::abs(p.x));
     if (shoulder > 0.0f) {
       w.Scale(1.0f - shoulder);
       w.Add(p.x > 0.0f ? kShoulderL : kShoulderR, shoulder);
     }
     // The seat and crotch follow the thighs a little so a raised knee does not tear the pelvis.
-    const float thigh = 0.5f * (1.0f - SmoothStep(0.84f, 0.96f, p.y)) * SmoothStep(0.0f, 0.07f, std::abs(p.x));
+    const float thigh =
+        0.5f * (1.0f - SmoothStep(0.84f, 0.96f, p.y)) * SmoothStep(0.0f, 0.07f, std::abs(p.x));
     if (thigh > 0.0f) {
       w.Scale(1.0f - thigh);
       w.Add(p.x > 0.0f ? kUpperLegL : kUpperLegR, thigh);
@@ -178,7 +182,9 @@ void AddNeckAndHead(MeshBuilder& b) {
   neck.front = {0.0f, 0.0f, 1.0f};
   neck.rect = kNeckRect;
   neck.segments = 16;
-  neck.rings = Profile({{0.00f, 0.058f, 0.052f}, {0.06f, 0.050f, 0.048f}, {0.13f, 0.048f, 0.046f},
+  neck.rings = Profile({{0.00f, 0.058f, 0.052f},
+                        {0.06f, 0.050f, 0.048f},
+                        {0.13f, 0.048f, 0.046f},
                         {0.17f, 0.050f, 0.050f}});
   neck.start_cap = -1.0f;
   neck.end_cap = -1.0f;
@@ -210,9 +216,11 @@ void AddNeckAndHead(MeshBuilder& b) {
     const float round = std::sin(theta);
     const float jaw = 1.0f - 0.35f * SmoothStep(0.55f, 1.0f, t);  // the jaw narrows the chin
     const float chin_forward = -0.012f + 0.02f * SmoothStep(0.5f, 1.0f, t);
-    const float along = span * (std::cos(theta0) - std::cos(theta)) /
-                        (std::cos(theta0) - std::cos(theta1));
-    head.rings.push_back({along, 0.088f * round * jaw, 0.104f * round * (0.85f + 0.15f * jaw),
+    const float along =
+        span * (std::cos(theta0) - std::cos(theta)) / (std::cos(theta0) - std::cos(theta1));
+    head.rings.push_back({along,
+                          0.088f * round * jaw,
+                          0.104f * round * (0.85f + 0.15f * jaw),
                           {0.0f, 0.0f, chin_forward}});
   }
   head.start_cap = crown_gap;

@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     } else if (arg == "--time" && has_value) {
       char* end = nullptr;
       time = std::strtof(argv[++i], &end);
-      if (end == argv[i] || *end != '\0') return Fail(std::string("--time needs a number, got '") + argv[i] + "'");
+      if (end == argv[i] || *end != '\0')
+        return Fail(std::string("--time needs a number, got '") + argv[i] + "'");
     } else {
       PrintUsage(stderr);
       return Fail("unexpected argument '" + arg + "'" + (has_value ? "" : " (or a missing value)"));

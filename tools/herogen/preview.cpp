@@ -37,12 +37,13 @@ bool WritePreview(const HeroMesh& mesh, const RgbImage& texture, const Pose& pos
     normals[i] = glm::normalize(glm::vec3(m * glm::vec4(mesh.normals[i], 0.0f)));
   }
 
-  const Panel panels[] = {{{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}},   // front
+  const Panel panels[] = {{{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}},    // front
                           {{0.0f, 0.0f, -1.0f}, {1.0f, 0.0f, 0.0f}}};  // the hero's left side
   const int width = panel_size * 2, height = panel_size;
   std::vector<uint8_t> image(static_cast<size_t>(width) * height * 3, 235);
-  std::vector<float> depth(static_cast<size_t>(width) * height, std::numeric_limits<float>::lowest());
-  const float scale = panel_size / 2.1f;  // pixels per metre
+  std::vector<float> depth(static_cast<size_t>(width) * height,
+                           std::numeric_limits<float>::lowest());
+  const float scale = panel_size / 2.5f;  // pixels per metre
   const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.8f, 0.6f));
 
   for (int p = 0; p < 2; ++p) {
@@ -60,13 +61,17 @@ bool WritePreview(const HeroMesh& mesh, const RgbImage& texture, const Pose& pos
     }
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       const int ia = mesh.indices[t], ib = mesh.indices[t + 1], ic = mesh.indices[t + 2];
-      const glm::vec3 a = project(positions[ia]), b = project(positions[ib]), c = project(positions[ic]);
+      const glm::vec3 a = project(positions[ia]), b = project(positions[ib]),
+                      c = project(positions[ic]);
       const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
       if (std::abs(area) < 1e-8f) continue;
-      const int min_x = std::max(p * panel_size, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
-      const int max_x = std::min((p + 1) * panel_size - 1, static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
+      const int min_x =
+          std::max(p * panel_size, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
+      const int max_x = std::min((p + 1) * panel_size - 1,
+                                 static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}))));
       const int min_y = std::max(0, static_cast<int>(std::floor(std::min({a.y, b.y, c.y}))));
-      const int max_y = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
+      const int max_y =
+          std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}))));
       for (int y = min_y; y <= max_y; ++y) {
         for (int x = min_x; x <= max_x; ++x) {
           const float px = x + 0.5f, py = y + 0.5f;
@@ -81,11 +86,14 @@ bool WritePreview(const HeroMesh& mesh, const RgbImage& texture, const Pose& pos
           const glm::vec2 uv = wa * mesh.uvs[ia] + wb * mesh.uvs[ib] + wc * mesh.uvs[ic];
           const int tx = std::clamp(static_cast<int>(uv.x * texture.width), 0, texture.width - 1);
           const int ty = std::clamp(static_cast<int>(uv.y * texture.height), 0, texture.height - 1);
-          const uint8_t* texel = &texture.pixels[(static_cast<size_t>(ty) * texture.width + tx) * 3];
-          const glm::vec3 normal = glm::normalize(wa * normals[ia] + wb * normals[ib] + wc * normals[ic]);
+          const uint8_t* texel =
+              &texture.pixels[(static_cast<size_t>(ty) * texture.width + tx) * 3];
+          const glm::vec3 normal =
+              glm::normalize(wa * normals[ia] + wb * normals[ib] + wc * normals[ic]);
           const float shade = 0.35f + 0.65f * std::max(0.0f, glm::dot(normal, light));
           uint8_t* out = &image[(static_cast<size_t>(y) * width + x) * 3];
-          for (int ch = 0; ch < 3; ++ch) out[ch] = static_cast<uint8_t>(std::min(255.0f, texel[ch] * shade));
+          for (int ch = 0; ch < 3; ++ch)
+            out[ch] = static_cast<uint8_t>(std::min(255.0f, texel[ch] * shade));
         }
       }
     }

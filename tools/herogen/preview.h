@@ -3,7 +3,7 @@
 //
 // It skins the mesh on the CPU (linear blend of the four palette matrices, like the runtime
 // shader), shades with one directional light and the painted texture, and keeps a depth buffer.
-// The image is two square panels (front, then right side), each spanning 2.1 m of height with a
+// The image is two square panels (front, then right side), each spanning 2.5 m of height with a
 // line at ground level. Meant for eyeballing the model and its poses; not part of the content.
 
 #include <string>

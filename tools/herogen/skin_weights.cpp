@@ -26,10 +26,14 @@ void SkinWeights::Scale(float factor) {
 VertexSkin Finish(const SkinWeights& gathered) {
   std::array<int, SkinWeights::kMaxGathered> order{};
   for (int i = 0; i < gathered.count; ++i) order[i] = i;
-  std::sort(order.begin(), order.begin() + gathered.count, [&](int a, int b) {
+  // Insertion sort: strongest first, lower joint index first on ties.
+  auto before = [&](int a, int b) {
     if (gathered.weight[a] != gathered.weight[b]) return gathered.weight[a] > gathered.weight[b];
     return gathered.joint[a] < gathered.joint[b];
-  });
+  };
+  for (int i = 1; i < gathered.count; ++i) {
+    for (int k = i; k > 0 && before(order[k], order[k - 1]); --k) std::swap(order[k], order[k - 1]);
+  }
   const int kept = std::min(gathered.count, 4);
   float total = 0.0f;
   for (int i = 0; i < kept; ++i) total += gathered.weight[order[i]];
@@ -60,10 +64,9 @@ SkinWeights ChainWeights(float along, const int* joints, const float* boundaries
   SkinWeights w;
   float reached = 1.0f;
   for (int k = 0; k < joint_count; ++k) {
-    const float past_next =
-        k + 1 < joint_count
-            ? SmoothStep(boundaries[k] - half_widths[k], boundaries[k] + half_widths[k], along)
-            : 1.0f;
+    const float past_next = k + 1 < joint_count ? SmoothStep(boundaries[k] - half_widths[k],
+                                                             boundaries[k] + half_widths[k], along)
+                                                : 1.0f;
     const float share = k + 1 < joint_count ? reached * (1.0f - past_next) : reached;
     w.Add(joints[k], share);
     reached *= past_next;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include <glm/glm.hpp>
 #include <stb/stb_image_write.h>
+#include <glm/glm.hpp>
 
 #include "skin_weights.h"
 #include "uv_layout.h"
@@ -57,10 +57,14 @@ float Ellipse(float x, float y, float cx, float cy, float rx, float ry, float so
   return 1.0f - SmoothStep(1.0f - soft, 1.0f + soft, d);
 }
 
-Color Mix(const Color& a, const Color& b, float t) { return a + (b - a) * std::clamp(t, 0.0f, 1.0f); }
+Color Mix(const Color& a, const Color& b, float t) {
+  return a + (b - a) * std::clamp(t, 0.0f, 1.0f);
+}
 
 // How much a point faces forward: 1 at the front (around 0.5), -1 at the back.
-float Frontness(float around) { return -std::cos(around * 2.0f * kPi); }
+float Frontness(float around) {
+  return -std::cos(around * 2.0f * kPi);
+}
 
 Color PaintHead(float around, float along) {
   const float y = kHeadRingTopY - along * (kHeadRingTopY - kHeadRingBottomY);
@@ -70,7 +74,8 @@ Color PaintHead(float around, float along) {
 
   // Cheeks blush a little and the eye sockets sit in slight shade.
   for (float side : {1.0f, -1.0f}) {
-    c = Mix(c, Color(0.88f, 0.52f, 0.46f), 0.35f * Ellipse(fx, y, side * 0.045f, 1.655f, 0.018f, 0.014f, 0.6f));
+    c = Mix(c, Color(0.88f, 0.52f, 0.46f),
+            0.35f * Ellipse(fx, y, side * 0.045f, 1.655f, 0.018f, 0.014f, 0.6f));
     c *= 1.0f - 0.10f * Ellipse(fx, y, side * 0.032f, 1.697f, 0.022f, 0.014f, 0.6f);
   }
   if (front > 0.4f) {
@@ -79,7 +84,8 @@ Color PaintHead(float around, float along) {
       c = Mix(c, Color(0.96f, 0.95f, 0.92f), Ellipse(fx, y, ex, ey, 0.0135f, 0.0078f));
       c = Mix(c, Color(0.30f, 0.45f, 0.22f), Ellipse(fx, y, ex, ey, 0.0060f, 0.0060f));
       c = Mix(c, Color(0.04f, 0.03f, 0.03f), Ellipse(fx, y, ex, ey, 0.0030f, 0.0030f));
-      c = Mix(c, Color(1.0f, 1.0f, 1.0f), Ellipse(fx, y, ex + 0.0018f, ey + 0.0018f, 0.0011f, 0.0011f));
+      c = Mix(c, Color(1.0f, 1.0f, 1.0f),
+              Ellipse(fx, y, ex + 0.0018f, ey + 0.0018f, 0.0011f, 0.0011f));
       // Upper lid line and brow.
       c = Mix(c, Color(0.25f, 0.16f, 0.12f), Ellipse(fx, y, ex, ey + 0.0072f, 0.014f, 0.0016f));
       const float arch = 1.716f + 0.004f * (1.0f - ((fx - ex) / 0.02f) * ((fx - ex) / 0.02f));
@@ -92,7 +98,8 @@ Color PaintHead(float around, float along) {
     c *= 1.0f - 0.25f * Ellipse(fx, y, 0.0f, 1.652f, 0.012f, 0.004f, 0.5f);
   }
   // Short hair: the hairline drops from the forehead to the nape, with a ragged fringe.
-  const float hairline = 1.752f - 0.052f * (1.0f - front) + 0.005f * std::sin(around * 2.0f * kPi * 13.0f);
+  const float hairline =
+      1.752f - 0.052f * (1.0f - front) + 0.005f * std::sin(around * 2.0f * kPi * 13.0f);
   const float hair = SmoothStep(hairline - 0.004f, hairline + 0.004f, y);
   const Color strands = kHair * (0.8f + 0.4f * ValueNoise(around * 160.0f, along * 6.0f, 11));
   return Mix(c, strands, hair);
@@ -119,7 +126,8 @@ Color PaintTorso(float around, float along) {
     Color c = TrouserColor(x, y);
     const float seam = std::min(std::abs(around - 0.25f), std::abs(around - 0.75f));
     c *= 1.0f - 0.25f * (1.0f - SmoothStep(0.002f, 0.006f, seam));
-    if (front > 0.95f && y > 0.86f) c *= 1.0f - 0.2f * (1.0f - SmoothStep(0.001f, 0.004f, std::abs(around - 0.505f)));
+    if (front > 0.95f && y > 0.86f)
+      c *= 1.0f - 0.2f * (1.0f - SmoothStep(0.001f, 0.004f, std::abs(around - 0.505f)));
     return c;
   }
   if (y < 1.004f) {
@@ -146,6 +154,7 @@ Color PaintTorso(float around, float along) {
 Color PaintArm(float around, float along) {
   const float length = 0.60f;
   const float d = along * length;
+  if (d < 0.03f) return kShirt;  // the rounded top of the shoulder
   if (d < 0.17f) return ShirtColor(around * 0.35f, 1.5f - d);
   if (d < 0.185f) return kShirt * 0.6f;  // sleeve hem
   return kSkin * Mottle(around * 12.0f, d * 30.0f, 17, 0.05f);
@@ -178,7 +187,7 @@ Color PaintFoot(float around, float along) {
   const float top = Frontness(around);  // 1 on the shoe's top, -1 under the sole
   Color c = kShoe * Mottle(around * 20.0f, along * 20.0f, 29, 0.06f);
   if (along > 0.82f) c = Mix(c, kSole, 0.8f);  // rubber toe cap
-  if (along < 0.12f) c *= 0.75f;              // heel counter
+  if (along < 0.12f) c *= 0.75f;               // heel counter
   if (top > 0.75f && along > 0.30f && along < 0.68f) {
     const float lace = std::fmod(along * 40.0f, 1.0f);
     if (lace < 0.45f) c = Color(0.95f, 0.95f, 0.92f);
@@ -196,13 +205,17 @@ struct Region {
   Color (*paint)(float around, float along);
 };
 
-Color PaintSkin(float around, float along) { return kSkin * Mottle(around * 8.0f, along * 8.0f, 31, 0.03f); }
+Color PaintSkin(float around, float along) {
+  return kSkin * Mottle(around * 8.0f, along * 8.0f, 31, 0.03f);
+}
 
 const Region kRegions[] = {{kHeadRect, PaintHead}, {kTorsoRect, PaintTorso}, {kArmRect, PaintArm},
                            {kHandRect, PaintHand}, {kNeckRect, PaintNeck},   {kLegRect, PaintLeg},
                            {kFootRect, PaintFoot}, {kSkinRect, PaintSkin}};
 
-uint8_t ToByte(float v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+uint8_t ToByte(float v) {
+  return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
 
 void AppendBytes(void* context, void* data, int size) {
   auto* out = static_cast<std::vector<uint8_t>*>(context);
