@@ -215,6 +215,21 @@ void AddAnimation(tinygltf::Model& model, ModelBuilder& b, const Clip& clip) {
   model.animations.push_back(animation);
 }
 
+// True when the file exists and is as long as its GLB header says.
+bool HasDeclaredLength(const std::string& path) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return false;
+  unsigned char header[12] = {};
+  const bool read = std::fread(header, 1, sizeof(header), file) == sizeof(header);
+  std::fseek(file, 0, SEEK_END);
+  const long size = std::ftell(file);
+  std::fclose(file);
+  const unsigned long declared = header[8] | (header[9] << 8) | (header[10] << 16) |
+                                 (static_cast<unsigned long>(header[11]) << 24);
+  return read && std::memcmp(header, "glTF", 4) == 0 && size >= 0 &&
+         declared == static_cast<unsigned long>(size);
+}
+
 }  // namespace
 
 tinygltf::Model BuildGltfModel(const HeroMesh& mesh, const std::vector<uint8_t>& png,
@@ -244,6 +259,13 @@ bool WriteGlbAtomically(const tinygltf::Model& model, const std::string& path, s
                                    /*prettyPrint=*/false, /*writeBinary=*/true)) {
     std::remove(temporary.c_str());
     *error = path + ": cannot write the glTF binary (is the folder writable?)";
+    return false;
+  }
+  // The writer does not report a short write (a full disk), so compare the length the GLB header
+  // declares with what reached the disk before putting the file in place.
+  if (!HasDeclaredLength(temporary)) {
+    std::remove(temporary.c_str());
+    *error = path + ": the written file is incomplete (disk full?)";
     return false;
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {

@@ -122,6 +122,7 @@ struct Gait {
   float arm_forward;    // mean forward offset of the arm swing, degrees
   float elbow;          // mean elbow bend, degrees
   float elbow_swing;    // extra bend on the forward swing, degrees
+  float finger_curl;    // degrees
 };
 
 constexpr float kFootX = 0.095f;
@@ -171,6 +172,11 @@ void PoseArm(Pose& pose, int side, float swing, float elbow, float spread) {
   pose.rotation[Side(kLowerArmL, kLowerArmR, side)] = Axis(-elbow, kX);
 }
 
+// Curls the fingers towards the palm (the palms face the thighs in the bind pose).
+void CurlFingers(Pose& pose, int side, float degrees) {
+  pose.rotation[Side(kFingersL, kFingersR, side)] = Axis(side == 0 ? -degrees : degrees, kZ);
+}
+
 Pose GaitPose(const Gait& g, float t) {
   const float phase = Wrap(t / g.cycle);
   const float c = std::cos(kTwoPi * phase);  // +1 when the left foot strikes, -1 for the right
@@ -204,6 +210,7 @@ Pose GaitPose(const Gait& g, float t) {
     const float elbow = g.elbow + g.elbow_swing * std::max(0.0f, -cs);
     PoseArm(pose, side, g.arm_swing * cs - g.arm_forward, elbow, 2.0f);
     pose.rotation[Side(kShoulderL, kShoulderR, side)] = Axis(2.0f * cs, kX);
+    CurlFingers(pose, side, g.finger_curl);
   }
   return pose;
 }
@@ -252,6 +259,7 @@ Clip Idle() {
       PoseArm(pose, side, 2.0f * std::sin(kTwoPi * t / duration + side), 10.0f + 2.0f * breath,
               -3.0f);
       pose.rotation[Side(kHandL, kHandR, side)] = Axis(-8.0f, kX);
+      CurlFingers(pose, side, 15.0f + 3.0f * breath);
       SolveLeg(pose, side, FootTarget{glm::vec3(s * kFootX, 0.08f, 0.0f), 0.0f, 0.0f});
     }
     return pose;
@@ -277,6 +285,7 @@ Gait WalkGait() {
   g.arm_forward = 3.0f;
   g.elbow = 12.0f;
   g.elbow_swing = 14.0f;
+  g.finger_curl = 20.0f;
   return g;
 }
 
@@ -299,6 +308,7 @@ Gait RunGait() {
   g.arm_forward = 8.0f;
   g.elbow = 80.0f;
   g.elbow_swing = 15.0f;
+  g.finger_curl = 75.0f;  // loose fists
   return g;
 }
 
@@ -357,6 +367,7 @@ Clip Jump() {
     std::array<FootTarget, 2> feet;
     for (int side = 0; side < 2; ++side) {
       PoseArm(pose, side, swing, elbow, spread);
+      CurlFingers(pose, side, 15.0f);
       FootTarget& foot = feet[side];
       const glm::vec3 toe_joint(side == 0 ? kFootX : -kFootX, 0.03f, kToeJoint.z);
       foot.pitch = pitch;
@@ -388,10 +399,11 @@ Clip Wave() {
     pose.rotation[kUpperArmR] = Axis(-15.0f * raise, kX) * Axis(-72.0f * raise, kZ);
     pose.rotation[kLowerArmR] = Axis(-(88.0f * raise + 24.0f * beat * waving), kZ);
     pose.rotation[kHandR] = Axis(-10.0f * beat * waving, kZ) * Axis(-90.0f * raise, kY);
+    pose.rotation[kFingersR] = Axis(-8.0f * beat * waving + 10.0f * (1.0f - raise), kZ);
     return pose;
   });
   // Upper body only: the right arm's chain, so the clip layers over a walk.
-  clip.joints = {kShoulderR, kUpperArmR, kLowerArmR, kHandR};
+  clip.joints = {kShoulderR, kUpperArmR, kLowerArmR, kHandR, kFingersR};
   clip.moves_hips = false;
   return clip;
 }

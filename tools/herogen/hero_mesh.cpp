@@ -264,6 +264,7 @@ void AddArm(MeshBuilder& b, float side) {
   const int upper = side > 0 ? kUpperArmL : kUpperArmR;
   const int lower = side > 0 ? kLowerArmL : kLowerArmR;
   const int hand = side > 0 ? kHandL : kHandR;
+  const int fingers = side > 0 ? kFingersL : kFingersR;
   const glm::vec3 top = BindPosition(upper);
   const glm::vec3 wrist = BindPosition(hand);
   const glm::vec3 axis = glm::normalize(wrist - top);
@@ -315,10 +316,10 @@ void AddArm(MeshBuilder& b, float side) {
   palm.start_cap = -1.0f;
   palm.end_cap = 0.015f;
   palm.weights = [=](const glm::vec3&, float along) {
-    const int chain[] = {lower, hand};
-    const float at[] = {0.015f};
-    const float bands[] = {0.02f};
-    return ChainWeights(along, chain, at, bands, 2);
+    const int chain[] = {lower, hand, fingers};
+    const float at[] = {0.015f, 0.11f};
+    const float bands[] = {0.02f, 0.02f};
+    return ChainWeights(along, chain, at, bands, 3);
   };
   b.AddTube(palm);
 

@@ -23,10 +23,12 @@ std::array<JointInfo, kJointCount> MakeJoints() {
   j[kUpperArmL] = {"upper_arm_l", kShoulderL, {0.145f, 0.0f, 0.0f}};
   j[kLowerArmL] = {"lower_arm_l", kUpperArmL, ArmSegment(0.29f, 1.0f)};
   j[kHandL] = {"hand_l", kLowerArmL, ArmSegment(0.26f, 1.0f)};
+  j[kFingersL] = {"fingers_l", kHandL, ArmSegment(0.095f, 1.0f)};
   j[kShoulderR] = {"shoulder_r", kChest, {-0.04f, 0.17f, 0.0f}};
   j[kUpperArmR] = {"upper_arm_r", kShoulderR, {-0.145f, 0.0f, 0.0f}};
   j[kLowerArmR] = {"lower_arm_r", kUpperArmR, ArmSegment(0.29f, -1.0f)};
   j[kHandR] = {"hand_r", kLowerArmR, ArmSegment(0.26f, -1.0f)};
+  j[kFingersR] = {"fingers_r", kHandR, ArmSegment(0.095f, -1.0f)};
   j[kUpperLegL] = {"upper_leg_l", kHips, {0.095f, -0.06f, 0.0f}};
   j[kLowerLegL] = {"lower_leg_l", kUpperLegL, {0.0f, -0.44f, 0.0f}};
   j[kFootL] = {"foot_l", kLowerLegL, {0.0f, -0.40f, 0.0f}};
