@@ -136,7 +136,7 @@ void AddTorso(MeshBuilder& b) {
   t.segments = 28;
   // Top (neck base) to bottom (crotch); distances are metres below y = 1.50.
   t.rings = Profile({{0.00f, 0.060f, 0.055f},
-                     {0.015f, 0.120f, 0.078f},
+                     {0.015f, 0.130f, 0.080f},
                      {0.035f, 0.172f, 0.092f},
                      {0.065f, 0.190f, 0.100f, {0.0f, 0.0f, 0.005f}},
                      {0.13f, 0.185f, 0.110f, {0.0f, 0.0f, 0.012f}},
@@ -182,10 +182,10 @@ void AddNeckAndHead(MeshBuilder& b) {
   neck.front = {0.0f, 0.0f, 1.0f};
   neck.rect = kNeckRect;
   neck.segments = 16;
-  neck.rings = Profile({{0.00f, 0.058f, 0.052f},
-                        {0.06f, 0.050f, 0.048f},
-                        {0.13f, 0.048f, 0.046f},
-                        {0.17f, 0.050f, 0.050f}});
+  neck.rings = Profile({{0.00f, 0.064f, 0.058f},
+                        {0.06f, 0.056f, 0.053f},
+                        {0.13f, 0.053f, 0.050f},
+                        {0.17f, 0.054f, 0.052f}});
   neck.start_cap = -1.0f;
   neck.end_cap = -1.0f;
   neck.weights = [](const glm::vec3& p, float) {
