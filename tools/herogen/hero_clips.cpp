@@ -144,7 +144,7 @@ FootTarget GaitFoot(const Gait& g, float phase, float x) {
       f.ankle = pivot - ToesUp(f.pitch) * kHeelContact;
     } else {
       const float rise = s > g.push_start ? (s - g.push_start) / (1.0f - g.push_start) : 0.0f;
-      f.pitch = g.push_pitch * rise * rise * (3.0f - 2.0f * rise) * 1.0f;
+      f.pitch = g.push_pitch * SmoothStep(0.0f, 1.0f, rise);
       const glm::vec3 pivot = glm::vec3(x, 0.0f, heel_z) + kHeelToToeJoint;
       f.ankle = pivot - ToesUp(f.pitch) * kToeJoint;
       f.toes = -f.pitch;  // the toes stay flat on the ground
@@ -188,7 +188,7 @@ Pose GaitPose(const Gait& g, float t) {
   const float yaw = -g.pelvis_yaw * c;
   const float sway = 0.012f * std::sin(kTwoPi * (phase + 0.15f));
   pose.rotation[kHips] = Axis(yaw, kY) * Axis(g.lean, kX);
-  pose.rotation[kSpine] = Axis(-yaw * 1.0f, kY) * Axis(-0.3f * g.lean, kX);
+  pose.rotation[kSpine] = Axis(-yaw, kY) * Axis(-0.3f * g.lean, kX);
   pose.rotation[kChest] = Axis(-yaw * 0.9f, kY) * Axis(0.15f * g.lean, kX);
   pose.rotation[kNeck] = Axis(yaw * 0.5f, kY) * Axis(-0.4f * g.lean, kX);
   pose.rotation[kHead] = Axis(yaw * 0.4f, kY) * Axis(-0.4f * g.lean, kX);

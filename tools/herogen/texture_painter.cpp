@@ -120,7 +120,7 @@ Color TrouserColor(float x, float y) {
 
 Color PaintTorso(float around, float along) {
   const float y = kTorsoTopY - along * (kTorsoTopY - kTorsoBottomY);
-  const float x = around * 1.0f;  // about one metre round the torso
+  const float x = around;  // the torso is about one metre round, so around is in metres
   const float front = Frontness(around);
   if (y < 0.966f) {
     Color c = TrouserColor(x, y);
