@@ -2,8 +2,8 @@
 // GltfExport: assembles the hero (skeleton, skinned mesh, texture, clips) into a glTF 2.0 model
 // and writes it as a binary .glb through tinygltf's writer.
 //
-// Layout of the model: nodes 0..20 are the joints in skeleton order (hips is the root, local
-// translation per node, no matrices), node 21 is the skinned mesh. One buffer holds every
+// Layout of the model: nodes 0..kJointCount-1 are the joints in skeleton order (hips is the root,
+// local translation per node, no matrices), node kJointCount is the skinned mesh. One buffer holds
 // array: vertex attributes, indices, inverse bind matrices, the PNG image and the animation keys,
 // each in its own 4-byte aligned buffer view. Every clip stores its ground speed in the
 // animation's extras as {"groundSpeed": metres per second}.
