@@ -4,7 +4,7 @@
 //
 // Layout of the model: nodes 0..kJointCount-1 are the joints in skeleton order (hips is the root,
 // local translation per node, no matrices), node kJointCount is the skinned mesh. One buffer holds
-// array: vertex attributes, indices, inverse bind matrices, the PNG image and the animation keys,
+// every array (vertex attributes, indices, inverse bind matrices, the PNG image, animation keys),
 // each in its own 4-byte aligned buffer view. Every clip stores its ground speed in the
 // animation's extras as {"groundSpeed": metres per second}.
 
