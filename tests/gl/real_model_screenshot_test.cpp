@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "engine/content/content_manager.h"
 #include "tools/pipeline/pipeline.h"
 #include "support/image_compare.h"
 #include "support/posed_model_renderer.h"
@@ -32,6 +33,36 @@ std::shared_ptr<const engine::ModelData> Compile(const std::string& file) {
   return std::make_shared<const engine::ModelData>(
       pipeline::CompileModel(std::string(WALKER_SHARED_ASSETS) + "/" + file));
 }
+
+// The project's own hero, generated and compiled at build time, read back through the content
+// manager like the game does: walking, and waving.
+class HeroScreenshot : public ::testing::TestWithParam<std::tuple<const char*, engine::Backend>> {};
+
+TEST_P(HeroScreenshot, MatchesGolden) {
+  engine::ContentManager content(WALKER_CONTENT_DIR);
+  engine::DeviceSettings settings;
+  settings.backend = std::get<1>(GetParam());
+  settings.headless = true;
+  settings.width = 256;
+  settings.height = 256;
+  auto device = engine::GraphicsDevice::Create(settings);
+  testing_support::PoseRequest request;
+  request.model = content.Load<engine::ModelData>("hero");
+  request.clip = std::get<0>(GetParam());
+  request.time = 0.3f;
+  const engine::Image image = testing_support::RenderPosedModel(*device, request);
+  const std::string name = std::string("hero_") + request.clip;
+  engine::SavePng(image, testing_support::TestOutputPath(name + "_" + engine::BackendName(settings.backend) + ".png"));
+  EXPECT_EQ(testing_support::CheckGolden(image, name), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Content, HeroScreenshot,
+    ::testing::Combine(::testing::Values("walk", "wave"),
+                       ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa)),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param)) + "_" + engine::BackendName(std::get<1>(info.param));
+    });
 
 class RealModelScreenshot
     : public ::testing::TestWithParam<std::tuple<Case, engine::Backend>> {};
