@@ -65,8 +65,12 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     const float* times = track.times.data();
     const glm::vec4* values = track.values.data();
 
-    const uint32_t key = FindKey(times, count, time, cursors_[i]);
-    cursors_[i] = key;
+    // The common case, inline: time is still inside the cursor's key interval.
+    uint32_t key = cursors_[i];
+    if (key >= count || time < times[key] || (key + 1 < count && time >= times[key + 1])) {
+      key = FindKey(times, count, time, key);
+      cursors_[i] = key;
+    }
 
     glm::vec4 value;
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;

@@ -106,8 +106,9 @@ void RunUpdates(benchmark::State& state, engine::SamplerKind kind, bool crossFad
     benchmark::ClobberMemory();
   }
   state.counters["joints"] = kJoints;
-  state.counters["ns_per_joint"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kJoints * 1e-9,
+  // Seconds per joint update, printed with an SI prefix (e.g. "25.1ns").
+  state.counters["per_joint"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kJoints,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 

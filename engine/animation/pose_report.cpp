@@ -1,0 +1,91 @@
+#include "engine/animation/pose_report.h"
+
+#include <stdexcept>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/cpu_skinning.h"
+#include "engine/animation/skeleton_validation.h"
+
+namespace engine {
+
+namespace {
+
+void WriteJsonString(std::FILE* out, const std::string& text) {
+  std::fputc('"', out);
+  for (unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      std::fprintf(out, "\\%c", c);
+    } else if (c < 0x20) {
+      std::fprintf(out, "\\u%04x", c);
+    } else {
+      std::fputc(c, out);
+    }
+  }
+  std::fputc('"', out);
+}
+
+}  // namespace
+
+std::vector<PoseFrame> ComputePoseReport(const ModelData& model, int clip,
+                                         const std::vector<float>& times) {
+  const std::string error = ValidateModel(model);
+  if (!error.empty()) throw std::invalid_argument(error);
+  if (clip < 0 || static_cast<size_t>(clip) >= model.skeleton.animations.size()) {
+    throw std::invalid_argument("no clip " + std::to_string(clip));
+  }
+  // The report borrows the model: a non-owning shared_ptr keeps AnimatedModel's interface.
+  AnimatedModel animated(nullptr);
+  animated.Load(std::shared_ptr<const ModelData>(&model, [](const ModelData*) {}));
+  animated.Play(clip, false);
+
+  std::vector<PoseFrame> frames;
+  frames.reserve(times.size());
+  for (float time : times) {
+    animated.Seek(time);
+    animated.UpdateAnimation();
+    PoseFrame frame;
+    frame.time = time;
+    frame.absolute = animated.BonesAbsolute();
+    frame.positions.resize(model.vertices.size());
+    SkinVertices(model.vertices.data(), model.vertices.size(), animated.BonesAnimation().data(),
+                 animated.BoneCount(), frame.positions.data(), nullptr);
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
+                         const std::vector<PoseFrame>& frames,
+                         const std::vector<uint8_t>* isJoint) {
+  const AnimatedModelData& skeleton = model.skeleton;
+  const size_t boneCount = skeleton.BoneCount();
+  const bool filter = isJoint && isJoint->size() == boneCount;
+  std::fprintf(out, "{\"clip\": ");
+  WriteJsonString(out, skeleton.animations.at(clip).name);
+  std::fprintf(out, ", \"duration\": %.9g, \"poses\": [", skeleton.animations[clip].duration);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const PoseFrame& frame = frames[f];
+    std::fprintf(out, "%s\n {\"time\": %.9g, \"joints\": {", f ? "," : "", frame.time);
+    bool first = true;
+    for (size_t b = 0; b < boneCount && b < frame.absolute.size(); ++b) {
+      if (filter && !(*isJoint)[b]) continue;
+      std::fprintf(out, "%s\n  ", first ? "" : ",");
+      first = false;
+      WriteJsonString(
+          out, b < skeleton.boneNames.size() ? skeleton.boneNames[b] : "bone" + std::to_string(b));
+      std::fprintf(out, ": [");
+      const float* m = &frame.absolute[b][0][0];
+      for (int k = 0; k < 16; ++k) std::fprintf(out, "%s%.9g", k ? ", " : "", m[k]);
+      std::fprintf(out, "]");
+    }
+    std::fprintf(out, "},\n  \"vertices\": [");
+    for (size_t v = 0; v < frame.positions.size(); ++v) {
+      const glm::vec3& p = frame.positions[v];
+      std::fprintf(out, "%s[%.9g, %.9g, %.9g]", v ? ", " : "", p.x, p.y, p.z);
+    }
+    std::fprintf(out, "]}");
+  }
+  std::fprintf(out, "\n]}\n");
+}
+
+}  // namespace engine
