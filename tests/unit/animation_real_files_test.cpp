@@ -1,0 +1,197 @@
+// Poses of real exported characters (robot.glb, greenman.glb and its hat from the shared test
+// assets) through the content pipeline and the runtime: plausibility checks that a wrong axis,
+// order or space would break. Skipped when the assets folder or the pipeline is absent.
+
+#include <gtest/gtest.h>
+
+#if __has_include("tools/pipeline/pipeline.h")
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/bone_attachment.h"
+#include "engine/animation/cpu_skinning.h"
+#include "engine/animation/ground_speed.h"
+#include "tools/pipeline/pipeline.h"
+
+namespace {
+
+std::shared_ptr<const engine::ModelData> LoadAsset(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / name;
+  if (!std::filesystem::exists(path)) return nullptr;
+  return std::make_shared<const engine::ModelData>(pipeline::CompileModel(path.string()));
+}
+
+#define LOAD_OR_SKIP(variable, name)                                         \
+  const std::shared_ptr<const engine::ModelData> variable = LoadAsset(name); \
+  if (!variable)                                                             \
+  GTEST_SKIP() << name << " not found in " << WALKER_SHARED_ASSETS           \
+               << " (the shared test assets are not part of the project)"
+
+glm::vec3 Position(const glm::mat4& m) {
+  return glm::vec3(m[3]);
+}
+
+float Height(const engine::ModelData& model) {
+  return model.boundsMax.y - model.boundsMin.y;
+}
+
+TEST(AnimationRealFiles, RobotWalkingFeetAlternateAndHipsStayUp) {
+  LOAD_OR_SKIP(robot, "robot.glb");
+  engine::AnimatedModel model(nullptr);
+  model.Load(robot);
+  ASSERT_EQ(model.BoneCount() >= 43, true);
+  const int hips = model.BoneIndex("Hips");
+  const int left = model.BoneIndex("Foot.L");
+  const int right = model.BoneIndex("Foot.R");
+  ASSERT_GE(hips, 0);
+  ASSERT_GE(left, 0);
+  ASSERT_GE(right, 0);
+  ASSERT_TRUE(model.Play("Robot_Walking"));
+  const float duration = model.ClipData(model.CurrentClip())->duration;
+  ASSERT_GT(duration, 0.2f);
+  const float height = Height(*robot);
+  ASSERT_GT(height, 0.0f);
+
+  // Along the walking direction the feet take turns in front; vertically they take turns lower.
+  int leftLower = 0, rightLower = 0;
+  float maxLead = -1e9f, minLead = 1e9f;
+  glm::vec3 firstGap(0.0f);
+  const int samples = 40;
+  for (int s = 0; s < samples; ++s) {
+    model.Seek(duration * s / samples);
+    model.UpdateAnimation();
+    const glm::vec3 hip = Position(model.BoneAbsolute(hips));
+    const glm::vec3 l = Position(model.BoneAbsolute(left));
+    const glm::vec3 r = Position(model.BoneAbsolute(right));
+    EXPECT_GT(hip.y - robot->boundsMin.y, 0.25f * height) << "t=" << model.CurrentTime();
+    EXPECT_LT(hip.y - robot->boundsMin.y, 0.8f * height) << "t=" << model.CurrentTime();
+    EXPECT_LT(std::min(l.y, r.y) - robot->boundsMin.y, 0.2f * height);  // a foot near the ground
+    EXPECT_LT(std::max(l.y, r.y), hip.y);
+    (l.y < r.y ? leftLower : rightLower)++;
+    glm::vec3 gap = l - r;
+    gap.y = 0.0f;
+    if (s == 0) firstGap = gap;
+    const float lead = glm::dot(gap, glm::normalize(firstGap + glm::vec3(1e-6f)));
+    maxLead = std::max(maxLead, lead);
+    minLead = std::min(minLead, lead);
+  }
+  EXPECT_GT(leftLower, samples / 6);
+  EXPECT_GT(rightLower, samples / 6);
+  EXPECT_GT(maxLead, 0.05f * height);   // the left foot leads...
+  EXPECT_LT(minLead, -0.05f * height);  // ...and then the right one
+
+  const int32_t feet[] = {left, right};
+  const float speed =
+      engine::FootContactSpeed(robot->skeleton, model.CurrentClip(), feet, 2, glm::vec3(0, 1, 0));
+  EXPECT_GT(speed, 0.1f * height);  // a walk covers between a tenth and two heights a second
+  EXPECT_LT(speed, 2.0f * height);
+}
+
+TEST(AnimationRealFiles, RobotLoopSeamAndSkinnedVerticesArePlausible) {
+  LOAD_OR_SKIP(robot, "robot.glb");
+  engine::AnimatedModel model(nullptr);
+  model.Load(robot);
+  ASSERT_TRUE(model.Play("Robot_Walking", true));
+  const float duration = model.ClipData(model.CurrentClip())->duration;
+  const float height = Height(*robot);
+  model.Seek(duration - 1e-3f);
+  model.UpdateAnimation();
+  const std::vector<glm::mat4> beforeSeam = model.BonesAbsolute();
+  model.Seek(duration + 1e-3f);  // wraps to just after the start
+  model.UpdateAnimation();
+  for (size_t bone = 0; bone < model.BoneCount(); ++bone) {
+    EXPECT_LT(glm::length(Position(beforeSeam[bone]) - Position(model.BonesAbsolute()[bone])),
+              0.02f * height)
+        << robot->skeleton.boneNames[bone];
+  }
+
+  std::vector<glm::vec3> positions(robot->vertices.size());
+  const glm::vec3 size = robot->boundsMax - robot->boundsMin;
+  for (float t : {0.0f, 0.3f * duration, 0.7f * duration}) {
+    model.Seek(t);
+    model.UpdateAnimation();
+    engine::SkinVertices(robot->vertices.data(), robot->vertices.size(),
+                         model.BonesAnimation().data(), model.BoneCount(), positions.data(),
+                         nullptr);
+    glm::vec3 low(1e9f), high(-1e9f);
+    for (const glm::vec3& p : positions) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+      low = glm::min(low, p);
+      high = glm::max(high, p);
+    }
+    // The walking mesh stays about as tall as the bind pose and near it.
+    EXPECT_GT(high.y - low.y, 0.8f * size.y) << "t=" << t;
+    EXPECT_LT(high.y - low.y, 1.2f * size.y) << "t=" << t;
+    EXPECT_LT(glm::length(low - robot->boundsMin), 0.5f * glm::length(size));
+    EXPECT_LT(glm::length(high - robot->boundsMax), 0.5f * glm::length(size));
+  }
+}
+
+TEST(AnimationRealFiles, RobotSamplersAgreeAtKeyTimes) {
+  LOAD_OR_SKIP(robot, "robot.glb");
+  engine::AnimatedModel reference(nullptr), interpolating(nullptr);
+  reference.Load(robot);
+  interpolating.Load(robot);
+  reference.SetSampler(engine::SamplerKind::kReference);
+  const int clip = reference.ClipIndex("Robot_Walking");
+  ASSERT_GE(clip, 0);
+  reference.Play(clip, false);
+  interpolating.Play(clip, false);
+  const std::vector<engine::Keyframe>& keys = robot->skeleton.animations[clip].keyframes;
+  ASSERT_FALSE(keys.empty());
+  const float height = Height(*robot);
+  for (size_t k = 0; k < keys.size(); k += std::max<size_t>(1, keys.size() / 12)) {
+    reference.Seek(keys[k].time);
+    interpolating.Seek(keys[k].time);
+    reference.UpdateAnimation();
+    interpolating.UpdateAnimation();
+    for (size_t bone = 0; bone < reference.BoneCount(); ++bone) {
+      EXPECT_LT(glm::length(Position(reference.BonesAbsolute()[bone]) -
+                            Position(interpolating.BonesAbsolute()[bone])),
+                1e-3f * height)
+          << "t=" << keys[k].time << " " << robot->skeleton.boneNames[bone];
+    }
+  }
+}
+
+TEST(AnimationRealFiles, GreenmanHatFollowsTheHead) {
+  LOAD_OR_SKIP(greenman, "greenman.glb");
+  LOAD_OR_SKIP(hat, "greenman_hat.glb");
+  engine::AnimatedModel model(nullptr);
+  model.Load(greenman);
+  const engine::BoneAttachment attachment = engine::AttachInBindSpace(model, "socket_hat");
+  ASSERT_GE(attachment.bone, 0);
+  const float height = Height(*greenman);
+  const glm::vec3 hatCentre = 0.5f * (hat->boundsMin + hat->boundsMax);
+  // Modelled in the character's space: the hat sits at the head socket and above the hips.
+  const glm::vec3 socket = Position(model.BoneAbsolute(attachment.bone));
+  EXPECT_LT(glm::length(hatCentre - socket), 0.25f * height);
+  EXPECT_GT(hatCentre.y, greenman->boundsMin.y + 0.6f * height);
+
+  ASSERT_TRUE(model.Play("2_move"));
+  const float duration = model.ClipData(model.CurrentClip())->duration;
+  const float bindDistance = glm::length(hatCentre - socket);
+  bool moved = false;
+  for (int s = 1; s <= 8; ++s) {
+    model.Seek(duration * s / 8.0f);
+    model.UpdateAnimation();
+    const glm::vec3 placed =
+        glm::vec3(attachment.World(model, glm::mat4(1.0f)) * glm::vec4(hatCentre, 1.0f));
+    const glm::vec3 head = Position(model.BoneAbsolute(attachment.bone));
+    EXPECT_NEAR(glm::length(placed - head), bindDistance, 0.02f * height);  // rigidly on the head
+    EXPECT_GT(placed.y, greenman->boundsMin.y + 0.5f * height);
+    if (glm::length(placed - hatCentre) > 0.01f * height) moved = true;
+  }
+  EXPECT_TRUE(moved) << "the hat never moved during 2_move";
+}
+
+}  // namespace
+
+#else
+TEST(AnimationRealFiles, NeedsThePipeline) {
+  GTEST_SKIP() << "the content pipeline (tools/pipeline) is not in this build";
+}
+#endif
