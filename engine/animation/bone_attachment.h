@@ -2,9 +2,9 @@
 // BoneAttachment: a static model (a hat, a sword) that follows one bone of an animated character.
 //
 // The attached model's world matrix is characterWorld * boneAbsolute * offset: the offset places
-// the prop in the bone's frame. A prop authored in the character's bind-pose space (as the
-// greenman hat, sword and shield are) uses the bone's inverse bind pose as its offset, so at the
-// bind pose it sits exactly where it was modelled. The bone index is resolved once, by name, when
+// the prop in the bone's frame. Props modelled in a socket bone's own frame (the greenman hat,
+// sword and shield) use identity; a prop modelled in the character's bind-pose space uses the
+// bone's inverse bind pose, so at the bind pose it sits exactly where it was modelled. The bone index is resolved once, by name, when
 // the attachment is made; World() is a two-matrix product.
 
 #include <cstdint>

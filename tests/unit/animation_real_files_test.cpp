@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "engine/animation/animated_model.h"
 #include "engine/animation/bone_attachment.h"
 #include "engine/animation/cpu_skinning.h"
@@ -56,6 +58,9 @@ TEST(AnimationRealFiles, RobotWalkingFeetAlternateAndHipsStayUp) {
   ASSERT_GT(height, 0.0f);
 
   // Along the walking direction the feet take turns in front; vertically they take turns lower.
+  const int head = model.BoneIndex("Head");
+  ASSERT_GE(head, 0);
+  float lowestHip = 1e9f, highestHip = -1e9f;
   int leftLower = 0, rightLower = 0;
   float maxLead = -1e9f, minLead = 1e9f;
   glm::vec3 firstGap(0.0f);
@@ -66,8 +71,12 @@ TEST(AnimationRealFiles, RobotWalkingFeetAlternateAndHipsStayUp) {
     const glm::vec3 hip = Position(model.BoneAbsolute(hips));
     const glm::vec3 l = Position(model.BoneAbsolute(left));
     const glm::vec3 r = Position(model.BoneAbsolute(right));
-    EXPECT_GT(hip.y - robot->boundsMin.y, 0.25f * height) << "t=" << model.CurrentTime();
-    EXPECT_LT(hip.y - robot->boundsMin.y, 0.8f * height) << "t=" << model.CurrentTime();
+    // The robot's bounds include a raised antenna: its hips sit about a quarter of the way up.
+    EXPECT_GT(hip.y - robot->boundsMin.y, 0.15f * height) << "t=" << model.CurrentTime();
+    EXPECT_LT(hip.y - robot->boundsMin.y, 0.6f * height) << "t=" << model.CurrentTime();
+    lowestHip = std::min(lowestHip, hip.y);
+    highestHip = std::max(highestHip, hip.y);
+    EXPECT_LT(hip.y, Position(model.BoneAbsolute(head)).y);
     EXPECT_LT(std::min(l.y, r.y) - robot->boundsMin.y, 0.2f * height);  // a foot near the ground
     EXPECT_LT(std::max(l.y, r.y), hip.y);
     (l.y < r.y ? leftLower : rightLower)++;
@@ -78,6 +87,7 @@ TEST(AnimationRealFiles, RobotWalkingFeetAlternateAndHipsStayUp) {
     maxLead = std::max(maxLead, lead);
     minLead = std::min(minLead, lead);
   }
+  EXPECT_LT(highestHip - lowestHip, 0.1f * height);  // the hips bob, they do not jump
   EXPECT_GT(leftLower, samples / 6);
   EXPECT_GT(rightLower, samples / 6);
   EXPECT_GT(maxLead, 0.05f * height);   // the left foot leads...
@@ -162,30 +172,36 @@ TEST(AnimationRealFiles, GreenmanHatFollowsTheHead) {
   LOAD_OR_SKIP(hat, "greenman_hat.glb");
   engine::AnimatedModel model(nullptr);
   model.Load(greenman);
-  const engine::BoneAttachment attachment = engine::AttachInBindSpace(model, "socket_hat");
+  // The greenman props are modelled in their socket bone's frame, so the offset is identity.
+  const engine::BoneAttachment attachment =
+      engine::AttachToBone(model, "socket_hat", glm::mat4(1.0f));
   ASSERT_GE(attachment.bone, 0);
+  const int hips = model.BoneIndex("body_low");
+  ASSERT_GE(hips, 0);
   const float height = Height(*greenman);
   const glm::vec3 hatCentre = 0.5f * (hat->boundsMin + hat->boundsMax);
-  // Modelled in the character's space: the hat sits at the head socket and above the hips.
-  const glm::vec3 socket = Position(model.BoneAbsolute(attachment.bone));
-  EXPECT_LT(glm::length(hatCentre - socket), 0.25f * height);
-  EXPECT_GT(hatCentre.y, greenman->boundsMin.y + 0.6f * height);
+  const glm::vec3 hatTop(hatCentre.x, hat->boundsMax.y, hatCentre.z);
+
+  // At the bind pose the hat crowns the character: its top near the top of the body.
+  glm::vec3 top = glm::vec3(attachment.World(model, glm::mat4(1.0f)) * glm::vec4(hatTop, 1.0f));
+  EXPECT_NEAR(top.y, greenman->boundsMax.y, 0.1f * height);
+  EXPECT_LT(std::fabs(top.x), 0.1f * height);
 
   ASSERT_TRUE(model.Play("2_move"));
   const float duration = model.ClipData(model.CurrentClip())->duration;
-  const float bindDistance = glm::length(hatCentre - socket);
-  bool moved = false;
-  for (int s = 1; s <= 8; ++s) {
-    model.Seek(duration * s / 8.0f);
+  const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(3, 0, 1));
+  float lowest = 1e9f, highest = -1e9f;
+  for (int s = 0; s < 16; ++s) {
+    model.Seek(duration * s / 16.0f);
     model.UpdateAnimation();
-    const glm::vec3 placed =
-        glm::vec3(attachment.World(model, glm::mat4(1.0f)) * glm::vec4(hatCentre, 1.0f));
-    const glm::vec3 head = Position(model.BoneAbsolute(attachment.bone));
-    EXPECT_NEAR(glm::length(placed - head), bindDistance, 0.02f * height);  // rigidly on the head
-    EXPECT_GT(placed.y, greenman->boundsMin.y + 0.5f * height);
-    if (glm::length(placed - hatCentre) > 0.01f * height) moved = true;
+    const glm::vec3 placed = glm::vec3(attachment.World(model, world) * glm::vec4(hatCentre, 1.0f));
+    const glm::vec3 body = glm::vec3(world * model.BoneAbsolute(hips)[3]);
+    EXPECT_GT(placed.y, body.y + 0.4f * height) << "t=" << model.CurrentTime();
+    EXPECT_LT(glm::length(glm::vec2(placed.x - body.x, placed.z - body.z)), 0.5f * height);
+    lowest = std::min(lowest, placed.y);
+    highest = std::max(highest, placed.y);
   }
-  EXPECT_TRUE(moved) << "the hat never moved during 2_move";
+  EXPECT_GT(highest - lowest, 0.005f * height) << "the hat never moved during 2_move";
 }
 
 }  // namespace
