@@ -4,16 +4,23 @@
 // The character is synthetic and shaped like robot.glb: 43 joints (a spine with a head, two arms
 // and two legs of several joints each), a translation, rotation and scale track per joint with 300
 // linear keys each (10 s at 30 keys per second), and the matching keyframe list for the reference.
-// Each iteration is one 60 Hz Update of a looping clip.
+// Each iteration is one 60 Hz Update of a looping clip. When the content pipeline is built and the
+// shared test assets are present, the same runs on robot.glb (43 joints, Robot_Walking).
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
+#include <string>
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/pose.h"
+#if __has_include("tools/pipeline/pipeline.h")
+#include "tools/pipeline/pipeline.h"
+#define WALKER_BENCH_HAS_PIPELINE 1
+#endif
 
 namespace {
 
@@ -21,7 +28,7 @@ constexpr int kJoints = 43;
 constexpr int kKeys = 300;
 constexpr float kKeyRate = 30.0f;
 
-std::shared_ptr<engine::ModelData> SyntheticCharacter() {
+std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
   auto model = std::make_shared<engine::ModelData>();
   engine::AnimatedModelData& skeleton = model->skeleton;
   // Joint 0 is the hips; 1-6 the spine to the head; the rest are five limbs of 7-8 joints hanging
@@ -92,35 +99,74 @@ std::shared_ptr<engine::ModelData> SyntheticCharacter() {
   return model;
 }
 
-void RunUpdates(benchmark::State& state, engine::SamplerKind kind, bool crossFade) {
+void RunUpdates(benchmark::State& state, std::shared_ptr<const engine::ModelData> data,
+                const std::string& clip, engine::SamplerKind kind, bool crossFade) {
   engine::AnimatedModel model(nullptr);
-  model.Load(SyntheticCharacter());
+  model.Load(std::move(data));
   model.SetSampler(kind);
-  model.Play(0, true);
+  if (!model.Play(clip, true)) {
+    state.SkipWithError(("no clip " + clip).c_str());
+    return;
+  }
+  const int clipIndex = model.CurrentClip();
   engine::GameTime step;
   step.elapsed = 1.0 / 60.0;
   for (auto _ : state) {
-    if (crossFade && !model.Fading()) model.CrossFade(0, 1.0f);
+    if (crossFade && !model.Fading()) model.CrossFade(clipIndex, 1.0f);
     model.Update(step);
     benchmark::DoNotOptimize(model.BonesAnimation().data());
     benchmark::ClobberMemory();
   }
-  state.counters["joints"] = kJoints;
+  const double joints = static_cast<double>(model.BoneCount());
+  state.counters["joints"] = joints;
   // Seconds per joint update, printed with an SI prefix (e.g. "25.1ns").
   state.counters["per_joint"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kJoints,
+      benchmark::Counter(static_cast<double>(state.iterations()) * joints,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+const std::shared_ptr<const engine::ModelData>& Synthetic() {
+  static const std::shared_ptr<const engine::ModelData> model = SyntheticCharacter();
+  return model;
+}
+
 void BM_ReferenceSampler(benchmark::State& state) {
-  RunUpdates(state, engine::SamplerKind::kReference, false);
+  RunUpdates(state, Synthetic(), "walk", engine::SamplerKind::kReference, false);
 }
 void BM_DefaultSampler(benchmark::State& state) {
-  RunUpdates(state, engine::SamplerKind::kInterpolating, false);
+  RunUpdates(state, Synthetic(), "walk", engine::SamplerKind::kInterpolating, false);
 }
 void BM_DefaultSamplerCrossFade(benchmark::State& state) {
-  RunUpdates(state, engine::SamplerKind::kInterpolating, true);
+  RunUpdates(state, Synthetic(), "walk", engine::SamplerKind::kInterpolating, true);
 }
+
+#ifdef WALKER_BENCH_HAS_PIPELINE
+// robot.glb, compiled once; null when the shared assets are absent.
+const std::shared_ptr<const engine::ModelData>& Robot() {
+  static const std::shared_ptr<const engine::ModelData> model = [] {
+    const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / "robot.glb";
+    if (!std::filesystem::exists(path)) return std::shared_ptr<const engine::ModelData>();
+    return std::make_shared<const engine::ModelData>(pipeline::CompileModel(path.string()));
+  }();
+  return model;
+}
+
+void RunRobot(benchmark::State& state, engine::SamplerKind kind) {
+  if (!Robot()) {
+    state.SkipWithError("robot.glb not found in the shared test assets");
+    return;
+  }
+  RunUpdates(state, Robot(), "Robot_Walking", kind, false);
+}
+void BM_RobotWalkingReference(benchmark::State& state) {
+  RunRobot(state, engine::SamplerKind::kReference);
+}
+void BM_RobotWalkingDefault(benchmark::State& state) {
+  RunRobot(state, engine::SamplerKind::kInterpolating);
+}
+BENCHMARK(BM_RobotWalkingReference);
+BENCHMARK(BM_RobotWalkingDefault);
+#endif
 
 BENCHMARK(BM_ReferenceSampler);
 BENCHMARK(BM_DefaultSampler);
