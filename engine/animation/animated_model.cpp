@@ -7,6 +7,8 @@
 #include "engine/animation/pose.h"
 #include "engine/animation/pose_blend.h"
 #include "engine/animation/skeleton_validation.h"
+#include "engine/content/content_manager.h"
+#include "engine/core/game.h"
 
 namespace engine {
 
@@ -48,6 +50,15 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   layer_ = ClipState{};
   fadeElapsed_ = fadeDuration_ = 0.0f;
   UpdateAnimation();
+}
+
+void AnimatedModel::Load(ContentManager& content, const std::string& name) {
+  Load(content.Load<ModelData>(name));
+}
+
+void AnimatedModel::Load(const std::string& name) {
+  if (!GetGame()) throw std::logic_error("AnimatedModel::Load(\"" + name + "\"): no Game");
+  Load(GetGame()->Services().Get<ContentManager>(), name);
 }
 
 int AnimatedModel::BoneIndex(const std::string& name) const {

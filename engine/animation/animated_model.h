@@ -31,6 +31,8 @@
 
 namespace engine {
 
+class ContentManager;
+
 enum class SamplerKind { kInterpolating, kReference };
 
 class AnimatedModel : public DrawableGameComponent {
@@ -38,9 +40,13 @@ class AnimatedModel : public DrawableGameComponent {
   explicit AnimatedModel(Game* game);
 
   // Takes the model and resets playback to the bind pose. Throws std::invalid_argument naming the
-  // problem when the skeleton or its clips are inconsistent. (Loading by content name will wrap a
-  // ContentManager look-up around this.)
+  // problem when the skeleton or its clips are inconsistent.
   void Load(std::shared_ptr<const ModelData> model);
+  // The chapter's Load(name): the model through a content manager (cached per name). The first
+  // form uses the ContentManager service of the component's Game. Content errors propagate as
+  // ContentError naming the file.
+  void Load(const std::string& name);
+  void Load(ContentManager& content, const std::string& name);
   const ModelData* Model() const { return model_.get(); }
   size_t BoneCount() const { return bones_.size(); }
 

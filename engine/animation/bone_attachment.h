@@ -4,8 +4,8 @@
 // The attached model's world matrix is characterWorld * boneAbsolute * offset: the offset places
 // the prop in the bone's frame. Props modelled in a socket bone's own frame (the greenman hat,
 // sword and shield) use identity; a prop modelled in the character's bind-pose space uses the
-// bone's inverse bind pose, so at the bind pose it sits exactly where it was modelled. The bone index is resolved once, by name, when
-// the attachment is made; World() is a two-matrix product.
+// bone's inverse bind pose, so at the bind pose it sits exactly where it was modelled. The bone
+// index is resolved once, by name, when the attachment is made; World() is a two-matrix product.
 
 #include <cstdint>
 #include <string>

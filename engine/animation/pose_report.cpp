@@ -59,7 +59,12 @@ void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
                          const std::vector<uint8_t>* isJoint) {
   const AnimatedModelData& skeleton = model.skeleton;
   const size_t boneCount = skeleton.BoneCount();
-  const bool filter = isJoint && isJoint->size() == boneCount;
+  if (!isJoint) isJoint = &skeleton.bonesIsJoint;
+  bool filter = isJoint->size() == boneCount;
+  if (filter) {
+    filter = false;
+    for (uint8_t flag : *isJoint) filter = filter || flag != 0;
+  }
   std::fprintf(out, "{\"clip\": ");
   WriteJsonString(out, skeleton.animations.at(clip).name);
   std::fprintf(out, ", \"duration\": %.9g, \"poses\": [", skeleton.animations[clip].duration);

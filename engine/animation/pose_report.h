@@ -8,7 +8,7 @@
 // Times outside the clip clamp to its ends, like glTF's own sampling. WritePoseReportJson prints
 //   {"clip": NAME, "duration": D, "poses": [{"time": T, "joints": {NAME: [16 floats, column-major],
 //    ...}, "vertices": [[x, y, z], ...]}, ...]}
-// with only the skin's joints in "joints" when the skeleton says which bones are joints.
+// with only the skin's joints in "joints" (the skeleton's bonesIsJoint flags).
 
 #include <cstdio>
 #include <string>
@@ -30,7 +30,8 @@ struct PoseFrame {
 std::vector<PoseFrame> ComputePoseReport(const ModelData& model, int clip,
                                          const std::vector<float>& times);
 
-// `isJoint` (one flag per bone) selects the bones listed; null or the wrong size lists them all.
+// `isJoint` (one flag per bone) selects the bones listed; when null the skeleton's bonesIsJoint is
+// used. Flags of the wrong size, or none set (a model without a skin), list every bone.
 void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
                          const std::vector<PoseFrame>& frames,
                          const std::vector<uint8_t>* isJoint = nullptr);

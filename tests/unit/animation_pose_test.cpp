@@ -97,7 +97,7 @@ TEST(AnimationPose, LoadRejectsInconsistentSkeletons) {
   EXPECT_NE(engine::ValidateModel(*badVertex).find("vertex 0"), std::string::npos);
   EXPECT_EQ(engine::ValidateModel(*rig::ArmModel()), "");
 
-  EXPECT_THROW(model.Load(nullptr), std::invalid_argument);
+  EXPECT_THROW(model.Load(std::shared_ptr<const engine::ModelData>()), std::invalid_argument);
 }
 
 TEST(AnimationPose, ParentMatrixMovesEveryBone) {

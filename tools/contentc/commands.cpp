@@ -8,6 +8,9 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"build", "IN -o OUT", "compile a .gltf/.glb into a .model file", &RunBuild},
       {"dump", "FILE [--json]", "list what a compiled .model file holds", &RunDump},
+      {"pose", "FILE --clip NAME --time T [--time T ...]",
+       "JSON: joint matrices and skinned vertices of a clip at each time (.glb/.gltf or .model)",
+       &RunPose},
   };
   return commands;
 }

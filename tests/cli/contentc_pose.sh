@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# contentc pose against an independent glTF evaluator (pose_reference.py, pure Python): joint
+# matrices and skinned vertices of real exported files at several times, from the .glb and from a
+# compiled .model, plus clear errors for bad arguments. Skips without python3 or the shared assets.
+set -euo pipefail
+command -v python3 >/dev/null || { echo "python3 not found"; exit 77; }
+[[ -f "$ASSETS/robot.glb" ]] || { echo "shared test assets not found in $ASSETS"; exit 77; }
+mkdir -p "$WORK" && cd "$WORK"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+check() {  # FILE.glb CLIP-ARGS... : pose at three times and compare
+  local file=$1; shift
+  "$BIN/contentc" pose "$ASSETS/$file" "$@" --time 0 --time 0.37 --time 0.81 > "$file.json" ||
+    fail "contentc pose $file $*"
+  python3 "$SRC/tests/cli/pose_reference.py" "$ASSETS/$file" "$file.json" || fail "$file $*: pose differs"
+}
+
+check robot.glb --clip Robot_Walking
+check robot.glb --clip Robot_Dance
+check greenman.glb --clip 2_move
+check girl.glb --clip RunTrack
+check rigged_figure.glb  # a single unnamed clip: --clip may be left out
+
+# A compiled file gives the same report as its source.
+"$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model
+"$BIN/contentc" pose greenman.model --clip 2_move --time 0 --time 0.37 --time 0.81 > compiled.json
+cmp -s compiled.json greenman.glb.json || fail "the compiled .model poses differently from its .glb"
+
+# Bad arguments fail with a message naming the problem.
+if "$BIN/contentc" pose "$ASSETS/robot.glb" --clip NoSuchClip --time 0 > /dev/null 2> err.txt; then
+  fail "an unknown clip was accepted"
+fi
+grep -q "NoSuchClip" err.txt || fail "the unknown-clip message does not name the clip: $(cat err.txt)"
+grep -q "Robot_Walking" err.txt || fail "the unknown-clip message does not list the clips"
+if "$BIN/contentc" pose "$ASSETS/robot.glb" --clip Robot_Walking --time x > /dev/null 2>&1; then
+  fail "a non-numeric time was accepted"
+fi
+if "$BIN/contentc" pose missing.glb --clip A --time 0 > /dev/null 2> err.txt; then
+  fail "a missing file was accepted"
+fi
+grep -q "missing.glb" err.txt || fail "the missing-file message does not name the file"
+echo "contentc pose: all checks passed"
