@@ -16,6 +16,8 @@
 #include "engine/animation/bone_attachment.h"
 #include "engine/animation/cpu_skinning.h"
 #include "engine/animation/ground_speed.h"
+#include "engine/content/content_manager.h"
+#include "engine/core/game.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -202,6 +204,30 @@ TEST(AnimationRealFiles, GreenmanHatFollowsTheHead) {
     highest = std::max(highest, placed.y);
   }
   EXPECT_GT(highest - lowest, 0.005f * height) << "the hat never moved during 2_move";
+}
+
+TEST(AnimationRealFiles, LoadByNameThroughTheContentManager) {
+  const std::filesystem::path source = std::filesystem::path(WALKER_SHARED_ASSETS) / "greenman.glb";
+  if (!std::filesystem::exists(source)) GTEST_SKIP() << source << " not found";
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / "walker_animation_content_test";
+  std::filesystem::create_directories(root / "chars");
+  pipeline::BuildModelFile(source.string(), (root / "chars" / "greenman.model").string());
+
+  engine::ContentManager content(root.string());
+  engine::AnimatedModel model(nullptr);
+  model.Load(content, "chars/greenman");
+  EXPECT_EQ(model.ClipCount(), 4);
+  EXPECT_GE(model.BoneIndex("socket_hat"), 0);
+  ASSERT_TRUE(model.Play("1_idle"));
+  // The same cached instance backs a second character.
+  engine::AnimatedModel second(nullptr);
+  second.Load(content, "chars/greenman.model");
+  EXPECT_EQ(second.Model(), model.Model());
+  EXPECT_THROW(second.Load(content, "chars/nobody"), engine::ContentError);
+  // Without a Game there is no content service to ask.
+  EXPECT_THROW(second.Load(std::string("chars/greenman")), std::logic_error);
+  std::filesystem::remove_all(root);
 }
 
 }  // namespace
