@@ -82,4 +82,11 @@ float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_
   return speeds[speeds.size() / 2];
 }
 
+float EstimateGroundSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
+                          const int32_t* feet, size_t footCount, const glm::vec3& up) {
+  const float root = RootMotionSpeed(skeleton, clip, rootBone, up);
+  const float planted = FootContactSpeed(skeleton, clip, feet, footCount, up);
+  return root > 0.01f * planted ? root : planted;
+}
+
 }  // namespace engine

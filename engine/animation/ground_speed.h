@@ -28,4 +28,12 @@ float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_
                        size_t footCount, const glm::vec3& up = glm::vec3(0, 1, 0),
                        int samples = 120);
 
+// The speed a game should move the character at while `clip` plays at speed 1: root motion when
+// `rootBone` travels (more than 1% of a foot-based estimate, or at all when there are no feet),
+// otherwise the planted-foot estimate. Content that records an explicit ground speed per clip
+// should be preferred over both.
+float EstimateGroundSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
+                          const int32_t* feet, size_t footCount,
+                          const glm::vec3& up = glm::vec3(0, 1, 0));
+
 }  // namespace engine

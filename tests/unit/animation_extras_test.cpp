@@ -162,6 +162,9 @@ TEST(AnimationGroundSpeed, FromPlantedFootAndFromRootMotion) {
   EXPECT_NEAR(engine::RootMotionSpeed(skeleton, 1, 0), 1.5f, 1e-5f);
   EXPECT_EQ(engine::RootMotionSpeed(skeleton, 0, 0), 0.0f);  // walk does not move the hips
   EXPECT_EQ(engine::FootContactSpeed(skeleton, 5, feet, 2), 0.0f);
+  // In place, the feet give the speed; travelling, the root's displacement does.
+  EXPECT_NEAR(engine::EstimateGroundSpeed(skeleton, 0, 0, feet, 2), 1.0f, 0.02f);
+  EXPECT_NEAR(engine::EstimateGroundSpeed(skeleton, 1, 0, feet, 2), 1.5f, 1e-5f);
   const int32_t badFoot[] = {1, 40};
   EXPECT_EQ(engine::FootContactSpeed(skeleton, 0, badFoot, 2), 0.0f);
 }
