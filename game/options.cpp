@@ -42,6 +42,10 @@ const char* UsageText() {
          "  --time T               freeze the clip at T seconds; the camera frames the model\n"
          "  --input SCRIPT         hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0\n"
          "  --stats FILE.json      write position, heading, clips and timings at exit\n"
+         "  --idle-clip NAME       the idle clip (default: found by name, e.g. Idle, Robot_Idle)\n"
+         "  --walk-clip NAME       the walk clip (default: found by name, e.g. Walk, "
+         "Robot_Walking)\n"
+         "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
          "  --crowd N              N independently animated characters\n"
          "  --help                 this text\n";
 }
@@ -119,6 +123,12 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
     } else if (flag == "--stats") {
       if (!value(&text)) return std::nullopt;
       options.statsPath = text;
+    } else if (flag == "--idle-clip" || flag == "--walk-clip" || flag == "--run-clip") {
+      if (!value(&text)) return std::nullopt;
+      std::string& target = flag == "--idle-clip"   ? options.idleClip
+                            : flag == "--walk-clip" ? options.walkClip
+                                                    : options.runClip;
+      target = text;
     } else if (flag == "--crowd") {
       if (!value(&text)) return std::nullopt;
       if (!ParseNumber(text, &number) || number < 1 || number > 100000) {

@@ -11,12 +11,15 @@ namespace walker {
 
 struct Options {
   engine::GameSettings game;
-  std::string modelPath;   // --model FILE (.glb/.gltf or a compiled .model)
-  std::string clipName;    // --clip NAME
+  std::string modelPath;           // --model FILE (.glb/.gltf or a compiled .model)
+  std::string clipName;            // --clip NAME
   std::optional<double> poseTime;  // --time T
-  std::string inputScript;  // --input KEY:START-END,...
-  std::string statsPath;    // --stats FILE.json
-  int crowd = 0;            // --crowd N
+  std::string inputScript;         // --input KEY:START-END,...
+  std::string statsPath;           // --stats FILE.json
+  std::string idleClip;            // --idle-clip NAME (default: found by name)
+  std::string walkClip;            // --walk-clip NAME
+  std::string runClip;             // --run-clip NAME
+  int crowd = 0;                   // --crowd N
   bool showHelp = false;
 };
 

@@ -1,80 +1,432 @@
 #include "game/walker_game.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/animation/pose_blend.h"
 #include "engine/graphics/gl.h"
-#include "engine/graphics/primitives.h"
+#include "engine/graphics/image.h"
+#include "engine/graphics/palette_limit.h"
+#include "game/stats_report.h"
 
 namespace walker {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+// The hero's clips are authored to these ground speeds (metres per second).
+constexpr float kHeroWalkSpeed = 1.4f;
+constexpr float kHeroRunSpeed = 3.5f;
+
+const char* kHelpText =
+    "WASD / arrows   move (relative to the camera)\n"
+    "Shift           run\n"
+    "Space           jump, or wave while moving\n"
+    "Mouse drag      orbit the camera      wheel  zoom\n"
+    "Q / E           orbit (or pick the heatmap bone in view 2)\n"
+    "Gamepad         left stick move, right stick orbit, LB run, A jump\n"
+    "1               skeleton overlay\n"
+    "2               skin-weight heatmap\n"
+    "3               bind pose\n"
+    "4               wireframe\n"
+    "P               pause          F12  screenshot\n"
+    "F1              this help      Esc  quit";
+
+const char* DebugViewName(DebugView view) {
+  switch (view) {
+    case DebugView::kNone:
+      return "shaded";
+    case DebugView::kSkeleton:
+      return "skeleton";
+    case DebugView::kWeights:
+      return "weights";
+    case DebugView::kBindPose:
+      return "bind pose";
+    case DebugView::kWireframe:
+      return "wireframe";
+  }
+  return "?";
+}
+
+}  // namespace
 
 WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), options_(options) {
-  lights_.ambient = glm::vec3(0.18f, 0.2f, 0.24f);
-  lights_.lights[0] = {glm::vec3(4.0f, 6.0f, 5.0f), glm::vec3(1.0f, 0.86f, 0.7f)};
-  lights_.lights[1] = {glm::vec3(-5.0f, 3.0f, -2.0f), glm::vec3(0.35f, 0.45f, 0.7f)};
-  camera_.position = glm::vec3(0.0f, 3.0f, 7.0f);
-  camera_.target = glm::vec3(0.0f, 0.8f, 0.0f);
+  // A warm key light high in front, a cool fill light orbiting low; a blue-grey ambient.
+  lights_.ambient = glm::vec3(0.4f, 0.42f, 0.48f);
+  lights_.lights[0] = {glm::vec3(6.0f, 9.0f, 7.0f), glm::vec3(0.85f, 0.72f, 0.55f)};
+  lights_.lights[1] = {glm::vec3(-6.0f, 3.5f, -2.0f), glm::vec3(0.3f, 0.4f, 0.62f)};
+}
+
+void WalkerGame::Initialize() {
+  if (!options_.inputScript.empty()) script_ = engine::InputScript::Parse(options_.inputScript);
+  if (GLFWwindow* window = Device().Window()) {
+    glfwInput_ = std::make_unique<engine::GlfwInput>(window, &input_);
+  }
+  engine::Game::Initialize();
+}
+
+glm::mat4 WalkerGame::CharacterWorld(const glm::vec3& position, float heading) const {
+  glm::mat4 world = glm::translate(glm::mat4(1.0f), position + glm::vec3(0.0f, modelLift_, 0.0f));
+  world = glm::rotate(world, heading, glm::vec3(0.0f, 1.0f, 0.0f));
+  return glm::scale(world, glm::vec3(modelScale_));
 }
 
 void WalkerGame::LoadContent() {
-  staticEffect_ = std::make_unique<engine::StaticModelEffect>();
-  const uint8_t grassA[3] = {92, 128, 70}, grassB[3] = {78, 112, 60};
-  groundTexture_ = engine::Texture2D::Checker(256, 8, grassA, grassB);
-  const uint8_t woodA[3] = {170, 120, 70}, woodB[3] = {140, 95, 55};
-  crateTexture_ = engine::Texture2D::Checker(128, 4, woodA, woodB);
-
-  auto addProp = [this](const engine::MeshGeometry& geometry, const glm::mat4& world,
-                        const glm::vec4& color, const engine::Texture2D* texture, glm::vec2 tile) {
-    Prop prop;
-    prop.mesh = std::make_unique<engine::MeshBuffer>(geometry.vertices, geometry.indices);
-    prop.world = world;
-    prop.material.diffuseColor = color;
-    prop.texture = texture;
-    prop.uvTile = tile;
-    props_.push_back(std::move(prop));
-  };
-  addProp(engine::MakeGroundPlane(60.0f, 30), glm::mat4(1.0f), glm::vec4(1.0f), groundTexture_.get(),
-          glm::vec2(0.5f));
-  addProp(engine::MakeBox(glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(1.0f)), glm::mat4(1.0f),
-          glm::vec4(1.0f), crateTexture_.get(), glm::vec2(1.0f));
-  addProp(engine::MakeSphere(glm::vec3(2.0f, 0.6f, -1.0f), 0.6f, 32, 16), glm::mat4(1.0f),
-          glm::vec4(0.8f, 0.3f, 0.25f, 1.0f), nullptr, glm::vec2(1.0f));
   engine::Game::LoadContent();
+  model_ = LoadCharacterModel(options_.modelPath);
+  const engine::ModelData& data = *model_.data;
+  const engine::AnimatedModelData& skeleton = data.skeleton;
+  if (skeleton.BoneCount() > engine::kMaxPaletteBones) {
+    throw std::runtime_error(model_.sourceName + ": " + std::to_string(skeleton.BoneCount()) +
+                             " bones, more than the palette's " +
+                             std::to_string(engine::kMaxPaletteBones));
+  }
+
+  // Characters in other units (centimetres, inches) are brought to a human size.
+  const float height = data.boundsMax.y - data.boundsMin.y;
+  if (height > 0.0f && (height < 1.0f || height > 2.6f)) modelScale_ = 1.8f / height;
+  modelLift_ = -data.boundsMin.y * modelScale_;
+
+  animation_ = AddComponent<engine::AnimatedModel>();
+  animation_->Load(model_.data);
+  clips_ =
+      ResolveLocomotionClips(skeleton, {options_.idleClip, options_.walkClip, options_.runClip});
+
+  // Ground speeds: the hero's are known; others are measured from the feet, in metres.
+  if (model_.isDefaultHero) {
+    tuning_.walkSpeed = kHeroWalkSpeed;
+    tuning_.runSpeed = kHeroRunSpeed;
+  } else {
+    tuning_.walkSpeed =
+        EstimateGroundSpeed(skeleton, clips_.walk, kHeroWalkSpeed / modelScale_) * modelScale_;
+    tuning_.runSpeed =
+        EstimateGroundSpeed(skeleton, clips_.run, kHeroRunSpeed / modelScale_) * modelScale_;
+    // A run no faster than half again the walk is a failed estimate; assume a usual ratio.
+    if (clips_.run < 0 || tuning_.runSpeed < 1.5f * tuning_.walkSpeed) {
+      tuning_.runSpeed = tuning_.walkSpeed * (kHeroRunSpeed / kHeroWalkSpeed);
+    }
+  }
+  std::printf("%s: %zu bones, %zu clips; walk %.2f m/s, run %.2f m/s\n", model_.sourceName.c_str(),
+              skeleton.BoneCount(), skeleton.animations.size(), tuning_.walkSpeed,
+              tuning_.runSpeed);
+
+  posing_ = !options_.clipName.empty() || options_.poseTime.has_value();
+  if (posing_) {
+    int clip = options_.clipName.empty() ? (clips_.idle >= 0 ? clips_.idle : 0)
+                                         : FindClipByName(skeleton, options_.clipName);
+    if (clip < 0 || clip >= animation_->ClipCount()) {
+      std::string list;
+      for (const auto& a : skeleton.animations) list += (list.empty() ? "" : ", ") + a.name;
+      throw std::runtime_error(model_.sourceName + ": no clip named '" + options_.clipName +
+                               "'; its clips are: " + (list.empty() ? "(none)" : list));
+    }
+    animation_->Play(clip, true);
+    if (options_.poseTime) {
+      animation_->Seek(static_cast<float>(*options_.poseTime));
+      animation_->Pause();
+    }
+    animation_->UpdateAnimation();
+  } else {
+    const int upperBody = FindUpperBodyBone(skeleton);
+    locomotion_.Bind(
+        animation_, clips_, tuning_.walkSpeed, tuning_.runSpeed,
+        upperBody >= 0 ? engine::SubtreeMask(skeleton, upperBody) : std::vector<float>());
+  }
+
+  // A crowd stands in rows behind the start, each instance at its own phase.
+  for (int i = 0; i < options_.crowd; ++i) {
+    engine::AnimatedModel* member = AddComponent<engine::AnimatedModel>();
+    member->Load(model_.data);
+    const int clip = clips_.idle >= 0 ? clips_.idle : (clips_.walk >= 0 ? clips_.walk : 0);
+    if (member->ClipCount() > 0) member->Play(clip, true);
+    member->Seek(0.37f * i);
+    crowd_.push_back(member);
+    crowdPositions_.push_back(glm::vec3((i % 10 - 4.5f) * 1.4f, 0.0f, -4.0f - (i / 10) * 1.8f));
+  }
+
+  staticEffect_ = std::make_unique<engine::StaticModelEffect>();
+  animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
+  gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
+  sky_ = std::make_unique<engine::SkyGradient>();
+  shadow_ = std::make_unique<engine::BlobShadow>();
+  lines_ = std::make_unique<engine::LineBatch>(skeleton.BoneCount() + 8);
+  text_ = std::make_unique<engine::TextOverlay>();
+  bindPosePalette_.assign(skeleton.BoneCount(), glm::mat4(1.0f));
+  world_.Load();
+
+  controller_.Teleport(glm::vec3(0.0f), 0.0f);
+  follow_.Snap(controller_.Position());
+  UpdateCamera(0.0f);
 }
 
 void WalkerGame::UnloadContent() {
-  engine::Game::UnloadContent();
-  props_.clear();
-  groundTexture_.reset();
-  crateTexture_.reset();
+  if (!options_.statsPath.empty()) WriteStatsFile();
+  world_.Unload();
+  text_.reset();
+  lines_.reset();
+  shadow_.reset();
+  sky_.reset();
+  gpuModel_.reset();
+  animatedEffect_.reset();
   staticEffect_.reset();
+  glfwInput_.reset();
+  engine::Game::UnloadContent();
+}
+
+void WalkerGame::HandleKeys() {
+  if (input_.Pressed(engine::Key::kEscape)) Exit();
+  if (input_.Pressed(engine::Key::kP)) paused_ = !paused_;
+  if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
+  if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
+  const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
+                                   engine::Key::k4};
+  for (int i = 0; i < 4; ++i) {
+    if (!input_.Pressed(viewKeys[i])) continue;
+    const DebugView view = static_cast<DebugView>(i + 1);
+    debugView_ = debugView_ == view ? DebugView::kNone : view;
+  }
+  const int bones = static_cast<int>(animation_->BoneCount());
+  if (debugView_ == DebugView::kWeights && bones > 0) {
+    if (input_.Pressed(engine::Key::kE)) debugBone_ = (debugBone_ + 1) % bones;
+    if (input_.Pressed(engine::Key::kQ)) debugBone_ = (debugBone_ + bones - 1) % bones;
+  }
+}
+
+void WalkerGame::UpdateCamera(float dt) {
+  if (posing_) {
+    // Frame the bind-pose bounds from the front, a little to the side and above.
+    const engine::ModelData& data = *model_.data;
+    const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+    const glm::vec3 center =
+        glm::vec3(world * glm::vec4((data.boundsMin + data.boundsMax) * 0.5f, 1));
+    const float radius =
+        std::max(0.5f * glm::length(data.boundsMax - data.boundsMin) * modelScale_, 0.05f);
+    const glm::vec3 direction = glm::normalize(glm::vec3(-0.45f, -0.25f, -1.0f));
+    camera_.position = center - direction * (radius / std::sin(camera_.fovY * 0.5f) * 1.05f);
+    camera_.target = center;
+    camera_.nearPlane = std::max(0.01f, radius * 0.02f);
+    return;
+  }
+  follow_.Update(controller_.Position(), dt);
+  follow_.Apply(camera_);
 }
 
 void WalkerGame::Update(const engine::GameTime& time) {
-  // The cool light circles the scene once every 12 seconds of game time.
-  const float angle = static_cast<float>(time.total) * (2.0f * 3.14159265f / 12.0f);
-  lights_.lights[1].position = glm::vec3(6.0f * std::cos(angle), 3.0f, 6.0f * std::sin(angle));
-  engine::Game::Update(time);
+  const float dt = static_cast<float>(time.elapsed);
+  // Scripted keys are applied at the step's start time: W:0-2 holds W for exactly 2 s of steps.
+  if (!script_.Empty()) script_.Apply(time.total - time.elapsed, input_);
+  if (glfwInput_) glfwInput_->PollGamepad();
+  HandleKeys();
+
+  const engine::GamepadState& pad = input_.Gamepad();
+  if (input_.MouseDown(0) || input_.MouseDown(1)) {
+    follow_.Orbit(-input_.MouseDelta().x * 0.006f, input_.MouseDelta().y * 0.005f);
+  }
+  follow_.Orbit(-pad.rightStick.x * 2.4f * dt, -pad.rightStick.y * 1.6f * dt);
+  if (debugView_ != DebugView::kWeights) {
+    const float keyOrbit =
+        (input_.Down(engine::Key::kE) ? 1.0f : 0.0f) - (input_.Down(engine::Key::kQ) ? 1.0f : 0.0f);
+    follow_.Orbit(keyOrbit * 1.8f * dt, 0.0f);
+  }
+  follow_.Zoom(input_.Wheel());
+
+  if (!paused_) {
+    if (!posing_) {
+      using engine::Key;
+      MoveIntent intent;
+      intent.move.x = (input_.Down(Key::kD) || input_.Down(Key::kRight) ? 1.0f : 0.0f) -
+                      (input_.Down(Key::kA) || input_.Down(Key::kLeft) ? 1.0f : 0.0f);
+      intent.move.y = (input_.Down(Key::kW) || input_.Down(Key::kUp) ? 1.0f : 0.0f) -
+                      (input_.Down(Key::kS) || input_.Down(Key::kDown) ? 1.0f : 0.0f);
+      intent.move += pad.leftStick;
+      intent.run = input_.Down(Key::kShift) || pad.run;
+      intent.cameraYaw = follow_.yaw;
+      controller_.Update(intent, tuning_, dt);
+      const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
+      locomotion_.Update(controller_.Speed(), action);
+    }
+    gamepadActionHeld_ = pad.action;
+    // The cool light circles the scene once every 14 seconds of game time.
+    const float angle = static_cast<float>(time.total) * (2.0f * kPi / 14.0f);
+    lights_.lights[1].position =
+        controller_.Position() + glm::vec3(7.0f * std::cos(angle), 3.5f, 7.0f * std::sin(angle));
+    engine::Game::Update(time);
+  }
+  UpdateCamera(dt);
+  input_.EndStep();
+}
+
+void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world) {
+  engine::AnimatedModelEffect& effect = *animatedEffect_;
+  effect.SetView(camera_.View());
+  effect.SetProjection(camera_.Projection());
+  effect.SetWorld(world);
+  effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
+  effect.Apply();
+  effect.Lighting().SetLights(lights_, camera_.position);
+  const std::vector<glm::mat4>& palette =
+      debugView_ == DebugView::kBindPose ? bindPosePalette_ : model.BonesAnimation();
+  effect.SetBonePalette(palette.data(), palette.size());
+  gpuModel_->Draw(effect);
+}
+
+void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world) {
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+  const bool jointsKnown = skeleton.bonesIsJoint.size() == skeleton.BoneCount();
+  lines_->Clear();
+  for (size_t i = 0; i < skeleton.BoneCount(); ++i) {
+    const int parent = skeleton.bonesParent[i];
+    if (parent < 0) continue;
+    if (jointsKnown && !(skeleton.bonesIsJoint[i] && skeleton.bonesIsJoint[parent])) continue;
+    const glm::vec3 a(world * model.BoneAbsolute(parent)[3]);
+    const glm::vec3 b(world * model.BoneAbsolute(static_cast<int>(i))[3]);
+    const bool picked = static_cast<int>(i) == debugBone_;
+    lines_->Add(a, b,
+                picked ? glm::vec4(1.0f, 0.2f, 0.2f, 1.0f) : glm::vec4(1.0f, 0.9f, 0.2f, 1.0f));
+  }
+  lines_->Draw(camera_.Projection() * camera_.View(), true);
+}
+
+void WalkerGame::DrawOverlay() {
+  auto& device = Device();
+  text_->Clear();
+  const glm::vec4 white(1.0f), dim(0.85f, 0.9f, 1.0f, 0.9f);
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+
+  // Status panel, top left.
+  ClipWeight active[3];
+  const int activeCount = ActiveClips(*animation_, active);
+  int written = std::snprintf(
+      textBuffer_, sizeof(textBuffer_),
+      "%s   %s   %.2f m/s   view: %s%s\n"
+      "frame %.2f ms   update %.3f ms\n",
+      model_.sourceName.c_str(), posing_ ? "pose" : GaitName(locomotion_.CurrentGait()),
+      controller_.Speed(), DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
+      FrameTimes().Last(), UpdateTimes().Last());
+  for (int i = 0; i < activeCount && written > 0 && written < static_cast<int>(sizeof(textBuffer_));
+       ++i) {
+    written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
+                             "clip %-16s weight %.2f\n",
+                             skeleton.animations[active[i].clip].name.c_str(), active[i].weight);
+  }
+  if (debugView_ == DebugView::kWeights && written > 0 &&
+      written < static_cast<int>(sizeof(textBuffer_)) &&
+      debugBone_ < static_cast<int>(skeleton.BoneCount())) {
+    std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
+                  "heatmap bone %d: %s (Q/E to change)\n", debugBone_,
+                  skeleton.boneNames[debugBone_].c_str());
+  }
+  text_->Panel(8, 8, 470, 16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights)),
+               glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
+  text_->Print(18, 16, textBuffer_, white);
+
+  if (showHelp_) {
+    const float width = engine::TextOverlay::TextWidth(kHelpText) + 40.0f;
+    const float x = 0.5f * (device.Width() - width), y = 0.5f * device.Height() - 160.0f;
+    text_->Panel(x, y, width, 330, glm::vec4(0.04f, 0.05f, 0.08f, 0.75f));
+    text_->Print(x + 20, y + 18, kHelpText, dim);
+  } else {
+    text_->Print(18, device.Height() - 30.0f, "F1 help", dim);
+  }
+  text_->Draw(device.Width(), device.Height());
+}
+
+void WalkerGame::UpdateTitle() {
+  GLFWwindow* window = Device().Window();
+  if (!window) return;
+  // A few times a second is plenty, and keeps the title readable.
+  if (++titleClock_ < 15) return;
+  titleClock_ = 0;
+  std::snprintf(titleBuffer_, sizeof(titleBuffer_), "walker - %s - frame %.2f ms, update %.3f ms%s",
+                model_.sourceName.c_str(), FrameTimes().Last(), UpdateTimes().Last(),
+                paused_ ? " - paused" : "");
+  glfwSetWindowTitle(window, titleBuffer_);
 }
 
 void WalkerGame::Draw(const engine::GameTime& time) {
   auto& device = Device();
   if (device.Width() == 0 || device.Height() == 0) return;  // minimised
   camera_.aspect = static_cast<float>(device.Width()) / device.Height();
-  glClearColor(0.55f, 0.7f, 0.88f, 1.0f);
+  const glm::mat4 view = camera_.View(), projection = camera_.Projection();
+  const glm::mat4 viewProjection = projection * view;
+
+  glClearColor(0.7f, 0.8f, 0.9f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
-  staticEffect_->Begin(camera_, lights_);
-  for (const Prop& prop : props_) {
-    staticEffect_->SetWorld(prop.world);
-    staticEffect_->Lighting().SetMaterial(prop.material);
-    staticEffect_->Lighting().SetTexture(prop.texture, prop.uvTile);
-    prop.mesh->Bind();
-    prop.mesh->DrawAll();
+  const bool wireframe = debugView_ == DebugView::kWireframe;
+  sky_->Draw(view, projection);
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  world_.Draw(*staticEffect_, camera_, lights_);
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+  for (const World::ShadowSpot& spot : world_.ShadowSpots()) {
+    shadow_->Draw(viewProjection, spot.center, glm::vec2(spot.radius), 0.35f);
   }
+  const float footprint =
+      0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
+  shadow_->Draw(viewProjection, controller_.Position(), glm::vec2(footprint, footprint * 1.1f),
+                0.6f);
+  for (size_t i = 0; i < crowd_.size(); ++i) {
+    shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
+  }
+
+  // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
+  glDisable(GL_CULL_FACE);
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+  DrawCharacter(*animation_, world);
+  for (size_t i = 0; i < crowd_.size(); ++i) {
+    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f));
+  }
+  if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glEnable(GL_CULL_FACE);
+  if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
+    DrawSkeleton(*animation_, world);
+  }
+
+  // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
+  // left out there; the help overlay still shows when a script presses F1.
+  if (!device.IsHeadless() || showHelp_) DrawOverlay();
   engine::Game::Draw(time);
+
+  if (screenshotRequested_) {
+    screenshotRequested_ = false;
+    char name[64];
+    std::snprintf(name, sizeof(name), "walker_%03d.png", ++screenshotCount_);
+    engine::SavePng(device.ReadPixels(), name);
+    std::printf("wrote %s\n", name);
+  }
+  UpdateTitle();
+}
+
+void WalkerGame::WriteStatsFile() {
+  StatsReport report;
+  report.model = model_.sourceName;
+  report.position = controller_.Position();
+  report.headingRadians = controller_.Heading();
+  report.speed = controller_.Speed();
+  report.gait = posing_ ? "pose" : GaitName(locomotion_.CurrentGait());
+  if (animation_) {
+    ClipWeight active[3];
+    const int count = ActiveClips(*animation_, active);
+    for (int i = 0; i < count; ++i) {
+      report.clips.emplace_back(model_.data->skeleton.animations[active[i].clip].name,
+                                active[i].weight);
+    }
+  }
+  report.frameMs = FrameTimes().Summary();
+  report.updateMs = UpdateTimes().Summary();
+  report.updates = UpdateCount();
+  report.gameTime = Time().total;
+  WriteStats(report, options_.statsPath);
+  std::printf("wrote %s\n", options_.statsPath.c_str());
 }
 
 }  // namespace walker

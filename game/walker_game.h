@@ -1,45 +1,107 @@
 #pragma once
-// WalkerGame: the demo. A lit, textured little world: a generated checker ground, a few props, the
-// chapter's two omni lights (a warm key light and a cool light slowly orbiting) and ambient light.
+// WalkerGame: the playable demo. A third-person character walks, runs and jumps in a small lit
+// world: a generated grass ground with props, a sky gradient, ambient light and the chapter's two
+// omni lights (a warm key light and a cool light slowly orbiting), and a soft blob shadow under the
+// character.
+//
+// Each update step: input (keyboard/mouse/gamepad, or the --input script through the same path)
+// -> CharacterController (camera-relative movement, smooth turning) -> Locomotion (gait clips and
+// playback rate from the ground speed) -> AnimatedModel components -> FollowCamera. Draw renders
+// the sky, the world, shadows, the skinned characters, the debug views and the text overlay.
+// Everything per frame works on buffers sized at load; text goes through fixed char buffers.
 
 #include <memory>
 #include <vector>
 
+#include "engine/animation/animated_model.h"
 #include "engine/core/game.h"
+#include "engine/graphics/animated_model_effect.h"
+#include "engine/graphics/blob_shadow.h"
 #include "engine/graphics/camera.h"
+#include "engine/graphics/gpu_model.h"
 #include "engine/graphics/light_material.h"
-#include "engine/graphics/mesh_buffer.h"
+#include "engine/graphics/line_batch.h"
+#include "engine/graphics/sky_gradient.h"
 #include "engine/graphics/static_model_effect.h"
-#include "engine/graphics/texture2d.h"
+#include "engine/graphics/text_overlay.h"
+#include "engine/input/glfw_input.h"
+#include "engine/input/input_script.h"
+#include "engine/input/input_state.h"
+#include "game/character_controller.h"
+#include "game/follow_camera.h"
+#include "game/locomotion.h"
+#include "game/model_source.h"
 #include "game/options.h"
+#include "game/world.h"
 
 namespace walker {
+
+enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe };
 
 class WalkerGame : public engine::Game {
  public:
   explicit WalkerGame(const Options& options);
 
+  void Initialize() override;
   void LoadContent() override;
   void Update(const engine::GameTime& time) override;
   void Draw(const engine::GameTime& time) override;
   void UnloadContent() override;
 
+  const CharacterController& Character() const { return controller_; }
+  const Locomotion& Gaits() const { return locomotion_; }
+  engine::InputState& Input() { return input_; }
+
  private:
-  struct Prop {
-    std::unique_ptr<engine::MeshBuffer> mesh;
-    glm::mat4 world{1.0f};
-    engine::LightMaterial material;
-    const engine::Texture2D* texture = nullptr;
-    glm::vec2 uvTile{1.0f};
-  };
+  void HandleKeys();
+  void UpdateCamera(float dt);
+  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world);
+  void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
+  void DrawOverlay();
+  void UpdateTitle();
+  void WriteStatsFile();
+  glm::mat4 CharacterWorld(const glm::vec3& position, float heading) const;
 
   Options options_;
+  engine::InputState input_;
+  engine::InputScript script_;
+  std::unique_ptr<engine::GlfwInput> glfwInput_;
+
+  CharacterModel model_;
+  float modelScale_ = 1.0f;  // model units to metres
+  float modelLift_ = 0.0f;   // puts the bind pose's lowest point on the ground
+  engine::AnimatedModel* animation_ = nullptr;
+  std::vector<engine::AnimatedModel*> crowd_;
+  std::vector<glm::vec3> crowdPositions_;
+  CharacterController controller_;
+  MovementTuning tuning_;
+  Locomotion locomotion_;
+  LocomotionClips clips_;
+  FollowCamera follow_;
+  bool posing_ = false;  // --clip/--time: a fixed clip and a camera framing the model
+
   engine::Camera camera_;
   engine::SceneLights lights_;
+  World world_;
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
-  std::unique_ptr<engine::Texture2D> groundTexture_;
-  std::unique_ptr<engine::Texture2D> crateTexture_;
-  std::vector<Prop> props_;
+  std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;
+  std::unique_ptr<engine::GpuModel> gpuModel_;
+  std::unique_ptr<engine::SkyGradient> sky_;
+  std::unique_ptr<engine::BlobShadow> shadow_;
+  std::unique_ptr<engine::LineBatch> lines_;
+  std::unique_ptr<engine::TextOverlay> text_;
+  std::vector<glm::mat4> bindPosePalette_;
+
+  DebugView debugView_ = DebugView::kNone;
+  int debugBone_ = 0;
+  bool showHelp_ = false;
+  bool paused_ = false;
+  bool gamepadActionHeld_ = false;
+  bool screenshotRequested_ = false;
+  int screenshotCount_ = 0;
+  double titleClock_ = 0.0;
+  char titleBuffer_[256] = {};
+  char textBuffer_[1024] = {};
 };
 
 }  // namespace walker

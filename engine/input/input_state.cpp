@@ -1,0 +1,31 @@
+#include "engine/input/input_state.h"
+
+namespace engine {
+
+void InputState::SetMousePosition(const glm::vec2& position) {
+  // The first report only sets the origin, so the cursor's start position is not a jump.
+  if (mouseKnown_) mouseDelta_ += position - mousePosition_;
+  mousePosition_ = position;
+  mouseKnown_ = true;
+}
+
+void InputState::SetMouseButton(int button, bool down) {
+  if (button >= 0 && button < 3) mouseButtons_[button] = down;
+}
+
+void InputState::EndStep() {
+  previous_ = down_;
+  mouseDelta_ = glm::vec2(0.0f);
+  wheel_ = 0.0f;
+}
+
+void InputState::Clear() {
+  down_.fill(false);
+  previous_.fill(false);
+  mouseButtons_.fill(false);
+  mouseDelta_ = glm::vec2(0.0f);
+  wheel_ = 0.0f;
+  gamepad_ = GamepadState{};
+}
+
+}  // namespace engine

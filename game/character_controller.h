@@ -1,0 +1,49 @@
+#pragma once
+// CharacterController: where the player's character is and how it moves on the ground plane.
+//
+// Input is a move vector relative to the camera (x right, y forward, length up to 1) and a run
+// flag. The target velocity is that vector turned into the world by the camera's yaw, scaled to
+// the walk or run speed; the velocity approaches it at a bounded acceleration, so starts and stops
+// take a moment but the character never overshoots. The heading turns smoothly toward the
+// direction of travel. Heading is in radians about +Y; 0 faces +Z and positive turns toward +X,
+// so the facing direction is (sin h, 0, cos h). Plain data, no allocation.
+
+#include <glm/glm.hpp>
+
+namespace walker {
+
+struct MoveIntent {
+  glm::vec2 move{0.0f};  // camera-relative; x right, y forward
+  bool run = false;
+  float cameraYaw = 0.0f;  // radians; the camera looks along (sin yaw, 0, cos yaw)
+};
+
+struct MovementTuning {
+  float walkSpeed = 1.4f;      // m/s, matched to the walk clip's stride
+  float runSpeed = 3.5f;       // m/s, matched to the run clip's stride
+  float acceleration = 14.0f;  // m/s^2
+  float deceleration = 10.0f;  // m/s^2
+  float turnRate = 10.0f;      // 1/s; the heading closes this fraction of its gap per second
+};
+
+class CharacterController {
+ public:
+  void Update(const MoveIntent& intent, const MovementTuning& tuning, float dt);
+  void Teleport(const glm::vec3& position, float heading);
+
+  const glm::vec3& Position() const { return position_; }
+  const glm::vec3& Velocity() const { return velocity_; }
+  float Speed() const;
+  float Heading() const { return heading_; }
+  glm::vec3 Forward() const;
+
+ private:
+  glm::vec3 position_{0.0f};
+  glm::vec3 velocity_{0.0f};
+  float heading_ = 0.0f;
+};
+
+// The angle `from` must turn by to reach `to`, in (-pi, pi].
+float AngleDifference(float from, float to);
+
+}  // namespace walker

@@ -1,0 +1,54 @@
+#include "game/model_source.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/content/content_manager.h"
+#include "engine/content/model_reader.h"
+#ifdef WALKER_HAS_PIPELINE
+#include "tools/pipeline/pipeline.h"
+#endif
+
+namespace walker {
+namespace {
+
+bool EndsWith(const std::string& text, const char* suffix) {
+  const std::string s(suffix);
+  if (text.size() < s.size()) return false;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = text[text.size() - s.size() + i];
+    if ((c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c) != s[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+CharacterModel LoadCharacterModel(const std::string& path) {
+  CharacterModel model;
+  if (path.empty()) {
+    engine::ContentManager content(WALKER_CONTENT_DIR);
+    model.data = content.Load<engine::ModelData>("hero");
+    model.sourceName = "hero";
+    model.isDefaultHero = true;
+    return model;
+  }
+  model.sourceName = path;
+  if (EndsWith(path, ".glb") || EndsWith(path, ".gltf")) {
+#ifdef WALKER_HAS_PIPELINE
+    std::vector<std::string> warnings;
+    model.data = std::make_shared<const engine::ModelData>(pipeline::CompileModel(path, &warnings));
+    for (const std::string& warning : warnings)
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    return model;
+#else
+    throw std::runtime_error(path + ": this build has no content pipeline to compile glTF; " +
+                             "compile it with contentc first");
+#endif
+  }
+  model.data = std::make_shared<const engine::ModelData>(engine::ReadModelFile(path));
+  return model;
+}
+
+}  // namespace walker

@@ -1,0 +1,43 @@
+#include "game/stats_report.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/graphics/image.h"
+
+namespace walker {
+namespace {
+
+nlohmann::json Timing(const engine::TimingSummary& summary) {
+  return {{"mean", summary.mean},
+          {"median", summary.median},
+          {"max", summary.max},
+          {"count", summary.count}};
+}
+
+}  // namespace
+
+std::string StatsJson(const StatsReport& report) {
+  nlohmann::json clips = nlohmann::json::array();
+  for (const auto& [name, weight] : report.clips)
+    clips.push_back({{"name", name}, {"weight", weight}});
+  const nlohmann::json json = {
+      {"model", report.model},
+      {"position", {report.position.x, report.position.y, report.position.z}},
+      {"heading_rad", report.headingRadians},
+      {"heading_deg", glm::degrees(report.headingRadians)},
+      {"speed", report.speed},
+      {"gait", report.gait},
+      {"clips", clips},
+      {"frame_ms", Timing(report.frameMs)},
+      {"update_ms", Timing(report.updateMs)},
+      {"updates", report.updates},
+      {"game_time", report.gameTime}};
+  return json.dump(2) + "\n";
+}
+
+void WriteStats(const StatsReport& report, const std::string& path) {
+  const std::string text = StatsJson(report);
+  engine::WriteFileAtomically(path, text.data(), text.size());
+}
+
+}  // namespace walker

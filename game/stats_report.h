@@ -1,0 +1,35 @@
+#pragma once
+// StatsReport: the --stats FILE.json a run writes at exit.
+//
+// Layout: {"position": [x, y, z] (metres), "heading_deg", "heading_rad" (0 faces +Z, positive
+// turns toward +X), "speed" (m/s), "gait", "clips": [{"name", "weight"}...] (the clips shaping the
+// pose, weights summing to 1 before the layer), "frame_ms" and "update_ms" ({"mean", "median",
+// "max", "count"}), "updates", "game_time"}. Written atomically.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/frame_stats.h"
+
+namespace walker {
+
+struct StatsReport {
+  glm::vec3 position{0.0f};
+  float headingRadians = 0.0f;
+  float speed = 0.0f;
+  std::string gait;
+  std::vector<std::pair<std::string, float>> clips;
+  engine::TimingSummary frameMs, updateMs;
+  long long updates = 0;
+  double gameTime = 0.0;
+  std::string model;
+};
+
+std::string StatsJson(const StatsReport& report);
+// Throws std::runtime_error naming the file when it cannot be written.
+void WriteStats(const StatsReport& report, const std::string& path);
+
+}  // namespace walker

@@ -1,0 +1,225 @@
+#include "game/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <stb/stb_perlin.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/graphics/primitives.h"
+
+namespace walker {
+namespace {
+
+// Tileable fractal noise in about [-1, 1]: `period` noise cells across the texture.
+float TiledNoise(float u, float v, int period, int octaves, int seed) {
+  float sum = 0.0f, amplitude = 1.0f, norm = 0.0f;
+  int p = period;
+  for (int o = 0; o < octaves && p <= 256; ++o) {
+    sum += amplitude * stb_perlin_noise3_seed(u * p, v * p, 0.5f + o, p, p, 0, seed + o);
+    norm += amplitude;
+    amplitude *= 0.5f;
+    p *= 2;
+  }
+  return sum / norm;
+}
+
+uint8_t ToByte(float value) {
+  return static_cast<uint8_t>(std::clamp(value, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
+
+template <typename Shade>
+std::vector<uint8_t> Paint(int size, Shade shade) {
+  std::vector<uint8_t> pixels(static_cast<size_t>(size) * size * 4);
+  for (int y = 0; y < size; ++y) {
+    for (int x = 0; x < size; ++x) {
+      const glm::vec3 c = shade((x + 0.5f) / size, (y + 0.5f) / size);
+      uint8_t* p = &pixels[(static_cast<size_t>(y) * size + x) * 4];
+      p[0] = ToByte(c.r);
+      p[1] = ToByte(c.g);
+      p[2] = ToByte(c.b);
+      p[3] = 255;
+    }
+  }
+  return pixels;
+}
+
+// A small deterministic generator for prop placement.
+struct Lcg {
+  uint32_t state;
+  float Next() {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f;
+  }
+};
+
+}  // namespace
+
+std::vector<uint8_t> PaintGrass(int size) {
+  return Paint(size, [](float u, float v) {
+    const float broad = TiledNoise(u, v, 2, 3, 11);
+    const float blades = TiledNoise(u, v, 32, 2, 23);
+    const float patches = TiledNoise(u, v, 4, 2, 37);
+    glm::vec3 grass = glm::mix(glm::vec3(0.23f, 0.40f, 0.16f), glm::vec3(0.40f, 0.55f, 0.22f),
+                               0.5f + 0.5f * broad);
+    grass *= 0.9f + 0.18f * blades;
+    // Worn, earthy patches where the low-frequency noise peaks.
+    const float dirt = std::clamp((patches - 0.35f) * 4.0f, 0.0f, 1.0f);
+    return glm::mix(grass, glm::vec3(0.45f, 0.38f, 0.26f) * (0.9f + 0.2f * blades), dirt * 0.7f);
+  });
+}
+
+std::vector<uint8_t> PaintPlanks(int size) {
+  return Paint(size, [](float u, float v) {
+    const float plank = std::floor(v * 5.0f);
+    const float inPlank = v * 5.0f - plank;
+    const float grain = TiledNoise(u * 0.25f, v, 8, 3, 5 + static_cast<int>(plank));
+    glm::vec3 wood = glm::vec3(0.62f, 0.43f, 0.24f) * (0.85f + 0.25f * grain);
+    wood *= 0.92f + 0.08f * std::sin(plank * 2.7f);
+    // Dark seams between planks and a frame around the face.
+    const float seam = std::min(inPlank, 1.0f - inPlank);
+    const float frame = std::min(std::min(u, 1.0f - u), std::min(v, 1.0f - v));
+    if (seam < 0.04f) wood *= 0.55f;
+    if (frame < 0.07f) wood = glm::vec3(0.42f, 0.28f, 0.15f) * (0.9f + 0.2f * grain);
+    return wood;
+  });
+}
+
+std::vector<uint8_t> PaintStone(int size) {
+  return Paint(size, [](float u, float v) {
+    const float row = std::floor(v * 4.0f);
+    const float shifted = u * 2.0f + (static_cast<int>(row) % 2) * 0.5f;
+    const float bx = shifted - std::floor(shifted), by = v * 4.0f - row;
+    const float mortar = std::min(std::min(bx, 1.0f - bx) * 2.0f, std::min(by, 1.0f - by));
+    const float n = TiledNoise(u, v, 16, 3, 71);
+    glm::vec3 stone = glm::vec3(0.62f, 0.6f, 0.56f) * (0.85f + 0.2f * n);
+    if (mortar < 0.05f) stone = glm::vec3(0.42f, 0.4f, 0.37f);
+    return stone;
+  });
+}
+
+std::vector<uint8_t> PaintBark(int size) {
+  return Paint(size, [](float u, float v) {
+    const float streaks = TiledNoise(u, v * 0.125f, 16, 3, 91);
+    return glm::vec3(0.36f, 0.25f, 0.16f) * (0.75f + 0.35f * streaks);
+  });
+}
+
+const engine::MeshBuffer* World::AddMesh(const engine::MeshGeometry& geometry) {
+  meshes_.push_back(std::make_unique<engine::MeshBuffer>(geometry.vertices, geometry.indices));
+  return meshes_.back().get();
+}
+
+void World::AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, const glm::vec3& color,
+                    const engine::Texture2D* texture, glm::vec2 uvTile, float specular) {
+  Prop prop;
+  prop.mesh = mesh;
+  prop.world = world;
+  prop.material.diffuseColor = glm::vec4(color, 1.0f);
+  prop.material.specularColor = glm::vec3(specular);
+  prop.material.specularPower = 24.0f;
+  prop.texture = texture;
+  prop.uvTile = uvTile;
+  props_.push_back(prop);
+}
+
+void World::Load() {
+  auto texture = [this](int size, std::vector<uint8_t> (*paint)(int)) {
+    const std::vector<uint8_t> pixels = paint(size);
+    textures_.push_back(std::make_unique<engine::Texture2D>(size, size, pixels.data()));
+    return textures_.back().get();
+  };
+  const engine::Texture2D* grass = texture(512, PaintGrass);
+  const engine::Texture2D* planks = texture(256, PaintPlanks);
+  const engine::Texture2D* stone = texture(256, PaintStone);
+  const engine::Texture2D* bark = texture(128, PaintBark);
+
+  const engine::MeshBuffer* ground = AddMesh(engine::MakeGroundPlane(200.0f, 100));
+  const engine::MeshBuffer* cube = AddMesh(engine::MakeBox(glm::vec3(0.0f), glm::vec3(1.0f)));
+  const engine::MeshBuffer* ball = AddMesh(engine::MakeSphere(glm::vec3(0.0f), 1.0f, 24, 14));
+
+  // One texture repeat every 6 m: the ground's UVs run one unit per metre.
+  AddProp(ground, glm::mat4(1.0f), glm::vec3(1.0f), grass, glm::vec2(1.0f / 6.0f), 0.04f);
+
+  auto box = [](glm::vec3 position, glm::vec3 size, float yaw) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+    m = glm::rotate(m, yaw, glm::vec3(0, 1, 0));
+    return glm::scale(m, size);
+  };
+  // Crates: a few near the start, stacked, to give the hero's 1.8 m a visible scale.
+  const struct {
+    glm::vec3 position;
+    float size, yaw;
+  } crates[] = {{{2.6f, 0.5f, 3.2f}, 1.0f, 0.2f},   {{3.5f, 0.4f, 2.4f}, 0.8f, -0.4f},
+                {{2.9f, 1.4f, 3.0f}, 0.8f, 0.7f},   {{-3.8f, 0.45f, 6.5f}, 0.9f, 0.1f},
+                {{-6.0f, 0.5f, -3.5f}, 1.0f, 0.9f}, {{7.5f, 0.35f, -2.0f}, 0.7f, 0.3f}};
+  for (const auto& crate : crates) {
+    AddProp(cube, box(crate.position, glm::vec3(crate.size), crate.yaw), glm::vec3(1.0f), planks);
+    if (crate.position.y < 1.0f) shadows_.push_back({crate.position, crate.size * 0.9f});
+  }
+  // Stone pillars in a loose avenue ahead of the start.
+  for (int i = 0; i < 6; ++i) {
+    const float z = 6.0f + i * 5.0f;
+    for (float side : {-1.0f, 1.0f}) {
+      const float height = 2.6f + 0.4f * std::sin(i * 1.7f + side);
+      const glm::vec3 position(side * 4.5f, height * 0.5f, z);
+      AddProp(cube, box(position, glm::vec3(0.6f, height, 0.6f), 0.0f), glm::vec3(1.0f), stone,
+              glm::vec2(1.0f, height / 2.0f));
+      AddProp(cube,
+              box(glm::vec3(position.x, height + 0.1f, z), glm::vec3(0.85f, 0.2f, 0.85f), 0.0f),
+              glm::vec3(0.95f), stone);
+      shadows_.push_back({position, 0.7f});
+    }
+  }
+  // Trees and rocks scattered around, away from the start.
+  Lcg random{20240611u};
+  for (int i = 0; i < 40; ++i) {
+    const float angle = random.Next() * 6.2831853f;
+    const float radius = 9.0f + random.Next() * 30.0f;
+    const glm::vec3 base(std::cos(angle) * radius, 0.0f, std::sin(angle) * radius);
+    if (std::fabs(base.x) < 6.0f && base.z > 3.0f && base.z < 36.0f) continue;  // keep the avenue
+    const float height = 2.2f + random.Next() * 2.0f;
+    const float crown = 1.1f + random.Next() * 0.8f;
+    AddProp(cube,
+            box(base + glm::vec3(0.0f, height * 0.5f, 0.0f), glm::vec3(0.3f, height, 0.3f),
+                random.Next() * 3.0f),
+            glm::vec3(1.0f), bark, glm::vec2(1.0f, 2.0f));
+    const glm::vec3 leaves =
+        glm::mix(glm::vec3(0.18f, 0.42f, 0.15f), glm::vec3(0.35f, 0.55f, 0.2f), random.Next());
+    AddProp(ball, box(base + glm::vec3(0.0f, height + crown * 0.6f, 0.0f), glm::vec3(crown), 0.0f),
+            leaves, nullptr, glm::vec2(1.0f), 0.05f);
+    AddProp(ball,
+            box(base + glm::vec3(crown * 0.45f, height + crown * 0.2f, crown * 0.2f),
+                glm::vec3(crown * 0.7f), 0.0f),
+            leaves * 0.9f, nullptr, glm::vec2(1.0f), 0.05f);
+    shadows_.push_back({base, crown * 1.2f});
+    if (i % 3 == 0) {
+      const glm::vec3 rock = base + glm::vec3(2.0f, 0.0f, -1.5f);
+      const float size = 0.3f + random.Next() * 0.4f;
+      AddProp(ball, box(rock + glm::vec3(0.0f, size * 0.35f, 0.0f), glm::vec3(size), 0.0f),
+              glm::vec3(0.55f, 0.54f, 0.5f), stone, glm::vec2(1.0f), 0.15f);
+    }
+  }
+}
+
+void World::Draw(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                 const engine::SceneLights& lights) const {
+  effect.Begin(camera, lights);
+  for (const Prop& prop : props_) {
+    effect.SetWorld(prop.world);
+    effect.Lighting().SetMaterial(prop.material);
+    effect.Lighting().SetTexture(prop.texture, prop.uvTile);
+    prop.mesh->Bind();
+    prop.mesh->DrawAll();
+  }
+}
+
+void World::Unload() {
+  props_.clear();
+  shadows_.clear();
+  meshes_.clear();
+  textures_.clear();
+}
+
+}  // namespace walker

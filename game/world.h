@@ -1,0 +1,60 @@
+#pragma once
+// World: the static scene the character walks in: a generated grass ground, stone pillars,
+// wooden crates, trees and rocks placed around the start for scale and parallax.
+//
+// Textures are painted procedurally at load time (value noise from stb_perlin), props are engine
+// primitives with a world matrix and a LightMaterial each. Placement is fixed (a seeded generator),
+// so screenshots are reproducible. Draw() makes no allocation.
+
+#include <memory>
+#include <vector>
+
+#include "engine/graphics/camera.h"
+#include "engine/graphics/light_material.h"
+#include "engine/graphics/mesh_buffer.h"
+#include "engine/graphics/primitives.h"
+#include "engine/graphics/static_model_effect.h"
+#include "engine/graphics/texture2d.h"
+
+namespace walker {
+
+// Pixels of the generated textures (RGBA8, top row first), exposed for tests.
+std::vector<uint8_t> PaintGrass(int size);
+std::vector<uint8_t> PaintPlanks(int size);
+std::vector<uint8_t> PaintStone(int size);
+std::vector<uint8_t> PaintBark(int size);
+
+class World {
+ public:
+  void Load();
+  void Draw(engine::StaticModelEffect& effect, const engine::Camera& camera,
+            const engine::SceneLights& lights) const;
+  void Unload();
+
+  // Ground positions of props that get a blob shadow, with their radius.
+  struct ShadowSpot {
+    glm::vec3 center;
+    float radius;
+  };
+  const std::vector<ShadowSpot>& ShadowSpots() const { return shadows_; }
+
+ private:
+  struct Prop {
+    const engine::MeshBuffer* mesh = nullptr;
+    glm::mat4 world{1.0f};
+    engine::LightMaterial material;
+    const engine::Texture2D* texture = nullptr;
+    glm::vec2 uvTile{1.0f};
+  };
+  const engine::MeshBuffer* AddMesh(const engine::MeshGeometry& geometry);
+  void AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, const glm::vec3& color,
+               const engine::Texture2D* texture, glm::vec2 uvTile = glm::vec2(1.0f),
+               float specular = 0.1f);
+
+  std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
+  std::vector<std::unique_ptr<engine::Texture2D>> textures_;
+  std::vector<Prop> props_;
+  std::vector<ShadowSpot> shadows_;
+};
+
+}  // namespace walker
