@@ -13,6 +13,7 @@
 #include "engine/animation/pose_blend.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/image.h"
+#include "engine/graphics/model_framing.h"
 #include "engine/graphics/palette_limit.h"
 #include "game/stats_report.h"
 
@@ -155,7 +156,7 @@ void WalkerGame::LoadContent() {
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
-  lines_ = std::make_unique<engine::LineBatch>(skeleton.BoneCount() + 8);
+  lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
   text_ = std::make_unique<engine::TextOverlay>();
   bindPosePalette_.assign(skeleton.BoneCount(), glm::mat4(1.0f));
   world_.Load();
@@ -199,18 +200,20 @@ void WalkerGame::HandleKeys() {
 }
 
 void WalkerGame::UpdateCamera(float dt) {
+  if (Device().Height() > 0) camera_.aspect = static_cast<float>(Device().Width()) / Device().Height();
   if (posing_) {
-    // Frame the bind-pose bounds from the front, a little to the side and above.
+    // Frame the bind-pose bounds, placed in the world, from the front and a little to the side.
     const engine::ModelData& data = *model_.data;
     const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
-    const glm::vec3 center =
-        glm::vec3(world * glm::vec4((data.boundsMin + data.boundsMax) * 0.5f, 1));
-    const float radius =
-        std::max(0.5f * glm::length(data.boundsMax - data.boundsMin) * modelScale_, 0.05f);
-    const glm::vec3 direction = glm::normalize(glm::vec3(-0.45f, -0.25f, -1.0f));
-    camera_.position = center - direction * (radius / std::sin(camera_.fovY * 0.5f) * 1.05f);
-    camera_.target = center;
-    camera_.nearPlane = std::max(0.01f, radius * 0.02f);
+    glm::vec3 corners[8];
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 corner((i & 1) ? data.boundsMax.x : data.boundsMin.x,
+                             (i & 2) ? data.boundsMax.y : data.boundsMin.y,
+                             (i & 4) ? data.boundsMax.z : data.boundsMin.z);
+      corners[i] = glm::vec3(world * glm::vec4(corner, 1.0f));
+    }
+    engine::FrameBounds(engine::BoundsOf(corners, 8), glm::vec3(-0.45f, -0.25f, -1.0f), &camera_);
+    camera_.farPlane = std::max(camera_.farPlane, 300.0f);  // keep the ground to the horizon
     return;
   }
   follow_.Update(controller_.Position(), dt);
@@ -278,19 +281,13 @@ void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::ma
 
 void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world) {
   const engine::AnimatedModelData& skeleton = model_.data->skeleton;
-  const bool jointsKnown = skeleton.bonesIsJoint.size() == skeleton.BoneCount();
-  lines_->Clear();
-  for (size_t i = 0; i < skeleton.BoneCount(); ++i) {
-    const int parent = skeleton.bonesParent[i];
-    if (parent < 0) continue;
-    if (jointsKnown && !(skeleton.bonesIsJoint[i] && skeleton.bonesIsJoint[parent])) continue;
-    const glm::vec3 a(world * model.BoneAbsolute(parent)[3]);
-    const glm::vec3 b(world * model.BoneAbsolute(static_cast<int>(i))[3]);
-    const bool picked = static_cast<int>(i) == debugBone_;
-    lines_->Add(a, b,
-                picked ? glm::vec4(1.0f, 0.2f, 0.2f, 1.0f) : glm::vec4(1.0f, 0.9f, 0.2f, 1.0f));
+  lines_->Skeleton(model.BonesAbsolute().data(), skeleton.bonesParent.data(), skeleton.BoneCount(),
+                   world, glm::vec4(1.0f, 0.9f, 0.2f, 1.0f), glm::vec4(0.2f, 0.9f, 1.0f, 1.0f));
+  if (debugView_ == DebugView::kWeights && debugBone_ < static_cast<int>(skeleton.BoneCount())) {
+    lines_->Point(glm::vec3(world * model.BoneAbsolute(debugBone_)[3]),
+                  glm::vec4(1.0f, 0.2f, 0.2f, 1.0f));
   }
-  lines_->Draw(camera_.Projection() * camera_.View(), true);
+  lines_->Flush(camera_.Projection() * camera_.View(), 7.0f);
 }
 
 void WalkerGame::DrawOverlay() {

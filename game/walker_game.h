@@ -20,7 +20,7 @@
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/light_material.h"
-#include "engine/graphics/line_batch.h"
+#include "engine/graphics/debug_draw.h"
 #include "engine/graphics/sky_gradient.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/text_overlay.h"
@@ -88,7 +88,7 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::GpuModel> gpuModel_;
   std::unique_ptr<engine::SkyGradient> sky_;
   std::unique_ptr<engine::BlobShadow> shadow_;
-  std::unique_ptr<engine::LineBatch> lines_;
+  std::unique_ptr<engine::DebugDraw> lines_;
   std::unique_ptr<engine::TextOverlay> text_;
   std::vector<glm::mat4> bindPosePalette_;
 

@@ -1,7 +1,8 @@
 #version 330 core
-// Coloured debug lines (skeleton overlay) in world space.
+// Debug overlay lines and points (skeletons, axes), drawn in world space with a flat colour.
 
-uniform mat4 matVP;
+uniform mat4 matWVP;
+uniform float pointSize;
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec4 inColor;
@@ -10,5 +11,6 @@ out vec4 color;
 
 void main() {
   color = inColor;
-  gl_Position = matVP * vec4(inPosition, 1.0);
+  gl_PointSize = pointSize;
+  gl_Position = matWVP * vec4(inPosition, 1.0);
 }
