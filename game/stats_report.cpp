@@ -26,6 +26,8 @@ std::string StatsJson(const StatsReport& report) {
       {"heading_rad", report.headingRadians},
       {"heading_deg", glm::degrees(report.headingRadians)},
       {"speed", report.speed},
+      {"walk_speed", report.walkSpeed},
+      {"run_speed", report.runSpeed},
       {"gait", report.gait},
       {"clips", clips},
       {"frame_ms", Timing(report.frameMs)},

@@ -2,7 +2,7 @@
 // StatsReport: the --stats FILE.json a run writes at exit.
 //
 // Layout: {"position": [x, y, z] (metres), "heading_deg", "heading_rad" (0 faces +Z, positive
-// turns toward +X), "speed" (m/s), "gait", "clips": [{"name", "weight"}...] (the clips shaping the
+// turns toward +X), "speed" (m/s), "walk_speed" and "run_speed" (the clips' ground speeds, m/s), "gait", "clips": [{"name", "weight"}...] (the clips shaping the
 // pose, weights summing to 1 before the layer), "frame_ms" and "update_ms" ({"mean", "median",
 // "max", "count"}), "updates", "game_time"}. Written atomically.
 
@@ -20,6 +20,7 @@ struct StatsReport {
   glm::vec3 position{0.0f};
   float headingRadians = 0.0f;
   float speed = 0.0f;
+  float walkSpeed = 0.0f, runSpeed = 0.0f;  // the clips' ground speeds the movement is matched to
   std::string gait;
   std::vector<std::pair<std::string, float>> clips;
   engine::TimingSummary frameMs, updateMs;

@@ -409,6 +409,8 @@ void WalkerGame::WriteStatsFile() {
   report.position = controller_.Position();
   report.headingRadians = controller_.Heading();
   report.speed = controller_.Speed();
+  report.walkSpeed = tuning_.walkSpeed;
+  report.runSpeed = tuning_.runSpeed;
   report.gait = posing_ ? "pose" : GaitName(locomotion_.CurrentGait());
   if (animation_) {
     ClipWeight active[3];
