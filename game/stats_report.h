@@ -2,9 +2,10 @@
 // StatsReport: the --stats FILE.json a run writes at exit.
 //
 // Layout: {"position": [x, y, z] (metres), "heading_deg", "heading_rad" (0 faces +Z, positive
-// turns toward +X), "speed" (m/s), "walk_speed" and "run_speed" (the clips' ground speeds, m/s), "gait", "clips": [{"name", "weight"}...] (the clips shaping the
-// pose, weights summing to 1 before the layer), "frame_ms" and "update_ms" ({"mean", "median",
-// "max", "count"}), "updates", "game_time"}. Written atomically.
+// turns toward +X), "speed" (m/s), "walk_speed" and "run_speed" (the clips' ground speeds, m/s),
+// "gait", "clips": [{"name", "weight"}...] (the clips shaping the pose, weights summing to 1 before
+// the layer), "frame_ms" and "update_ms" ({"mean", "median", "max", "count"}), "updates",
+// "game_time"}. Written atomically.
 
 #include <string>
 #include <utility>

@@ -200,7 +200,8 @@ void WalkerGame::HandleKeys() {
 }
 
 void WalkerGame::UpdateCamera(float dt) {
-  if (Device().Height() > 0) camera_.aspect = static_cast<float>(Device().Width()) / Device().Height();
+  if (Device().Height() > 0)
+    camera_.aspect = static_cast<float>(Device().Width()) / Device().Height();
   if (posing_) {
     // Frame the bind-pose bounds, placed in the world, from the front and a little to the side.
     const engine::ModelData& data = *model_.data;
