@@ -24,20 +24,31 @@ constexpr float kPi = 3.14159265358979f;
 // The hero's clips are authored to these ground speeds (metres per second).
 constexpr float kHeroWalkSpeed = 1.4f;
 constexpr float kHeroRunSpeed = 3.5f;
+// The warm key light sits high, to the left of and behind the starting camera.
+const glm::vec3 kKeyLightOffset(7.0f, 10.0f, -6.0f);
 
-const char* kHelpText =
-    "WASD / arrows   move (relative to the camera)\n"
-    "Shift           run\n"
-    "Space           jump, or wave while moving\n"
-    "Mouse drag      orbit the camera      wheel  zoom\n"
-    "Q / E           orbit (or pick the heatmap bone in view 2)\n"
-    "Gamepad         left stick move, right stick orbit, LB run, A jump\n"
-    "1               skeleton overlay\n"
-    "2               skin-weight heatmap\n"
-    "3               bind pose\n"
-    "4               wireframe\n"
-    "P               pause          F12  screenshot\n"
-    "F1              this help      Esc  quit";
+struct HelpLine {
+  const char* keys;
+  const char* action;
+};
+constexpr HelpLine kHelp[] = {
+    {"WASD / arrows", "move, relative to the camera"},
+    {"Shift", "run"},
+    {"Space", "jump; wave while moving"},
+    {"Mouse drag", "orbit the camera"},
+    {"Mouse wheel", "zoom"},
+    {"Q / E", "orbit (view 2: pick the heatmap bone)"},
+    {"Gamepad", "left stick move, right stick orbit"},
+    {"", "LB run, A jump"},
+    {"1", "skeleton overlay"},
+    {"2", "skin-weight heatmap"},
+    {"3", "bind pose"},
+    {"4", "wireframe"},
+    {"P", "pause"},
+    {"F12", "screenshot"},
+    {"F1", "this help"},
+    {"Esc", "quit"},
+};
 
 const char* DebugViewName(DebugView view) {
   switch (view) {
@@ -60,7 +71,7 @@ const char* DebugViewName(DebugView view) {
 WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), options_(options) {
   // A warm key light high in front, a cool fill light orbiting low; a blue-grey ambient.
   lights_.ambient = glm::vec3(0.4f, 0.42f, 0.48f);
-  lights_.lights[0] = {glm::vec3(6.0f, 9.0f, 7.0f), glm::vec3(0.85f, 0.72f, 0.55f)};
+  lights_.lights[0] = {kKeyLightOffset, glm::vec3(0.85f, 0.72f, 0.55f)};
   lights_.lights[1] = {glm::vec3(-6.0f, 3.5f, -2.0f), glm::vec3(0.3f, 0.4f, 0.62f)};
 }
 
@@ -325,10 +336,17 @@ void WalkerGame::DrawOverlay() {
   text_->Print(18, 16, textBuffer_, white);
 
   if (showHelp_) {
-    const float width = engine::TextOverlay::TextWidth(kHelpText) + 40.0f;
-    const float x = 0.5f * (device.Width() - width), y = 0.5f * device.Height() - 160.0f;
-    text_->Panel(x, y, width, 330, glm::vec4(0.04f, 0.05f, 0.08f, 0.75f));
-    text_->Print(x + 20, y + 18, kHelpText, dim);
+    constexpr float kLine = 26.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
+    const int lines = static_cast<int>(sizeof(kHelp) / sizeof(kHelp[0]));
+    const float height = lines * kLine + 70.0f;
+    const float x = 0.5f * (device.Width() - kWidth), y = 0.5f * (device.Height() - height);
+    text_->Panel(x, y, kWidth, height, glm::vec4(0.04f, 0.05f, 0.08f, 0.78f));
+    text_->Print(x + 24, y + 16, "walker - controls", glm::vec4(1.0f, 0.85f, 0.5f, 1.0f));
+    for (int i = 0; i < lines; ++i) {
+      const float lineY = y + 54 + i * kLine;
+      text_->Print(x + 24, lineY, kHelp[i].keys, glm::vec4(0.6f, 0.85f, 1.0f, 1.0f));
+      text_->Print(x + 24 + kKeyColumn, lineY, kHelp[i].action, dim);
+    }
   } else {
     text_->Print(18, device.Height() - 30.0f, "F1 help", dim);
   }

@@ -20,7 +20,7 @@ struct EasyFontVertex {
 TextOverlay::TextOverlay(size_t capacityQuads)
     : program_("overlay_text.vert", "overlay_text.frag"),
       vertices_(capacityQuads * 6),
-      glyphScratch_(64 * 1024) {
+      glyphScratch_(capacityQuads * 4 * sizeof(EasyFontVertex)) {
   screenSize_ = program_.Location("screenSize");
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &buffer_);
