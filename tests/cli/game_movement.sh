@@ -25,6 +25,14 @@ play walk 120 "W:0-2.0"
 play run 120 "W:0-2.0,Shift:0-2.0"
 play turn 120 "W:0-1.0,D:1.0-2.0"
 play stop 150 "W:0-1.0"
+play jump 40 "Space:0.2-0.3"
+play wave 75 "W:0-1.5,Space:0.8-0.9"
+if $hero; then
+  # The same hero file loaded as --model gets its speeds measured from its feet, not the table:
+  # they must agree with the authored speeds, or the feet would slide.
+  model_args=(--model "$CONTENT/hero.model")
+  play measured 2 "W:0-0.01"
+fi
 
 python3 - "$hero" <<'PY'
 import json, math, re, sys
@@ -76,6 +84,24 @@ if stop["speed"] > 1e-4:
 main = max(stop["clips"], key=lambda c: c["weight"])
 if not re.search("idle", main["name"], re.I):
     fail(f"stop: active clips {stop['clips']}, expected the idle clip")
+# Space standing: the jump (or wave) clip plays on the whole body.
+jump = load("jump")
+if jump["gait"] != "action" or not re.search("jump|wave", jump["clips"][0]["name"], re.I):
+    fail(f"jump: gait {jump['gait']}, clips {jump['clips']}")
+# Space while walking: the walk goes on, with the wave on the upper body as a layer (when the
+# model has a wave clip).
+wave = load("wave")
+names = [c["name"].lower() for c in wave["clips"]]
+if wave["gait"] != "walk" or not names or "walk" not in names[0]:
+    fail(f"wave: gait {wave['gait']}, clips {wave['clips']}")
+if hero and not any("wave" in n for n in names[1:]):
+    fail(f"wave: no upper-body wave layer in {wave['clips']}")
+if hero:
+    measured = load("measured")
+    for key, authored in (("walk_speed", 1.4), ("run_speed", 3.5)):
+        if abs(measured[key] - authored) > 0.05 * authored:
+            fail(f"hero {key} measured from the feet is {measured[key]:.3f}, authored {authored}")
+
 for report in (walk, run, turn, stop):
     for key in ("frame_ms", "update_ms"):
         if not all(k in report[key] for k in ("mean", "median", "max")):
