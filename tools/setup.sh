@@ -10,6 +10,8 @@ packages=(
   libstb-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth
+  clang-14 libclang-rt-14-dev
+  libassimp-dev assimp-testmodels
 )
 
 missing=()
