@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/animation/pose.h"
+#include "engine/animation/skeleton_validation.h"
 #include "engine/animation/track_sampler.h"
 
 namespace engine {
@@ -19,6 +20,7 @@ glm::vec3 Horizontal(const glm::vec3& v, const glm::vec3& up) {
 float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
                       const glm::vec3& up) {
   if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
+  if (!ValidateSkeleton(skeleton).empty()) return 0.0f;
   const AnimationData& data = skeleton.animations[clip];
   if (!(data.duration > 0.0f)) return 0.0f;
   const glm::vec3 upAxis = glm::normalize(up);
@@ -39,6 +41,7 @@ float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootB
 float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_t* feet,
                        size_t footCount, const glm::vec3& up, int samples) {
   if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
+  if (!ValidateSkeleton(skeleton).empty()) return 0.0f;
   const AnimationData& data = skeleton.animations[clip];
   const size_t count = skeleton.BoneCount();
   if (!(data.duration > 0.0f) || footCount == 0 || samples < 2) return 0.0f;

@@ -9,7 +9,7 @@
 //   backwards; at each sample the lowest foot is taken as planted, and the speed is the median of
 //   its horizontal speed over the clip.
 // Both are in model units per second, in the skeleton's model space (the parent matrix is
-// identity); `up` names the vertical axis (glTF: +Y).
+// identity); `up` names the vertical axis (glTF: +Y). An invalid skeleton, clip or foot gives 0.
 
 #include <cstddef>
 #include <cstdint>

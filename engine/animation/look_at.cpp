@@ -14,6 +14,8 @@ glm::mat4 LookAtTransform(const glm::mat4& boneAbsolute, const glm::vec3& target
   const glm::vec3 u = glm::normalize(up - f * glm::dot(up, f));
   const glm::vec3 side = glm::cross(u, f);  // yaw turns forward toward this axis
 
+  // A collapsed bone (zero scale) has no direction to turn.
+  if (!(std::fabs(glm::determinant(boneAbsolute)) > 1e-12f)) return glm::mat4(1.0f);
   const glm::vec3 local = glm::vec3(glm::inverse(boneAbsolute) * glm::vec4(target, 1.0f));
   const float along = glm::dot(local, f);
   const float across = glm::dot(local, side);
@@ -32,8 +34,10 @@ void AimBone(AnimatedModel& model, int bone, const glm::vec3& target, const glm:
   if (bone < 0 || static_cast<size_t>(bone) >= model.BoneCount()) return;
   // absolute = parentAbsolute * sampled * custom, so removing the current custom transform gives
   // the pose the aim is measured from (no feedback from frame to frame).
-  const glm::mat4 withoutCustom =
-      model.BoneAbsolute(bone) * glm::inverse(model.CustomBoneTransform(bone));
+  const glm::mat4 custom = model.CustomBoneTransform(bone);
+  const glm::mat4 withoutCustom = std::fabs(glm::determinant(custom)) > 1e-12f
+                                      ? model.BoneAbsolute(bone) * glm::inverse(custom)
+                                      : model.BoneAbsolute(bone);
   model.SetBoneTransform(bone, LookAtTransform(withoutCustom, target, forward, up, limits));
 }
 

@@ -55,6 +55,25 @@ TEST(AnimationLookAt, TurnsTowardTheTargetWithinLimits) {
   EXPECT_NEAR(std::asin(clamped.y), limits.maxPitch, 1e-4f);
 }
 
+TEST(AnimationLookAt, DegenerateInputsGiveIdentity) {
+  const engine::LookAtLimits limits;
+  const glm::vec3 forward(0, 0, 1), up(0, 1, 0);
+  // A bone collapsed to zero scale, and a target at the bone's own pivot.
+  EXPECT_EQ(engine::LookAtTransform(glm::mat4(0.0f), glm::vec3(1, 2, 3), forward, up, limits),
+            glm::mat4(1.0f));
+  EXPECT_EQ(engine::LookAtTransform(glm::mat4(1.0f), glm::vec3(0.0f), forward, up, limits),
+            glm::mat4(1.0f));
+  engine::AnimatedModel model(nullptr);
+  model.Load(rig::ArmModel());
+  model.SetBoneTransform(2, glm::mat4(0.0f));
+  model.UpdateAnimation();
+  engine::AimBone(model, 2, glm::vec3(5, 5, 5), forward, up, limits);
+  const glm::mat4 aimed = model.CustomBoneTransform(2);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(aimed[c][r]));
+  engine::AimBone(model, 17, glm::vec3(1), forward, up, limits);  // out of range: ignored
+}
+
 TEST(AnimationAttachment, FollowsTheBoneWithItsOffset) {
   engine::AnimatedModel model(nullptr);
   model.Load(rig::ArmModel());
