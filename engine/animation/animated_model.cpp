@@ -33,6 +33,8 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   anyCustomTransform_ = false;
   pose_.assign(skeleton_->bonesBindPose.begin(), skeleton_->bonesBindPose.end());
   scratchPose_ = pose_;
+  basePose_ = pose_;
+  snapshotPose_ = pose_;
   layerMask_.assign(count, 1.0f);
 
   // Every sampler's cursors get the capacity of the largest clip, so switching clips later does
@@ -49,6 +51,7 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   fadeFrom_ = ClipState{};
   layer_ = ClipState{};
   fadeElapsed_ = fadeDuration_ = 0.0f;
+  fading_ = fadeFromSnapshot_ = false;
   UpdateAnimation();
 }
 
@@ -91,6 +94,7 @@ bool AnimatedModel::Play(int clip, bool loop) {
   active_.loop = loop;
   activeSampler_.Bind(data);
   fadeFrom_.clip = -1;
+  fading_ = fadeFromSnapshot_ = false;
   return true;
 }
 
@@ -103,9 +107,18 @@ bool AnimatedModel::CrossFade(int clip, float seconds, bool loop) {
   if (!active_.Active() || !(seconds > 0.0f) || sampler_ == SamplerKind::kReference) {
     return Play(clip, loop);
   }
-  // The outgoing clip keeps playing, with its cursors, while it fades out.
-  fadeFrom_ = active_;
-  std::swap(fadeSampler_, activeSampler_);
+  if (fading_) {
+    // Mid-fade: fade from the blended pose as it is now, held still.
+    std::copy(basePose_.begin(), basePose_.end(), snapshotPose_.begin());
+    fadeFromSnapshot_ = true;
+    fadeFrom_.clip = -1;
+  } else {
+    // The outgoing clip keeps playing, with its cursors, while it fades out.
+    fadeFrom_ = active_;
+    std::swap(fadeSampler_, activeSampler_);
+    fadeFromSnapshot_ = false;
+  }
+  fading_ = true;
   fadeElapsed_ = 0.0f;
   fadeDuration_ = seconds;
   active_ = ClipState{};
@@ -140,11 +153,12 @@ bool AnimatedModel::SetLayer(int clip, const std::vector<float>& mask, float wei
 void AnimatedModel::Stop() {
   active_.clip = -1;
   fadeFrom_.clip = -1;
+  fading_ = fadeFromSnapshot_ = false;
   layer_.clip = -1;
 }
 
 float AnimatedModel::FadeWeight() const {
-  if (!fadeFrom_.Active() || !(fadeDuration_ > 0.0f)) return 1.0f;
+  if (!fading_ || !(fadeDuration_ > 0.0f)) return 1.0f;
   const float weight = fadeElapsed_ / fadeDuration_;
   return weight < 1.0f ? weight : 1.0f;
 }
@@ -171,10 +185,13 @@ void AnimatedModel::Update(const GameTime& time) {
     const float step = time.ElapsedSeconds() * speed_;
     active_.Advance(step);
     layer_.Advance(step);
-    if (fadeFrom_.Active()) {
+    if (fading_) {
       fadeFrom_.Advance(step);
       fadeElapsed_ += step < 0.0f ? -step : step;
-      if (fadeElapsed_ >= fadeDuration_) fadeFrom_.clip = -1;
+      if (fadeElapsed_ >= fadeDuration_) {
+        fading_ = fadeFromSnapshot_ = false;
+        fadeFrom_.clip = -1;
+      }
     }
   }
   UpdateAnimation();
@@ -199,11 +216,16 @@ void AnimatedModel::SampleInterpolated() {
   const BoneTransform* bind = skeleton_->bonesBindPose.data();
   std::copy(bind, bind + count, pose_.begin());
   if (active_.Active()) activeSampler_.Sample(active_.time, pose_.data(), count);
-  if (fadeFrom_.Active()) {
-    std::copy(bind, bind + count, scratchPose_.begin());
-    fadeSampler_.Sample(fadeFrom_.time, scratchPose_.data(), count);
-    BlendPoses(scratchPose_.data(), pose_.data(), nullptr, FadeWeight(), count, pose_.data());
+  if (fading_) {
+    const BoneTransform* from = snapshotPose_.data();
+    if (!fadeFromSnapshot_) {
+      std::copy(bind, bind + count, scratchPose_.begin());
+      fadeSampler_.Sample(fadeFrom_.time, scratchPose_.data(), count);
+      from = scratchPose_.data();
+    }
+    BlendPoses(from, pose_.data(), nullptr, FadeWeight(), count, pose_.data());
   }
+  std::copy(pose_.begin(), pose_.end(), basePose_.begin());
   if (layer_.Active()) {
     std::copy(bind, bind + count, scratchPose_.begin());
     layerSampler_.Sample(layer_.time, scratchPose_.data(), count);

@@ -59,7 +59,9 @@ class AnimatedModel : public DrawableGameComponent {
   // Starts a clip from time 0, ending any fade. False (and nothing changes) for an unknown clip.
   bool Play(int clip, bool loop = true);
   bool Play(const std::string& name, bool loop = true);
-  // Starts `clip` from time 0 and fades to it from the current pose over `seconds`.
+  // Starts `clip` from time 0 and fades to it from the current pose over `seconds`. The outgoing
+  // clip keeps playing during the fade; when a fade is already running, the new one starts from a
+  // snapshot of the pose at that moment, so there is no jump either way.
   bool CrossFade(int clip, float seconds, bool loop = true);
   bool CrossFade(const std::string& name, float seconds, bool loop = true);
   // Plays `clip` on top of the others, each bone weighted by weight * mask[bone] (mask has one
@@ -80,9 +82,9 @@ class AnimatedModel : public DrawableGameComponent {
 
   int CurrentClip() const { return active_.clip; }
   float CurrentTime() const { return active_.time; }
-  // Time of the previous clip while a cross-fade runs, and the weight of the new clip (1 when no
-  // fade runs).
-  bool Fading() const { return fadeFrom_.Active(); }
+  // Whether a cross-fade runs, the weight of the new clip (1 when none runs), and the outgoing clip
+  // (-1 when none runs, or when the fade starts from a snapshot).
+  bool Fading() const { return fading_; }
   float FadeWeight() const;
   int FadeFromClip() const { return fadeFrom_.clip; }
   int LayerClip() const { return layer_.clip; }
@@ -132,6 +134,8 @@ class AnimatedModel : public DrawableGameComponent {
 
   std::vector<BoneTransform> pose_;
   std::vector<BoneTransform> scratchPose_;
+  std::vector<BoneTransform> basePose_;      // the last pose before the layer, for snapshots
+  std::vector<BoneTransform> snapshotPose_;  // what a fade started during a fade comes from
 
   ClipState active_;
   ClipState fadeFrom_;
@@ -140,6 +144,8 @@ class AnimatedModel : public DrawableGameComponent {
   TrackSampler fadeSampler_;
   TrackSampler layerSampler_;
   ReferenceSampler referenceSampler_;
+  bool fading_ = false;
+  bool fadeFromSnapshot_ = false;
   float fadeElapsed_ = 0.0f;
   float fadeDuration_ = 0.0f;
   std::vector<float> layerMask_;

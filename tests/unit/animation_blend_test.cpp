@@ -83,6 +83,33 @@ TEST(AnimationBlend, CrossFadeEndpointsEqualThePureClips) {
   EXPECT_LT(MaxPaletteDifference(fading, pureNew), 1e-6f);
 }
 
+TEST(AnimationBlend, CrossFadeDuringACrossFadeDoesNotJump) {
+  auto data = rig::ArmModel();
+  engine::AnimatedModel model(nullptr), pureWave(nullptr);
+  model.Load(data);
+  pureWave.Load(data);
+  ASSERT_TRUE(model.Play("bend"));
+  model.Update(Step(0.5));
+  ASSERT_TRUE(model.CrossFade("slide", 1.0f));
+  model.Update(Step(0.4));  // 40% of the way from bend to slide
+  const std::vector<glm::mat4> before = model.BonesAbsolute();
+
+  ASSERT_TRUE(model.CrossFade("wave", 0.5f));
+  EXPECT_TRUE(model.Fading());
+  EXPECT_EQ(model.FadeFromClip(), -1);  // from the snapshot
+  model.UpdateAnimation();
+  for (size_t bone = 0; bone < before.size(); ++bone) {
+    EXPECT_LT(rig::MaxDifference(before[bone], model.BonesAbsolute()[bone]), 1e-6f) << bone;
+  }
+  ASSERT_TRUE(pureWave.Play("wave"));
+  for (int frame = 0; frame < 6; ++frame) {
+    model.Update(Step(0.1));
+    pureWave.Update(Step(0.1));
+  }
+  EXPECT_FALSE(model.Fading());
+  EXPECT_LT(MaxPaletteDifference(model, pureWave), 1e-6f);
+}
+
 TEST(AnimationBlend, MaskedLayerChangesOnlyTheMaskedBones) {
   auto data = rig::ArmModel();
   const std::vector<float> lowerOnly = engine::SubtreeMask(data->skeleton, 2);
