@@ -36,11 +36,24 @@ class AllocationCounter {
 };
 }  // namespace
 
+// Every plain form is replaced, nothrow included (the standard library's temporary buffers use it),
+// so each block is released by the replacement that matches its allocation. Aligned forms keep the
+// library's own pair.
 void* operator new(std::size_t size) {
   return CountedAllocate(size);
 }
 void* operator new[](std::size_t size) {
   return CountedAllocate(size);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return CountedAllocate(size);
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return operator new(size, std::nothrow);
 }
 void operator delete(void* memory) noexcept {
   std::free(memory);
@@ -52,6 +65,12 @@ void operator delete(void* memory, std::size_t) noexcept {
   std::free(memory);
 }
 void operator delete[](void* memory, std::size_t) noexcept {
+  std::free(memory);
+}
+void operator delete(void* memory, const std::nothrow_t&) noexcept {
+  std::free(memory);
+}
+void operator delete[](void* memory, const std::nothrow_t&) noexcept {
   std::free(memory);
 }
 
