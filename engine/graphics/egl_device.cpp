@@ -66,9 +66,9 @@ EGLDisplay OpenDisplay() {
   return EGL_NO_DISPLAY;
 }
 
-class EglDevice final : public GraphicsDevice {
+class EglDevice final : public OffscreenDevice {
  public:
-  explicit EglDevice(const DeviceSettings& settings) : GraphicsDevice(Backend::kEgl) {
+  explicit EglDevice(const DeviceSettings& settings) : OffscreenDevice(Backend::kEgl) {
     display_ = OpenDisplay();
     if (display_ == EGL_NO_DISPLAY) {
       throw std::runtime_error("egl: no display could be initialised for a headless OpenGL 3.3 core "
@@ -102,7 +102,7 @@ class EglDevice final : public GraphicsDevice {
   }
 
   ~EglDevice() override {
-    target_.reset();
+    ReleaseTarget();
     if (display_ != EGL_NO_DISPLAY) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
@@ -110,20 +110,6 @@ class EglDevice final : public GraphicsDevice {
     }
     eglReleaseThread();
   }
-
-  void BeginFrame() override {
-    glBindFramebuffer(GL_FRAMEBUFFER, target_->Framebuffer());
-    glViewport(0, 0, Width(), Height());
-  }
-  void Present() override { glFlush(); }
-  void ResizeOffscreen(int width, int height) override {
-    if (!target_) target_ = std::make_unique<OffscreenTarget>();
-    target_->Resize(width, height);
-    SetSize(width, height);
-  }
-
- protected:
-  unsigned ReadFramebuffer() const override { return target_->Framebuffer(); }
 
  private:
   [[noreturn]] void Fail(const std::string& problem) {
@@ -136,7 +122,6 @@ class EglDevice final : public GraphicsDevice {
 
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
-  std::unique_ptr<OffscreenTarget> target_;
 };
 
 }  // namespace

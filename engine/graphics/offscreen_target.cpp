@@ -39,4 +39,17 @@ void OffscreenTarget::Resize(int width, int height) {
   }
 }
 
+void OffscreenDevice::BeginFrame() {
+  glBindFramebuffer(GL_FRAMEBUFFER, target_->Framebuffer());
+  glViewport(0, 0, Width(), Height());
+}
+
+void OffscreenDevice::Present() { glFlush(); }
+
+void OffscreenDevice::ResizeOffscreen(int width, int height) {
+  if (!target_) target_ = std::make_unique<OffscreenTarget>();
+  target_->Resize(width, height);
+  SetSize(width, height);
+}
+
 }  // namespace engine

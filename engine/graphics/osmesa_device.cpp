@@ -36,9 +36,9 @@ GetProcAddressFn osmesaGetProcAddress = nullptr;
 
 void* OsmesaProc(const char* name) { return osmesaGetProcAddress(name); }
 
-class OsmesaDevice final : public GraphicsDevice {
+class OsmesaDevice final : public OffscreenDevice {
  public:
-  explicit OsmesaDevice(const DeviceSettings& settings) : GraphicsDevice(Backend::kOsmesa) {
+  explicit OsmesaDevice(const DeviceSettings& settings) : OffscreenDevice(Backend::kOsmesa) {
     for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
       library_ = dlopen(name, RTLD_NOW | RTLD_LOCAL);
       if (library_) break;
@@ -73,24 +73,10 @@ class OsmesaDevice final : public GraphicsDevice {
   }
 
   ~OsmesaDevice() override {
-    target_.reset();
+    ReleaseTarget();
     if (context_) destroyContext_(context_);
     // libOSMesa stays loaded: unloading Mesa's driver while its threads wind down is unsafe.
   }
-
-  void BeginFrame() override {
-    glBindFramebuffer(GL_FRAMEBUFFER, target_->Framebuffer());
-    glViewport(0, 0, Width(), Height());
-  }
-  void Present() override { glFlush(); }
-  void ResizeOffscreen(int width, int height) override {
-    if (!target_) target_ = std::make_unique<OffscreenTarget>();
-    target_->Resize(width, height);
-    SetSize(width, height);
-  }
-
- protected:
-  unsigned ReadFramebuffer() const override { return target_->Framebuffer(); }
 
  private:
   [[noreturn]] void Fail(const std::string& problem) {
@@ -104,7 +90,6 @@ class OsmesaDevice final : public GraphicsDevice {
   MakeCurrentFn makeCurrent_ = nullptr;
   DestroyContextFn destroyContext_ = nullptr;
   unsigned char placeholder_[4] = {};
-  std::unique_ptr<OffscreenTarget> target_;
 };
 
 }  // namespace

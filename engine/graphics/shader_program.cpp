@@ -8,6 +8,16 @@
 namespace engine {
 namespace {
 
+// The info log of a shader or program object, through the matching pair of GL query functions.
+template <typename GetIv, typename GetLog>
+std::string InfoLog(GLuint object, GetIv getIv, GetLog getLog) {
+  GLint length = 0;
+  getIv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(length > 0 ? length : 1, '\0');
+  getLog(object, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log;
+}
+
 unsigned CompileStage(GLenum stage, const std::string& file, const std::vector<std::string>& defines) {
   const std::string source = ComposeShader(file, defines);
   const char* text = source.c_str();
@@ -17,10 +27,7 @@ unsigned CompileStage(GLenum stage, const std::string& file, const std::vector<s
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(length > 0 ? length : 1, '\0');
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    const std::string log = InfoLog(shader, glGetShaderiv, glGetShaderInfoLog);
     glDeleteShader(shader);
     throw std::runtime_error("shader " + file + " failed to compile:\n" + AnnotateShaderLog(log));
   }
@@ -48,10 +55,7 @@ ShaderProgram::ShaderProgram(const std::string& vertexFile, const std::string& f
   GLint ok = 0;
   glGetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &length);
-    std::string log(length > 0 ? length : 1, '\0');
-    glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    const std::string log = InfoLog(program_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(program_);
     program_ = 0;
     throw std::runtime_error("program " + vertexFile + " + " + fragmentFile +
