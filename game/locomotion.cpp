@@ -136,7 +136,8 @@ void Locomotion::Update(float groundSpeed, bool actionPressed) {
     }
   }
 
-  bool forceFade = false;
+  bool forceFade = resume_;
+  resume_ = false;
   if (gait_ == Gait::kAction) {
     const engine::AnimationData* clip = model_->ClipData(actionClip_);
     // Leave the action as its end approaches, so the fade back overlaps its last moments.

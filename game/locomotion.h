@@ -34,6 +34,9 @@ class Locomotion {
   // Call before the model's Update each step.
   void Update(float groundSpeed, bool actionPressed);
 
+  // After something else drove the model (the clip browser), fade back to the gait's clip.
+  void Resume() { resume_ = true; }
+
   Gait CurrentGait() const { return gait_; }
 
  private:
@@ -48,6 +51,7 @@ class Locomotion {
   Gait gait_ = Gait::kFirstClip;
   int actionClip_ = -1;
   bool layerPlaying_ = false;
+  bool resume_ = false;
 };
 
 // The clips that shape a model's pose now, with their weights (at most three: the clip, the one

@@ -44,6 +44,8 @@ constexpr HelpLine kHelp[] = {
     {"2", "skin-weight heatmap"},
     {"3", "bind pose"},
     {"4", "wireframe"},
+    {"C", "clip browser: play each clip in turn"},
+    {"- / =", "clip browser: slower / faster"},
     {"P", "pause"},
     {"F12", "screenshot"},
     {"F1", "this help"},
@@ -203,6 +205,18 @@ void WalkerGame::HandleKeys() {
     const DebugView view = static_cast<DebugView>(i + 1);
     debugView_ = debugView_ == view ? DebugView::kNone : view;
   }
+  // The clip browser: C steps through every clip, then back to gameplay; -/= set its speed.
+  if (!posing_ && input_.Pressed(engine::Key::kC) && animation_->ClipCount() > 0) {
+    browsedClip_ = browsedClip_ + 1 < animation_->ClipCount() ? browsedClip_ + 1 : -1;
+    if (browsedClip_ >= 0) {
+      animation_->ClearLayer();
+      animation_->CrossFade(browsedClip_, 0.2f, true);
+    } else {
+      locomotion_.Resume();
+    }
+  }
+  if (input_.Pressed(engine::Key::kMinus)) browseSpeed_ = std::max(0.125f, browseSpeed_ * 0.5f);
+  if (input_.Pressed(engine::Key::kEqual)) browseSpeed_ = std::min(4.0f, browseSpeed_ * 2.0f);
   const int bones = static_cast<int>(animation_->BoneCount());
   if (debugView_ == DebugView::kWeights && bones > 0) {
     if (input_.Pressed(engine::Key::kE)) debugBone_ = (debugBone_ + 1) % bones;
@@ -262,9 +276,15 @@ void WalkerGame::Update(const engine::GameTime& time) {
       intent.move += pad.leftStick;
       intent.run = input_.Down(Key::kShift) || pad.run;
       intent.cameraYaw = follow_.yaw;
-      controller_.Update(intent, tuning_, dt);
-      const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
-      locomotion_.Update(controller_.Speed(), action);
+      if (browsedClip_ >= 0) {
+        // Browsing clips in place: the character stands still and plays the chosen clip.
+        controller_.Update(MoveIntent{glm::vec2(0.0f), false, follow_.yaw}, tuning_, dt);
+        animation_->SetSpeed(browseSpeed_);
+      } else {
+        controller_.Update(intent, tuning_, dt);
+        const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
+        locomotion_.Update(controller_.Speed(), action);
+      }
     }
     gamepadActionHeld_ = pad.action;
     // The cool light circles the scene once every 14 seconds of game time.
@@ -311,18 +331,22 @@ void WalkerGame::DrawOverlay() {
   // Status panel, top left.
   ClipWeight active[3];
   const int activeCount = ActiveClips(*animation_, active);
-  int written = std::snprintf(
-      textBuffer_, sizeof(textBuffer_),
-      "%s   %s   %.2f m/s   view: %s%s\n"
-      "frame %.2f ms   update %.3f ms\n",
-      model_.sourceName.c_str(), posing_ ? "pose" : GaitName(locomotion_.CurrentGait()),
-      controller_.Speed(), DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
-      FrameTimes().Last(), UpdateTimes().Last());
+  int written = std::snprintf(textBuffer_, sizeof(textBuffer_),
+                              "%s   %s   %.2f m/s   view: %s%s\n"
+                              "frame %.2f ms   update %.3f ms\n",
+                              model_.sourceName.c_str(), ModeName(), controller_.Speed(),
+                              DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
+                              FrameTimes().Last(), UpdateTimes().Last());
   for (int i = 0; i < activeCount && written > 0 && written < static_cast<int>(sizeof(textBuffer_));
        ++i) {
     written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
                              "clip %-16s weight %.2f\n",
                              skeleton.animations[active[i].clip].name.c_str(), active[i].weight);
+  }
+  if (browsedClip_ >= 0 && written > 0 && written < static_cast<int>(sizeof(textBuffer_))) {
+    written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
+                             "browsing clip %d/%d at x%.3g (C next, -/= speed)\n", browsedClip_ + 1,
+                             animation_->ClipCount(), browseSpeed_);
   }
   if (debugView_ == DebugView::kWeights && written > 0 &&
       written < static_cast<int>(sizeof(textBuffer_)) &&
@@ -331,15 +355,18 @@ void WalkerGame::DrawOverlay() {
                   "heatmap bone %d: %s (Q/E to change)\n", debugBone_,
                   skeleton.boneNames[debugBone_].c_str());
   }
-  text_->Panel(8, 8, 470, 16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights)),
-               glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
+  text_->Panel(
+      8, 8, 560,
+      16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights) + (browsedClip_ >= 0)),
+      glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
   text_->Print(18, 16, textBuffer_, white);
 
   if (showHelp_) {
-    constexpr float kLine = 26.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
+    constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
     const int lines = static_cast<int>(sizeof(kHelp) / sizeof(kHelp[0]));
     const float height = lines * kLine + 70.0f;
-    const float x = 0.5f * (device.Width() - kWidth), y = 0.5f * (device.Height() - height);
+    // Top right, clear of the status panel on a 1280-pixel-wide window.
+    const float x = std::max(8.0f, device.Width() - kWidth - 16.0f), y = 16.0f;
     text_->Panel(x, y, kWidth, height, glm::vec4(0.04f, 0.05f, 0.08f, 0.78f));
     text_->Print(x + 24, y + 16, "walker - controls", glm::vec4(1.0f, 0.85f, 0.5f, 1.0f));
     for (int i = 0; i < lines; ++i) {
@@ -351,6 +378,12 @@ void WalkerGame::DrawOverlay() {
     text_->Print(18, device.Height() - 30.0f, "F1 help", dim);
   }
   text_->Draw(device.Width(), device.Height());
+}
+
+const char* WalkerGame::ModeName() const {
+  if (posing_) return "pose";
+  if (browsedClip_ >= 0) return "browse";
+  return GaitName(locomotion_.CurrentGait());
 }
 
 void WalkerGame::UpdateTitle() {
@@ -430,7 +463,7 @@ void WalkerGame::WriteStatsFile() {
   report.speed = controller_.Speed();
   report.walkSpeed = tuning_.walkSpeed;
   report.runSpeed = tuning_.runSpeed;
-  report.gait = posing_ ? "pose" : GaitName(locomotion_.CurrentGait());
+  report.gait = ModeName();
   if (animation_) {
     ClipWeight active[3];
     const int count = ActiveClips(*animation_, active);

@@ -59,6 +59,7 @@ class WalkerGame : public engine::Game {
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawOverlay();
   void UpdateTitle();
+  const char* ModeName() const;  // "pose", "browse" or the gait
   void WriteStatsFile();
   glm::mat4 CharacterWorld(const glm::vec3& position, float heading) const;
 
@@ -94,6 +95,8 @@ class WalkerGame : public engine::Game {
 
   DebugView debugView_ = DebugView::kNone;
   int debugBone_ = 0;
+  int browsedClip_ = -1;  // the clip browser's clip (C cycles), or -1 for gameplay
+  float browseSpeed_ = 1.0f;
   bool showHelp_ = false;
   bool paused_ = false;
   bool gamepadActionHeld_ = false;

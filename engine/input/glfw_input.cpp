@@ -27,6 +27,17 @@ bool MapKey(int glfwKey, Key* key) {
     case GLFW_KEY_Q:
       *key = Key::kQ;
       return true;
+    case GLFW_KEY_C:
+      *key = Key::kC;
+      return true;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      *key = Key::kMinus;
+      return true;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+      *key = Key::kEqual;
+      return true;
     case GLFW_KEY_E:
       *key = Key::kE;
       return true;

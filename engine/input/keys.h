@@ -2,7 +2,8 @@
 // Key: the keys the engine's games read, as a small dense enum so input state is a flat array.
 //
 // Layout: kCount entries, indexable as bool arrays. KeyFromName() maps script names ("W", "Shift",
-// "Space", "Up", "F1", "1", ...; case-insensitive) to keys; KeyName() is the inverse, for messages.
+// "Space", "Up", "F1", "1", "Minus", ...; case-insensitive) to keys; KeyName() is the inverse, for
+// messages.
 
 #include <string_view>
 
@@ -29,6 +30,9 @@ enum class Key : int {
   k4,
   kQ,
   kE,
+  kC,
+  kMinus,
+  kEqual,
   kCount
 };
 

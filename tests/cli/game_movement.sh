@@ -27,6 +27,7 @@ play turn 120 "W:0-1.0,D:1.0-2.0"
 play stop 150 "W:0-1.0"
 play jump 40 "Space:0.2-0.3"
 play wave 75 "W:0-1.5,Space:0.8-0.9"
+play browse 60 "C:0-0.1,C:0.2-0.3,W:0-1"
 if $hero; then
   # The same hero file loaded as --model gets its speeds measured from its feet, not the table:
   # they must agree with the authored speeds, or the feet would slide.
@@ -96,6 +97,12 @@ if wave["gait"] != "walk" or not names or "walk" not in names[0]:
     fail(f"wave: gait {wave['gait']}, clips {wave['clips']}")
 if hero and not any("wave" in n for n in names[1:]):
     fail(f"wave: no upper-body wave layer in {wave['clips']}")
+# The clip browser (C) plays clips in order in place; movement keys do not move the character.
+browse = load("browse")
+if browse["gait"] != "browse" or browse["speed"] != 0.0 or browse["position"] != [0.0, 0.0, 0.0]:
+    fail(f"browse: gait {browse['gait']}, speed {browse['speed']}, position {browse['position']}")
+if hero and max(browse["clips"], key=lambda c: c["weight"])["name"] != "walk":
+    fail(f"browse: the second clip should be the hero's walk: {browse['clips']}")
 if hero:
     measured = load("measured")
     for key, authored in (("walk_speed", 1.4), ("run_speed", 3.5)):
