@@ -1,7 +1,17 @@
 file(GLOB GAME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# The in-game panel uses Dear ImGui when it is installed (Debian: libimgui-dev); without it the
+# game still builds, with the text overlay only.
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+if(NOT IMGUI_FOUND)
+  list(FILTER GAME_SOURCES EXCLUDE REGEX "imgui_layer\\.(cpp|h)$")
+endif()
 add_executable(walker ${GAME_SOURCES})
 # glfw: window title and input; stb: the procedural textures' noise.
 target_link_libraries(walker PRIVATE engine glfw PkgConfig::STB nlohmann_json::nlohmann_json)
+if(IMGUI_FOUND)
+  target_link_libraries(walker PRIVATE PkgConfig::IMGUI)
+  target_compile_definitions(walker PRIVATE WALKER_HAS_IMGUI=1)
+endif()
 if(TARGET pipeline)
   # --model FILE.glb compiles through the same pipeline on the fly.
   target_link_libraries(walker PRIVATE pipeline)

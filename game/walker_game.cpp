@@ -16,6 +16,9 @@
 #include "engine/graphics/model_framing.h"
 #include "engine/graphics/palette_limit.h"
 #include "game/stats_report.h"
+#ifdef WALKER_HAS_IMGUI
+#include <imgui.h>
+#endif
 
 namespace walker {
 namespace {
@@ -76,6 +79,8 @@ WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), opt
   lights_.lights[0] = {kKeyLightOffset, glm::vec3(0.85f, 0.72f, 0.55f)};
   lights_.lights[1] = {glm::vec3(-6.0f, 3.5f, -2.0f), glm::vec3(0.3f, 0.4f, 0.62f)};
 }
+
+WalkerGame::~WalkerGame() = default;
 
 void WalkerGame::Initialize() {
   if (!options_.inputScript.empty()) script_ = engine::InputScript::Parse(options_.inputScript);
@@ -171,6 +176,9 @@ void WalkerGame::LoadContent() {
   shadow_ = std::make_unique<engine::BlobShadow>();
   lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
   text_ = std::make_unique<engine::TextOverlay>();
+#ifdef WALKER_HAS_IMGUI
+  if (!Device().IsHeadless()) panel_ = std::make_unique<ImGuiLayer>();
+#endif
   bindPosePalette_.assign(skeleton.BoneCount(), glm::mat4(1.0f));
   world_.Load();
 
@@ -183,6 +191,9 @@ void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
   world_.Unload();
   text_.reset();
+#ifdef WALKER_HAS_IMGUI
+  panel_.reset();
+#endif
   lines_.reset();
   shadow_.reset();
   sky_.reset();
@@ -207,13 +218,7 @@ void WalkerGame::HandleKeys() {
   }
   // The clip browser: C steps through every clip, then back to gameplay; -/= set its speed.
   if (!posing_ && input_.Pressed(engine::Key::kC) && animation_->ClipCount() > 0) {
-    browsedClip_ = browsedClip_ + 1 < animation_->ClipCount() ? browsedClip_ + 1 : -1;
-    if (browsedClip_ >= 0) {
-      animation_->ClearLayer();
-      animation_->CrossFade(browsedClip_, 0.2f, true);
-    } else {
-      locomotion_.Resume();
-    }
+    StartBrowsing(browsedClip_ + 1 < animation_->ClipCount() ? browsedClip_ + 1 : -1);
   }
   if (input_.Pressed(engine::Key::kMinus)) browseSpeed_ = std::max(0.125f, browseSpeed_ * 0.5f);
   if (input_.Pressed(engine::Key::kEqual)) browseSpeed_ = std::min(4.0f, browseSpeed_ * 2.0f);
@@ -254,7 +259,11 @@ void WalkerGame::Update(const engine::GameTime& time) {
   HandleKeys();
 
   const engine::GamepadState& pad = input_.Gamepad();
-  if (input_.MouseDown(0) || input_.MouseDown(1)) {
+  bool panelHasMouse = false;
+#ifdef WALKER_HAS_IMGUI
+  panelHasMouse = panel_ && panel_->WantsMouse();
+#endif
+  if (!panelHasMouse && (input_.MouseDown(0) || input_.MouseDown(1))) {
     follow_.Orbit(-input_.MouseDelta().x * 0.006f, input_.MouseDelta().y * 0.005f);
   }
   follow_.Orbit(-pad.rightStick.x * 2.4f * dt, -pad.rightStick.y * 1.6f * dt);
@@ -263,7 +272,7 @@ void WalkerGame::Update(const engine::GameTime& time) {
         (input_.Down(engine::Key::kE) ? 1.0f : 0.0f) - (input_.Down(engine::Key::kQ) ? 1.0f : 0.0f);
     follow_.Orbit(keyOrbit * 1.8f * dt, 0.0f);
   }
-  follow_.Zoom(input_.Wheel());
+  if (!panelHasMouse) follow_.Zoom(input_.Wheel());
 
   if (!paused_) {
     if (!posing_) {
@@ -322,13 +331,9 @@ void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat
   lines_->Flush(camera_.Projection() * camera_.View(), 7.0f);
 }
 
-void WalkerGame::DrawOverlay() {
-  auto& device = Device();
-  text_->Clear();
-  const glm::vec4 white(1.0f), dim(0.85f, 0.9f, 1.0f, 0.9f);
+void WalkerGame::DrawStatusText() {
   const engine::AnimatedModelData& skeleton = model_.data->skeleton;
-
-  // Status panel, top left.
+  const glm::vec4 white(1.0f);
   ClipWeight active[3];
   const int activeCount = ActiveClips(*animation_, active);
   int written = std::snprintf(textBuffer_, sizeof(textBuffer_),
@@ -360,6 +365,19 @@ void WalkerGame::DrawOverlay() {
       16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights) + (browsedClip_ >= 0)),
       glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
   text_->Print(18, 16, textBuffer_, white);
+}
+
+void WalkerGame::DrawOverlay() {
+  auto& device = Device();
+  text_->Clear();
+  const glm::vec4 dim(0.85f, 0.9f, 1.0f, 0.9f);
+
+  // Status panel, top left, when there is no ImGui panel to show the same and more.
+  bool textStatus = true;
+#ifdef WALKER_HAS_IMGUI
+  textStatus = !panel_;
+#endif
+  if (textStatus) DrawStatusText();
 
   if (showHelp_) {
     constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
@@ -378,6 +396,17 @@ void WalkerGame::DrawOverlay() {
     text_->Print(18, device.Height() - 30.0f, "F1 help", dim);
   }
   text_->Draw(device.Width(), device.Height());
+}
+
+void WalkerGame::StartBrowsing(int clip) {
+  if (posing_ || clip == browsedClip_) return;
+  browsedClip_ = clip;
+  if (clip >= 0) {
+    animation_->ClearLayer();
+    animation_->CrossFade(clip, 0.2f, true);
+  } else {
+    locomotion_.Resume();
+  }
 }
 
 const char* WalkerGame::ModeName() const {
@@ -443,6 +472,15 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+#ifdef WALKER_HAS_IMGUI
+  if (panel_) {
+    panel_->BeginFrame(device.Width(), device.Height(),
+                       static_cast<float>(FrameTimes().Last() / 1000.0), input_);
+    BuildPanel();
+    panel_->Render();
+  }
+#endif
+  input_.EndFrame();
   engine::Game::Draw(time);
 
   if (screenshotRequested_) {
@@ -479,5 +517,73 @@ void WalkerGame::WriteStatsFile() {
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());
 }
+
+#ifdef WALKER_HAS_IMGUI
+void WalkerGame::BuildPanel() {
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+  ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(390.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("walker");
+  ImGui::Text("%s: %zu bones, %zu clips", model_.sourceName.c_str(), skeleton.BoneCount(),
+              skeleton.animations.size());
+  ImGui::Text("frame %.2f ms   update %.3f ms", FrameTimes().Last(), UpdateTimes().Last());
+  ImGui::Text("%s   %.2f m/s   heading %.0f deg", ModeName(), controller_.Speed(),
+              glm::degrees(controller_.Heading()));
+  ImGui::Checkbox("pause (P)", &paused_);
+
+  if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextDisabled("click a clip to play it in place (C)");
+    for (int i = 0; i < static_cast<int>(skeleton.animations.size()); ++i) {
+      ImGui::PushID(i);
+      if (ImGui::Selectable(skeleton.animations[i].name.c_str(), browsedClip_ == i, 0,
+                            ImVec2(200.0f, 0.0f))) {
+        StartBrowsing(browsedClip_ == i ? -1 : i);
+      }
+      ImGui::SameLine(220.0f);
+      ImGui::Text("%.2f s", skeleton.animations[i].duration);
+      ImGui::PopID();
+    }
+    if (ImGui::Button("back to play")) StartBrowsing(-1);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(170.0f);
+    ImGui::SliderFloat("speed", &browseSpeed_, 0.125f, 4.0f, "%.2fx");
+    ImGui::Separator();
+    ClipWeight active[3];
+    const int count = ActiveClips(*animation_, active);
+    for (int i = 0; i < count; ++i) {
+      ImGui::ProgressBar(active[i].weight, ImVec2(200.0f, 0.0f),
+                         skeleton.animations[active[i].clip].name.c_str());
+      ImGui::SameLine();
+      ImGui::Text(i == 0 ? "current"
+                         : (animation_->LayerClip() == active[i].clip ? "layer" : "fading out"));
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Debug views", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int view = static_cast<int>(debugView_);
+    const char* names[] = {"shaded", "1 skeleton", "2 weights", "3 bind pose", "4 wireframe"};
+    for (int i = 0; i < 5; ++i) {
+      if (i % 3 != 0) ImGui::SameLine();
+      ImGui::RadioButton(names[i], &view, i);
+    }
+    debugView_ = static_cast<DebugView>(view);
+    const char* current = debugBone_ < static_cast<int>(skeleton.BoneCount())
+                              ? skeleton.boneNames[debugBone_].c_str()
+                              : "";
+    if (ImGui::BeginCombo("heatmap bone", current)) {
+      for (int i = 0; i < static_cast<int>(skeleton.BoneCount()); ++i) {
+        if (ImGui::Selectable(skeleton.boneNames[i].c_str(), debugBone_ == i)) {
+          debugBone_ = i;
+          debugView_ = DebugView::kWeights;
+        }
+      }
+      ImGui::EndCombo();
+    }
+  }
+  ImGui::End();
+}
+#else
+void WalkerGame::BuildPanel() {}
+#endif
 
 }  // namespace walker

@@ -29,6 +29,9 @@
 #include "engine/input/input_state.h"
 #include "game/character_controller.h"
 #include "game/follow_camera.h"
+#ifdef WALKER_HAS_IMGUI
+#include "game/imgui_layer.h"
+#endif
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
@@ -41,6 +44,7 @@ enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe };
 class WalkerGame : public engine::Game {
  public:
   explicit WalkerGame(const Options& options);
+  ~WalkerGame() override;
 
   void Initialize() override;
   void LoadContent() override;
@@ -58,7 +62,10 @@ class WalkerGame : public engine::Game {
   void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawOverlay();
+  void DrawStatusText();
   void UpdateTitle();
+  void BuildPanel();
+  void StartBrowsing(int clip);  // plays `clip` in place; -1 returns to gameplay
   const char* ModeName() const;  // "pose", "browse" or the gait
   void WriteStatsFile();
   glm::mat4 CharacterWorld(const glm::vec3& position, float heading) const;
@@ -91,6 +98,9 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::BlobShadow> shadow_;
   std::unique_ptr<engine::DebugDraw> lines_;
   std::unique_ptr<engine::TextOverlay> text_;
+#ifdef WALKER_HAS_IMGUI
+  std::unique_ptr<ImGuiLayer> panel_;  // windowed runs only: headless frames stay reproducible
+#endif
   std::vector<glm::mat4> bindPosePalette_;
 
   DebugView debugView_ = DebugView::kNone;

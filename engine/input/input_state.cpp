@@ -25,6 +25,7 @@ void InputState::Clear() {
   mouseButtons_.fill(false);
   mouseDelta_ = glm::vec2(0.0f);
   wheel_ = 0.0f;
+  frameWheel_ = 0.0f;
   gamepad_ = GamepadState{};
 }
 

@@ -31,16 +31,23 @@ class InputState {
   // Mouse position in window pixels; motion accumulates into the step's delta.
   void SetMousePosition(const glm::vec2& position);
   void SetMouseButton(int button, bool down);  // 0 left, 1 right, 2 middle
-  void AddWheel(float steps) { wheel_ += steps; }
+  void AddWheel(float steps) {
+    wheel_ += steps;
+    frameWheel_ += steps;
+  }
   bool MouseDown(int button) const { return button >= 0 && button < 3 && mouseButtons_[button]; }
+  glm::vec2 MousePosition() const { return mousePosition_; }
   glm::vec2 MouseDelta() const { return mouseDelta_; }
-  float Wheel() const { return wheel_; }
+  float Wheel() const { return wheel_; }  // this update step's wheel steps
+  // Wheel steps since the last EndFrame(), for what runs once per drawn frame (a UI panel).
+  float FrameWheel() const { return frameWheel_; }
 
   GamepadState& Gamepad() { return gamepad_; }
   const GamepadState& Gamepad() const { return gamepad_; }
 
-  // Call once at the end of each update step.
+  // Call once at the end of each update step, and EndFrame() once after each drawn frame.
   void EndStep();
+  void EndFrame() { frameWheel_ = 0.0f; }
   // Releases everything (focus loss, tests).
   void Clear();
 
@@ -54,6 +61,7 @@ class InputState {
   glm::vec2 mouseDelta_{0.0f};
   bool mouseKnown_ = false;
   float wheel_ = 0.0f;
+  float frameWheel_ = 0.0f;
   GamepadState gamepad_;
 };
 
