@@ -182,6 +182,16 @@ void WalkerGame::LoadContent() {
   bindPosePalette_.assign(skeleton.BoneCount(), glm::mat4(1.0f));
   world_.Load();
 
+  // The pelvis (or the first bone) carries the blob shadow; its bind-pose height is "standing".
+  pelvisBone_ = 0;
+  for (const char* name : {"hips", "pelvis", "hip"}) {
+    const int bone = animation_->BoneIndex(name);
+    if (bone >= 0 && pelvisBone_ == 0) pelvisBone_ = bone;
+  }
+  if (skeleton.BoneCount() > 0) {
+    const glm::mat4 bind = glm::inverse(skeleton.bonesInverseBindPose[pelvisBone_]);
+    pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
+  }
   controller_.Teleport(glm::vec3(0.0f), 0.0f);
   follow_.Snap(controller_.Position());
   UpdateCamera(0.0f);
@@ -449,8 +459,13 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   }
   const float footprint =
       0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
-  shadow_->Draw(viewProjection, controller_.Position(), glm::vec2(footprint, footprint * 1.1f),
-                0.6f);
+  const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+  // The shadow follows the pelvis: it sways with the body and shrinks and fades as a jump lifts it.
+  const glm::vec3 pelvis(world * animation_->BoneAbsolute(pelvisBone_)[3]);
+  const float lift = std::max(0.0f, pelvis.y - pelvisRestHeight_);
+  const float shrink = 1.0f / (1.0f + 1.5f * lift);
+  shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
+                0.6f * shrink);
   for (size_t i = 0; i < crowd_.size(); ++i) {
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
   }
@@ -458,7 +473,6 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
   DrawCharacter(*animation_, world);
   for (size_t i = 0; i < crowd_.size(); ++i) {
     DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f));

@@ -78,6 +78,8 @@ class WalkerGame : public engine::Game {
   CharacterModel model_;
   float modelScale_ = 1.0f;  // model units to metres
   float modelLift_ = 0.0f;   // puts the bind pose's lowest point on the ground
+  int pelvisBone_ = 0;       // the bone the blob shadow follows
+  float pelvisRestHeight_ = 0.0f;
   engine::AnimatedModel* animation_ = nullptr;
   std::vector<engine::AnimatedModel*> crowd_;
   std::vector<glm::vec3> crowdPositions_;
