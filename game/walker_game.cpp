@@ -429,8 +429,8 @@ void WalkerGame::UpdateTitle() {
   GLFWwindow* window = Device().Window();
   if (!window) return;
   // A few times a second is plenty, and keeps the title readable.
-  if (++titleClock_ < 15) return;
-  titleClock_ = 0;
+  if (++framesSinceTitle_ < 15) return;
+  framesSinceTitle_ = 0;
   std::snprintf(titleBuffer_, sizeof(titleBuffer_), "walker - %s - frame %.2f ms, update %.3f ms%s",
                 model_.sourceName.c_str(), FrameTimes().Last(), UpdateTimes().Last(),
                 paused_ ? " - paused" : "");

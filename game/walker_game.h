@@ -114,7 +114,7 @@ class WalkerGame : public engine::Game {
   bool gamepadActionHeld_ = false;
   bool screenshotRequested_ = false;
   int screenshotCount_ = 0;
-  double titleClock_ = 0.0;
+  int framesSinceTitle_ = 0;
   char titleBuffer_[256] = {};
   char textBuffer_[1024] = {};
 };
