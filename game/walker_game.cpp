@@ -27,6 +27,7 @@ constexpr float kPi = 3.14159265358979f;
 // The hero's clips are authored to these ground speeds (metres per second).
 constexpr float kHeroWalkSpeed = 1.4f;
 constexpr float kHeroRunSpeed = 3.5f;
+constexpr int kShadowMapSize = 1024;
 // The warm key light sits high, to the left of and behind the starting camera.
 const glm::vec3 kKeyLightOffset(7.0f, 10.0f, -6.0f);
 
@@ -174,6 +175,7 @@ void WalkerGame::LoadContent() {
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
+  shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
   lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
   text_ = std::make_unique<engine::TextOverlay>();
 #ifdef WALKER_HAS_IMGUI
@@ -206,6 +208,7 @@ void WalkerGame::UnloadContent() {
 #endif
   lines_.reset();
   shadow_.reset();
+  shadowMap_.reset();
   sky_.reset();
   gpuModel_.reset();
   animatedEffect_.reset();
@@ -316,14 +319,33 @@ void WalkerGame::Update(const engine::GameTime& time) {
   input_.EndStep();
 }
 
-void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world) {
+engine::Camera WalkerGame::LightCamera() const {
+  engine::Camera light;
+  light.position = lights_.lights[0].position;
+  light.target = controller_.Position();
+  light.fovY = glm::radians(80.0f);  // about 11 m around the character at the key light's distance
+  light.aspect = 1.0f;
+  light.nearPlane = 2.0f;
+  light.farPlane = 60.0f;
+  return light;
+}
+
+void WalkerGame::DrawCharacters(const engine::Camera& camera) {
+  DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
+  for (size_t i = 0; i < crowd_.size(); ++i) {
+    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f), camera);
+  }
+}
+
+void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
+                               const engine::Camera& camera) {
   engine::AnimatedModelEffect& effect = *animatedEffect_;
-  effect.SetView(camera_.View());
-  effect.SetProjection(camera_.Projection());
+  effect.SetView(camera.View());
+  effect.SetProjection(camera.Projection());
   effect.SetWorld(world);
   effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
   effect.Apply();
-  effect.Lighting().SetLights(lights_, camera_.position);
+  effect.Lighting().SetLights(lights_, camera.position);
   const std::vector<glm::mat4>& palette =
       debugView_ == DebugView::kBindPose ? bindPosePalette_ : model.BonesAnimation();
   effect.SetBonePalette(palette.data(), palette.size());
@@ -444,6 +466,17 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const glm::mat4 view = camera_.View(), projection = camera_.Projection();
   const glm::mat4 viewProjection = projection * view;
 
+  // Shadow pass: props and characters seen from the key light, depth only. Both faces cast, so
+  // open meshes and thin props still block the light.
+  const engine::Camera lightCamera = LightCamera();
+  const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
+  shadowMap_->Begin();
+  glDisable(GL_CULL_FACE);
+  world_.DrawProps(*staticEffect_, lightCamera, lights_);
+  DrawCharacters(lightCamera);
+  shadowMap_->End();
+  device.BeginFrame();  // back to the frame's own target and viewport
+
   glClearColor(0.7f, 0.8f, 0.9f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -451,11 +484,13 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const bool wireframe = debugView_ == DebugView::kWireframe;
   sky_->Draw(view, projection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  world_.Draw(*staticEffect_, camera_, lights_);
+  world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
+  world_.DrawProps(*staticEffect_, camera_, lights_);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
+  // Soft contact shadows under everything, also beyond the shadow map's reach.
   for (const World::ShadowSpot& spot : world_.ShadowSpots()) {
-    shadow_->Draw(viewProjection, spot.center, glm::vec2(spot.radius), 0.35f);
+    shadow_->Draw(viewProjection, spot.center, glm::vec2(spot.radius), 0.2f);
   }
   const float footprint =
       0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
@@ -465,7 +500,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const float lift = std::max(0.0f, pelvis.y - pelvisRestHeight_);
   const float shrink = 1.0f / (1.0f + 1.5f * lift);
   shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
-                0.6f * shrink);
+                0.4f * shrink);
   for (size_t i = 0; i < crowd_.size(); ++i) {
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
   }
@@ -473,10 +508,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  DrawCharacter(*animation_, world);
-  for (size_t i = 0; i < crowd_.size(); ++i) {
-    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f));
-  }
+  DrawCharacters(camera_);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {

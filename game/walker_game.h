@@ -21,6 +21,7 @@
 #include "engine/graphics/debug_draw.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/light_material.h"
+#include "engine/graphics/shadow_map.h"
 #include "engine/graphics/sky_gradient.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/text_overlay.h"
@@ -59,7 +60,11 @@ class WalkerGame : public engine::Game {
  private:
   void HandleKeys();
   void UpdateCamera(float dt);
-  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world);
+  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
+                     const engine::Camera& camera);
+  void DrawCharacters(const engine::Camera& camera);
+  // The key light's view of the scene, centred on the character.
+  engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawOverlay();
   void DrawStatusText();
@@ -98,6 +103,7 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::GpuModel> gpuModel_;
   std::unique_ptr<engine::SkyGradient> sky_;
   std::unique_ptr<engine::BlobShadow> shadow_;
+  std::unique_ptr<engine::ShadowMap> shadowMap_;
   std::unique_ptr<engine::DebugDraw> lines_;
   std::unique_ptr<engine::TextOverlay> text_;
 #ifdef WALKER_HAS_IMGUI

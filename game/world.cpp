@@ -6,7 +6,9 @@
 
 #include <stb/stb_perlin.h>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
+#include "engine/graphics/gl.h"
 #include "engine/graphics/primitives.h"
 
 namespace walker {
@@ -141,6 +143,9 @@ void World::Load() {
 
   // One texture repeat every 6 m: the ground's UVs run one unit per metre.
   AddProp(ground, glm::mat4(1.0f), glm::vec3(1.0f), grass, glm::vec2(1.0f / 6.0f), 0.04f);
+  groundProp_ = props_.back();
+  props_.pop_back();
+  ground_ = std::make_unique<GroundProgram>();
 
   auto box = [](glm::vec3 position, glm::vec3 size, float yaw) {
     glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
@@ -203,8 +208,29 @@ void World::Load() {
   }
 }
 
-void World::Draw(engine::StaticModelEffect& effect, const engine::Camera& camera,
-                 const engine::SceneLights& lights) const {
+void World::DrawGround(const engine::Camera& camera, const engine::SceneLights& lights,
+                       const engine::ShadowMap& shadow,
+                       const glm::mat4& lightViewProjection) const {
+  const GroundProgram& g = *ground_;
+  g.program.Use();
+  const glm::mat4 viewProjection = camera.Projection() * camera.View();
+  glUniformMatrix4fv(g.world, 1, GL_FALSE, glm::value_ptr(groundProp_.world));
+  glUniformMatrix4fv(g.worldViewProjection, 1, GL_FALSE,
+                     glm::value_ptr(viewProjection * groundProp_.world));
+  glUniformMatrix4fv(g.lightViewProjection, 1, GL_FALSE, glm::value_ptr(lightViewProjection));
+  glUniform1i(g.shadowMap, 1);
+  glUniform1f(g.shadowTexel, 1.0f / static_cast<float>(shadow.Size()));
+  glUniform1f(g.shadowDarkness, 0.8f);
+  shadow.Bind(1);
+  g.lighting.SetLights(lights, camera.position);
+  g.lighting.SetMaterial(groundProp_.material);
+  g.lighting.SetTexture(groundProp_.texture, groundProp_.uvTile);
+  groundProp_.mesh->Bind();
+  groundProp_.mesh->DrawAll();
+}
+
+void World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                      const engine::SceneLights& lights) const {
   effect.Begin(camera, lights);
   for (const Prop& prop : props_) {
     effect.SetWorld(prop.world);
@@ -216,6 +242,8 @@ void World::Draw(engine::StaticModelEffect& effect, const engine::Camera& camera
 }
 
 void World::Unload() {
+  ground_.reset();
+  groundProp_ = Prop{};
   props_.clear();
   shadows_.clear();
   meshes_.clear();

@@ -11,8 +11,11 @@
 
 #include "engine/graphics/camera.h"
 #include "engine/graphics/light_material.h"
+#include "engine/graphics/lighting_uniforms.h"
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/primitives.h"
+#include "engine/graphics/shader_program.h"
+#include "engine/graphics/shadow_map.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/texture2d.h"
 
@@ -27,8 +30,14 @@ std::vector<uint8_t> PaintBark(int size);
 class World {
  public:
   void Load();
-  void Draw(engine::StaticModelEffect& effect, const engine::Camera& camera,
-            const engine::SceneLights& lights) const;
+  // The props, through the static-model effect (also used for the shadow pass: give it the
+  // light's camera).
+  void DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                 const engine::SceneLights& lights) const;
+  // The ground, receiving the key light's shadow from `shadow` (rendered with
+  // `lightViewProjection`).
+  void DrawGround(const engine::Camera& camera, const engine::SceneLights& lights,
+                  const engine::ShadowMap& shadow, const glm::mat4& lightViewProjection) const;
   void Unload();
 
   // Ground positions of props that get a blob shadow, with their radius.
@@ -51,6 +60,16 @@ class World {
                const engine::Texture2D* texture, glm::vec2 uvTile = glm::vec2(1.0f),
                float specular = 0.1f);
 
+  struct GroundProgram {
+    engine::ShaderProgram program{"shadowed_ground.vert", "shadowed_ground.frag"};
+    engine::LightingUniforms lighting{program};
+    int world = program.Location("matW"), worldViewProjection = program.Location("matWVP");
+    int lightViewProjection = program.Location("matLightVP");
+    int shadowMap = program.Location("shadowMap"), shadowTexel = program.Location("shadowTexel");
+    int shadowDarkness = program.Location("shadowDarkness");
+  };
+  std::unique_ptr<GroundProgram> ground_;
+  Prop groundProp_;
   std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
   std::vector<std::unique_ptr<engine::Texture2D>> textures_;
   std::vector<Prop> props_;
