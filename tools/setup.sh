@@ -12,6 +12,7 @@ packages=(
   glslang-tools xvfb xauth
   clang-14 libclang-rt-14-dev
   libassimp-dev assimp-testmodels
+  libimgui-dev
 )
 
 missing=()
