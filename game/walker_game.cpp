@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -531,8 +532,11 @@ void WalkerGame::Draw(const engine::GameTime& time) {
 
   if (screenshotRequested_) {
     screenshotRequested_ = false;
+    // Never overwrite an earlier screenshot, from this run or an earlier one.
     char name[64];
-    std::snprintf(name, sizeof(name), "walker_%03d.png", ++screenshotCount_);
+    do {
+      std::snprintf(name, sizeof(name), "walker_%03d.png", ++screenshotCount_);
+    } while (std::filesystem::exists(name));
     engine::SavePng(device.ReadPixels(), name);
     std::printf("wrote %s\n", name);
   }
