@@ -47,6 +47,8 @@ const char* UsageText() {
          "Robot_Walking)\n"
          "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
          "  --crowd N              N independently animated characters\n"
+         "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
+         "  --bone NAME            the bone the weights view shows\n"
          "  --help                 this text\n";
 }
 
@@ -129,6 +131,17 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
                             : flag == "--walk-clip" ? options.walkClip
                                                     : options.runClip;
       target = text;
+    } else if (flag == "--view") {
+      if (!value(&text)) return std::nullopt;
+      const std::string view = text;
+      if (view != "skeleton" && view != "weights" && view != "bind" && view != "wireframe") {
+        *error = "unknown --view '" + view + "' (expected skeleton, weights, bind or wireframe)";
+        return std::nullopt;
+      }
+      options.debugView = view;
+    } else if (flag == "--bone") {
+      if (!value(&text)) return std::nullopt;
+      options.debugBone = text;
     } else if (flag == "--crowd") {
       if (!value(&text)) return std::nullopt;
       if (!ParseNumber(text, &number) || number < 1 || number > 100000) {

@@ -20,6 +20,8 @@ struct Options {
   std::string walkClip;            // --walk-clip NAME
   std::string runClip;             // --run-clip NAME
   int crowd = 0;                   // --crowd N
+  std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
+  std::string debugBone;           // --bone NAME: the weight heatmap's bone
   bool showHelp = false;
 };
 

@@ -171,6 +171,18 @@ void WalkerGame::LoadContent() {
     crowdPositions_.push_back(glm::vec3((i % 10 - 4.5f) * 1.4f, 0.0f, -4.0f - (i / 10) * 1.8f));
   }
 
+  // The debug view and heatmap bone asked for on the command line, resolved once here.
+  if (options_.debugView == "skeleton") debugView_ = DebugView::kSkeleton;
+  if (options_.debugView == "weights") debugView_ = DebugView::kWeights;
+  if (options_.debugView == "bind") debugView_ = DebugView::kBindPose;
+  if (options_.debugView == "wireframe") debugView_ = DebugView::kWireframe;
+  if (!options_.debugBone.empty()) {
+    debugBone_ = animation_->BoneIndex(options_.debugBone);
+    if (debugBone_ < 0) {
+      throw std::runtime_error(model_.sourceName + ": no bone named '" + options_.debugBone + "'");
+    }
+  }
+
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
