@@ -1,10 +1,10 @@
-# Offline tools. Only this folder links tinygltf: the engine reads the compiled output.
+# Offline tools. Only this folder links tinygltf and Assimp: the engine reads the compiled output.
 
 # The content pipeline: importer -> raw tree -> AnimatedModelProcessor -> type writers.
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.h)
 if(PIPELINE_SOURCES)
   add_library(pipeline STATIC ${PIPELINE_SOURCES})
-  target_link_libraries(pipeline PUBLIC engine TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PRIVATE PkgConfig::STB ZLIB::ZLIB)
+  target_link_libraries(pipeline PUBLIC engine TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PRIVATE assimp::assimp PkgConfig::STB ZLIB::ZLIB)
 endif()
 
 file(GLOB CONTENTC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/contentc/*.cpp)

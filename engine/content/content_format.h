@@ -49,6 +49,10 @@ constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedMo
 constexpr uint16_t kSkeletonVersion = 1;
 constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
 constexpr uint16_t kAnimationVersion = 1;
+// Optional: where the content came from (the importer's name). Older files lack it; old readers
+// skip it as an unknown tag.
+constexpr uint32_t kSourceSection = FourCC('S', 'R', 'C', 'E');
+constexpr uint16_t kSourceVersion = 1;
 
 // Sane limits; a file over any of them is refused before anything is allocated.
 constexpr uint64_t kMaxFileSize = uint64_t(1) << 31;

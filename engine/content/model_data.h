@@ -7,6 +7,7 @@
 // primitives in order, vertices in accessor order) so tools can report per-vertex results in that
 // order. Every vertex has four bone indices and four weights that sum to 1. A model without a skin
 // still has a skeleton: one bone per mesh node, with its vertices bound to it at weight 1.
+// `importer` names the pipeline importer that read the source, for tools; the runtime ignores it.
 
 #include <cstdint>
 #include <string>
@@ -68,6 +69,7 @@ struct ModelData {
   glm::vec3 boundsMin{0.0f};  // bind pose, model space
   glm::vec3 boundsMax{0.0f};
   AnimatedModelData skeleton;
+  std::string importer;  // which pipeline importer read the source ("gltf", "assimp"); may be empty
 };
 
 }  // namespace engine

@@ -21,6 +21,13 @@ ModelData ReadModel(const uint8_t* data, size_t size, const std::string& file) {
   ReadMeshes(meshes, model);
   ByteReader animations = content.Section(cf::kAnimationSection, cf::kAnimationVersion);
   ReadAnimations(animations, model.skeleton);
+  // The source section is optional: files written before it existed have none.
+  for (const ContentSection& section : content.sections) {
+    if (section.tag != cf::kSourceSection) continue;
+    ByteReader source = content.Section(cf::kSourceSection, cf::kSourceVersion);
+    model.importer = source.String("importer name");
+    source.ExpectEnd("the source section");
+  }
   return model;
 }
 

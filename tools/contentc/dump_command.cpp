@@ -65,7 +65,8 @@ nlohmann::json ToJson(const engine::ModelData& model) {
   }
   size_t joints = 0;
   for (uint8_t j : s.bonesIsJoint) joints += j;
-  return {{"bones", bones},
+  return {{"importer", model.importer.empty() ? json() : json(model.importer)},
+          {"bones", bones},
           {"joint_count", joints},
           {"clips", clips},
           {"meshes", meshes},
@@ -80,6 +81,7 @@ nlohmann::json ToJson(const engine::ModelData& model) {
 
 void PrintText(const engine::ModelData& model) {
   const engine::AnimatedModelData& s = model.skeleton;
+  std::printf("importer: %s\n", model.importer.empty() ? "(not recorded)" : model.importer.c_str());
   std::printf("bones: %zu\n", s.BoneCount());
   for (size_t i = 0; i < s.BoneCount(); ++i) {
     std::printf("  %3zu %-32s parent %3d%s\n", i, s.boneNames[i].c_str(), s.bonesParent[i],

@@ -154,7 +154,8 @@ std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
   out.U16(cf::kByteOrderMark);
   out.U32(cf::kModelType);
   out.U16(cf::kModelTypeVersion);
-  out.U16(5);
+  const bool hasSource = !model.importer.empty();
+  out.U16(hasSource ? 6 : 5);
   Section(out, cf::kTextureSection, cf::kTextureVersion, [&] { WriteTextures(out, model); });
   Section(out, cf::kMaterialSection, cf::kMaterialVersion, [&] { WriteMaterials(out, model); });
   Section(out, cf::kSkeletonSection, cf::kSkeletonVersion,
@@ -162,6 +163,8 @@ std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
   Section(out, cf::kMeshSection, cf::kMeshVersion, [&] { WriteMeshes(out, model); });
   Section(out, cf::kAnimationSection, cf::kAnimationVersion,
           [&] { WriteAnimations(out, model.skeleton); });
+  if (hasSource)
+    Section(out, cf::kSourceSection, cf::kSourceVersion, [&] { out.String(model.importer); });
   return out.Take();
 }
 

@@ -3,15 +3,17 @@
 #include "engine/content/content_error.h"
 #include "engine/content/model_reader.h"
 #include "tools/pipeline/animated_model_processor.h"
-#include "tools/pipeline/gltf_importer.h"
+#include "tools/pipeline/importer.h"
 #include "tools/pipeline/model_writer.h"
 
 namespace pipeline {
 
 engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
-  RawScene scene = ImportGltf(inputPath);
+  const Importer& importer = ImporterFor(inputPath);
+  RawScene scene = importer.import(inputPath);
   AnimatedModelProcessor processor(scene);
   engine::ModelData model = processor.Process();
+  model.importer = importer.name;
   if (warnings) {
     warnings->insert(warnings->end(), scene.warnings.begin(), scene.warnings.end());
     warnings->insert(warnings->end(), processor.Warnings().begin(), processor.Warnings().end());

@@ -1,8 +1,9 @@
 #pragma once
 // The content pipeline's entry points, for contentc and for the game's on-the-fly compile.
 //
-// CompileModel() runs importer -> AnimatedModelProcessor on a .gltf/.glb and returns the ModelData
-// (the same data a compiled file reads back to). BuildModelFile() also writes it through the type
+// CompileModel() picks the importer by file extension (importer.h: .gltf/.glb through tinygltf,
+// .x/.fbx/.dae through Assimp), runs it and the AnimatedModelProcessor and returns the ModelData
+// (the same data a compiled file reads back to), naming the importer in ModelData::importer. BuildModelFile() also writes it through the type
 // writers, checks that the bytes read back, and replaces OUT atomically. Both throw
 // engine::ContentError naming the file and the problem; warnings go to `warnings` when given.
 

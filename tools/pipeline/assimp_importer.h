@@ -1,0 +1,27 @@
+#pragma once
+// The Assimp importer: reads DirectX .x, Autodesk .fbx and Collada .dae (and anything else Assimp
+// understands) into the same RawScene the glTF importer produces.
+//
+// The mapping: Assimp's node tree becomes RawNodes (local matrices split into TRS); each node's
+// meshes become one RawMesh with a primitive per Assimp mesh; the bones of a node's meshes become
+// one RawSkin whose inverse binds are Assimp's offset matrices; each vertex keeps its 4 largest
+// weights, renormalised; animation channels become separate translation, rotation and scale
+// channels with their own key times, converted from ticks to seconds; materials keep their diffuse
+// colour, specular colour and shininess, and their diffuse texture is decoded from the file
+// (embedded) or from disk next to the model (external), with a loud warning when it is missing.
+//
+// Importer quirks stay here: FBX pivot helper nodes ("$AssimpFbx$") are folded into the node they
+// belong to where that keeps the animation exact, and FBX centimetre units are scaled to metres on
+// the root. UVs are flipped to the glTF convention (origin top-left) that the rest of the pipeline
+// uses. Assimp's own validation runs on every file, and every index is checked again here, so bad
+// input gives a ContentError naming the file and the problem.
+
+#include <string>
+
+#include "tools/pipeline/raw_scene.h"
+
+namespace pipeline {
+
+RawScene ImportWithAssimp(const std::string& path);
+
+}  // namespace pipeline
