@@ -4,7 +4,7 @@
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.h)
 if(PIPELINE_SOURCES)
   add_library(pipeline STATIC ${PIPELINE_SOURCES})
-  target_link_libraries(pipeline PUBLIC engine TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PRIVATE assimp::assimp PkgConfig::STB ZLIB::ZLIB)
+  target_link_libraries(pipeline PUBLIC engine TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp PRIVATE PkgConfig::STB ZLIB::ZLIB)
 endif()
 
 file(GLOB CONTENTC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/contentc/*.cpp)

@@ -616,13 +616,17 @@ class SceneBuilder {
 }  // namespace
 
 RawScene ImportWithAssimp(const std::string& path) {
+  return ImportWithAssimp(path, {});
+}
+
+RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& options) {
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw ContentError(path, "cannot open the file");
   }
   Assimp::Importer importer;
   // Evaluate FBX pivots into plain transforms wherever Assimp can; the rest are folded below.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.keepFbxPivotHelpers);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |

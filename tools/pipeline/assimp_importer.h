@@ -22,6 +22,13 @@
 
 namespace pipeline {
 
+struct AssimpImportOptions {
+  // Ask Assimp to keep FBX pivots as helper nodes (they are then folded here); off by default,
+  // where Assimp evaluates them itself whenever it can. Tests turn it on to exercise the folding.
+  bool keepFbxPivotHelpers = false;
+};
+
 RawScene ImportWithAssimp(const std::string& path);
+RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& options);
 
 }  // namespace pipeline

@@ -3,9 +3,10 @@
 //
 // CompileModel() picks the importer by file extension (importer.h: .gltf/.glb through tinygltf,
 // .x/.fbx/.dae through Assimp), runs it and the AnimatedModelProcessor and returns the ModelData
-// (the same data a compiled file reads back to), naming the importer in ModelData::importer. BuildModelFile() also writes it through the type
-// writers, checks that the bytes read back, and replaces OUT atomically. Both throw
-// engine::ContentError naming the file and the problem; warnings go to `warnings` when given.
+// (the same data a compiled file reads back to), naming the importer in ModelData::importer.
+// BuildModelFile() also writes it through the type writers, checks that the bytes read back, and
+// replaces OUT atomically. Both throw engine::ContentError naming the file and the problem;
+// warnings go to `warnings` when given.
 
 #include <string>
 #include <vector>
