@@ -35,7 +35,8 @@ CharacterModel LoadCharacterModel(const std::string& path) {
     return model;
   }
   model.sourceName = path;
-  if (EndsWith(path, ".glb") || EndsWith(path, ".gltf")) {
+  if (EndsWith(path, ".glb") || EndsWith(path, ".gltf") || EndsWith(path, ".x") ||
+      EndsWith(path, ".fbx") || EndsWith(path, ".dae")) {
 #ifdef WALKER_HAS_PIPELINE
     std::vector<std::string> warnings;
     model.data = std::make_shared<const engine::ModelData>(pipeline::CompileModel(path, &warnings));
@@ -43,7 +44,7 @@ CharacterModel LoadCharacterModel(const std::string& path) {
       std::fprintf(stderr, "warning: %s\n", warning.c_str());
     return model;
 #else
-    throw std::runtime_error(path + ": this build has no content pipeline to compile glTF; " +
+    throw std::runtime_error(path + ": this build has no content pipeline to compile sources; " +
                              "compile it with contentc first");
 #endif
   }

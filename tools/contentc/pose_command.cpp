@@ -22,7 +22,8 @@ bool IsSource(const std::string& path) {
   if (dot == std::string::npos) return false;
   std::string extension = path.substr(dot);
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".gltf" || extension == ".glb";
+  return extension == ".gltf" || extension == ".glb" || extension == ".x" || extension == ".fbx" ||
+         extension == ".dae";
 }
 
 bool ParseTime(const std::string& text, float* time) {
