@@ -347,3 +347,34 @@ TEST(AssimpImport, ImporterIsPickedByExtensionAndRecorded) {
 }
 
 }  // namespace
+
+namespace {
+
+// An external texture is decoded from beside the model (its Windows-style path resolved); the same
+// model without its texture compiles untextured with a loud warning.
+TEST(AssimpImport, ExternalTexturesLoadOrWarnLoudly) {
+  const std::string file = "X/test.x";  // names ".\test.png"
+  SKIP_WITHOUT(file);
+  std::vector<std::string> warnings;
+  const engine::ModelData model = pipeline::CompileModel(kModels + file, &warnings);
+  ASSERT_EQ(model.textures.size(), 1u);
+  EXPECT_GT(model.textures[0].width, 0u);
+  EXPECT_EQ(model.textures[0].rgba.size(),
+            size_t(model.textures[0].width) * model.textures[0].height * 4);
+  bool textured = false;
+  for (const engine::MaterialData& m : model.materials) textured = textured || m.texture == 0;
+  EXPECT_TRUE(textured);
+
+  content_test::TempDir dir;
+  std::filesystem::copy_file(kModels + file, dir / "alone.x");
+  warnings.clear();
+  const engine::ModelData alone = pipeline::CompileModel(dir / "alone.x", &warnings);
+  EXPECT_TRUE(alone.textures.empty());
+  bool loud = false;
+  for (const std::string& w : warnings)
+    loud = loud || (w.find("MISSING TEXTURE") != std::string::npos &&
+                    w.find("test.png") != std::string::npos);
+  EXPECT_TRUE(loud);
+}
+
+}  // namespace

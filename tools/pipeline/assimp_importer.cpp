@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -497,10 +498,9 @@ class SceneBuilder {
     int width = 0, height = 0, channels = 0;
     if (texture.mHeight == 0) {  // a compressed file (PNG, JPEG, ...) of mWidth bytes
       if (texture.mWidth == 0 || texture.mWidth > unsigned(INT_MAX)) return false;
-      return StoreImage(image,
-                        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(texture.pcData),
-                                              int(texture.mWidth), &width, &height, &channels, 4),
-                        width, height);
+      stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(texture.pcData),
+                                              int(texture.mWidth), &width, &height, &channels, 4);
+      return StoreImage(image, pixels, width, height);
     }
     if (texture.mWidth > cf::kMaxTextureSize || texture.mHeight > cf::kMaxTextureSize) return false;
     image.width = texture.mWidth;
@@ -530,14 +530,20 @@ class SceneBuilder {
     for (const fs::path& candidate : candidates) {
       std::error_code ec;
       if (!fs::is_regular_file(candidate, ec)) continue;
+      std::ifstream in(candidate, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
       int width = 0, height = 0, channels = 0;
-      if (StoreImage(image, stbi_load(candidate.string().c_str(), &width, &height, &channels, 4),
-                     width, height))
-        return true;
-      *tried = candidate.string() + " (cannot be decoded)";
+      if (!bytes.empty() && bytes.size() < size_t(INT_MAX)) {
+        // Decode first: the size arguments below must be read after stb has written them.
+        stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                                int(bytes.size()), &width, &height, &channels, 4);
+        if (StoreImage(image, pixels, width, height)) return true;
+      }
+      *tried = "the file " + candidate.string() + " cannot be decoded";
       return false;
     }
-    *tried = candidates.front().string();
+    *tried = "no file was found at " + candidates.front().string();
     return false;
   }
 
@@ -550,9 +556,9 @@ class SceneBuilder {
     std::string where;
     if (const aiTexture* embedded = ai_.GetEmbeddedTexture(reference.c_str())) {
       loaded = DecodeEmbedded(*embedded, image);
-      where = "the file's embedded image";
+      where = "the file's embedded image cannot be decoded";
     } else if (!reference.empty() && reference[0] == '*') {
-      where = "an embedded image the file does not hold";
+      where = "the file holds no such embedded image";
     } else {
       loaded = LoadExternal(reference, image, &where);
     }
@@ -563,7 +569,7 @@ class SceneBuilder {
     } else {
       scene_.warnings.push_back("MISSING TEXTURE: material '" + materialName + "' uses '" +
                                 reference + "', but " + where +
-                                " cannot be read; the material renders untextured");
+                                "; the material renders untextured");
     }
     imageOfReference_.emplace(reference, index);
     return index;
