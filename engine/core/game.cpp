@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "engine/graphics/gl.h"
+#include "engine/graphics/gl_error_check.h"
 
 namespace engine {
 namespace {
@@ -100,6 +101,7 @@ void Game::Tick() {
   if (steps > 0 || exitRequested_) {
     device_->BeginFrame();
     Draw(time_);
+    CheckGlErrors("Draw");  // one branch in release builds; throws in debug builds and tests
     if (exitRequested_) OnExit();
     device_->Present();
     frameTimes_.Record((WallSeconds() - frameStart) * 1000.0);

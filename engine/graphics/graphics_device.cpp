@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/graphics/gl.h"
+#include "engine/graphics/gl_error_check.h"
 #include "engine/graphics/graphics_backends.h"
 
 namespace engine {
@@ -12,7 +13,9 @@ namespace {
 
 void APIENTRY PrintDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
                                   GLsizei length, const GLchar* message, const void* user) {
-  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
+  // `user` is non-null when debug output was asked for; otherwise only errors are reported.
+  if (type == GL_DEBUG_TYPE_ERROR) NoteGlDebugError(message);
+  else if (!user || severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
   std::fprintf(stderr, "GL debug: %s\n", message);
 }
 
@@ -71,10 +74,12 @@ void GraphicsDevice::InitializeGl(void* (*loader)(const char*), bool debugOutput
                              std::to_string(major) + "." + std::to_string(minor) +
                              ", need 3.3 core");
   }
-  if (debugOutput && GlHasDebugOutput()) {
+  // Error checks (debug builds, tests) also want the callback, to count errors as they happen.
+  if ((debugOutput || GlErrorChecksEnabled()) && GlHasDebugOutput()) {
     glEnable(GL_DEBUG_OUTPUT);
     glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-    glDebugMessageCallback(PrintDebugMessage, nullptr);
+    static const bool kPrintAll = true;
+    glDebugMessageCallback(PrintDebugMessage, debugOutput ? &kPrintAll : nullptr);
   }
   glGetError();  // a fresh context may report loader probing; start clean
 }

@@ -131,6 +131,17 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
     }
     for (const engine::AnimationTrack& track : clip.tracks)
       clip.duration = std::max(clip.duration, track.times.back());
+    // A clip that animates bones but never leaves time 0 cannot be played or looped; a clip with
+    // no usable tracks at all is kept as an empty entry (its channels were reported above).
+    if (!clip.tracks.empty() && !(clip.duration > 0.0f))
+      Fail("clip '" + clip.name + "' has zero length: every key is at time 0");
+    size_t keyTimes = 0;
+    for (const engine::AnimationTrack& track : clip.tracks) keyTimes += track.times.size();
+    if (keyTimes > engine::content_format::kMaxKeyframesPerClip) {
+      Fail("clip '" + clip.name + "' has " + std::to_string(keyTimes) +
+           " keys, more than the limit of " +
+           std::to_string(engine::content_format::kMaxKeyframesPerClip));
+    }
 
     // The chapter's keyframes: each animated bone's full local pose at each of its key times.
     size_t first = 0;

@@ -1,7 +1,9 @@
 #include "tools/pipeline/gltf_importer.h"
 
+#include <climits>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include <stb/stb_image.h>
@@ -10,6 +12,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 
 #include "engine/content/content_error.h"
+#include "engine/content/content_format.h"
 
 namespace pipeline {
 namespace {
@@ -17,15 +20,24 @@ namespace {
 using engine::ContentError;
 
 constexpr size_t kMaxAccessorCount = size_t(1) << 24;
+// Bounds the memory one accessor may claim (256 MiB of floats) even when it has no buffer view,
+// whose elements glTF defines as zeros and which therefore cost nothing in the file.
+constexpr size_t kMaxAccessorValues = size_t(1) << 26;
+// Checker texture that stands in for an image that is missing or cannot be decoded.
+constexpr uint32_t kCheckerSize = 64;
+constexpr uint32_t kCheckerCell = 8;
 
 bool DecodeImage(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int,
                  int, const unsigned char* bytes, int size, void*) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
   if (!pixels) {
-    if (err)
-      *err += "image " + std::to_string(index) + " cannot be decoded: " + stbi_failure_reason();
-    return false;
+    // Not fatal: the importer substitutes a checker texture and warns, so the asset still shows.
+    if (warn) {
+      *warn += "image " + std::to_string(index) + " ('" + image->name +
+               "') cannot be decoded: " + stbi_failure_reason() + "\n";
+    }
+    return true;
   }
   image->width = width;
   image->height = height;
@@ -154,14 +166,19 @@ class AccessorDecoder {
                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     if (wantUnsigned && !isUnsigned) Fail(what + " must use an unsigned integer component type");
-    if (a.count > kMaxAccessorCount) Fail(what + " has too many elements");
+    if (a.count > kMaxAccessorCount || a.count * size_t(components) > kMaxAccessorValues) {
+      Fail(what + " has " + std::to_string(a.count) + " elements, more than the limit of " +
+           std::to_string(std::min(kMaxAccessorCount, kMaxAccessorValues / size_t(components))));
+    }
     const size_t elementSize = size_t(componentSize) * size_t(components);
+    // Check the byte range before allocating, so a hostile count cannot claim memory first.
+    size_t stride = 0;
+    const uint8_t* base = nullptr;
+    if (a.bufferView >= 0)
+      base = ViewRun(a.bufferView, a.byteOffset, a.count, elementSize, &stride, what);
     resize(a.count * size_t(components));
     const bool normalized = a.normalized && !wantUnsigned;
-    if (a.bufferView >= 0) {
-      size_t stride = 0;
-      const uint8_t* base =
-          ViewRun(a.bufferView, a.byteOffset, a.count, elementSize, &stride, what);
+    if (base) {
       for (size_t i = 0; i < a.count; ++i) {
         for (int c = 0; c < components; ++c) {
           store(i * size_t(components) + size_t(c),
@@ -472,6 +489,12 @@ void ImportClips(const tinygltf::Model& model, const AccessorDecoder& decoder, R
                      "'");
       }
       channel.node = ch.target_node;
+      const size_t keyCount = decoder.Count(sampler.input, channelLabel + " key times");
+      if (keyCount > engine::content_format::kMaxKeysPerTrack) {
+        decoder.Fail(channelLabel + " has " + std::to_string(keyCount) +
+                     " keys, more than the limit of " +
+                     std::to_string(engine::content_format::kMaxKeysPerTrack));
+      }
       channel.times = decoder.Floats(sampler.input, 1, channelLabel + " key times");
       if (channel.times.empty()) decoder.Fail(channelLabel + " has no keys");
       for (size_t k = 0; k < channel.times.size(); ++k) {
@@ -499,6 +522,22 @@ void ImportClips(const tinygltf::Model& model, const AccessorDecoder& decoder, R
   }
 }
 
+// Magenta and black squares: impossible to mistake for an intended texture.
+void FillChecker(RawImage& image) {
+  image.width = image.height = kCheckerSize;
+  image.rgba.resize(size_t(kCheckerSize) * kCheckerSize * 4);
+  for (uint32_t y = 0; y < kCheckerSize; ++y) {
+    for (uint32_t x = 0; x < kCheckerSize; ++x) {
+      const bool lit = ((x / kCheckerCell) + (y / kCheckerCell)) % 2 == 0;
+      uint8_t* p = &image.rgba[(size_t(y) * kCheckerSize + x) * 4];
+      p[0] = lit ? 255 : 0;
+      p[1] = 0;
+      p[2] = lit ? 255 : 0;
+      p[3] = 255;
+    }
+  }
+}
+
 void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawScene& scene) {
   for (size_t i = 0; i < model.images.size(); ++i) {
     const tinygltf::Image& src = model.images[i];
@@ -511,7 +550,14 @@ void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawS
       image.height = uint32_t(src.height);
       image.rgba = src.image;
     } else {
-      scene.warnings.push_back("image '" + image.name + "' has no decoded pixels; it is left out");
+      const std::string where = src.uri.empty() || src.uri.compare(0, 5, "data:") == 0
+                                    ? std::string("embedded data")
+                                    : "file '" + src.uri + "'";
+      scene.warnings.push_back("WARNING: image " + std::to_string(i) + " ('" + image.name +
+                               "', " + where +
+                               ") is missing or cannot be decoded; a checker texture stands in");
+      FillChecker(image);
+      image.isPlaceholder = true;
     }
     scene.images.push_back(std::move(image));
   }
@@ -566,40 +612,70 @@ void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawS
   }
 }
 
+// Filesystem callbacks that refuse every external reference, for bytes of unknown origin.
+bool NoFileExists(const std::string&, void*) { return false; }
+std::string NoExpand(const std::string& path, void*) { return path; }
+bool NoRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  if (err) *err += "external file '" + path + "' is not allowed here\n";
+  return false;
+}
+bool NoWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
+}
+
 }  // namespace
 
-RawScene ImportGltf(const std::string& path) {
-  char magic[4] = {0, 0, 0, 0};
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw ContentError(path, "cannot open the file");
-    probe.read(magic, 4);
-  }
+RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
+                              const std::string* baseDir) {
+  if (size > size_t(UINT_MAX)) throw ContentError(name, "the file is too large for glTF");
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&DecodeImage, nullptr);
+  if (!baseDir) loader.SetFsCallbacks({&NoFileExists, &NoExpand, &NoRead, &NoWrite, nullptr});
   tinygltf::Model model;
   std::string err, warn;
-  const bool binary = std::memcmp(magic, "glTF", 4) == 0;
-  bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                   : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  const std::string base = baseDir ? *baseDir : std::string();
+  const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
+  bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), base)
+                   : loader.LoadASCIIFromString(&model, &err, &warn,
+                                                reinterpret_cast<const char*>(bytes),
+                                                unsigned(size), base);
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw ContentError(
-        path, "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err));
+        name, "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err));
   }
   RawScene scene;
-  scene.sourcePath = path;
-  if (!warn.empty()) {
-    while (!warn.empty() && warn.back() == '\n') warn.pop_back();
-    scene.warnings.push_back(warn);
-  }
-  AccessorDecoder decoder(model, path);
-  ImportNodes(model, path, scene);
+  scene.sourcePath = name;
+  while (!warn.empty() && warn.back() == '\n') warn.pop_back();
+  if (!warn.empty()) scene.warnings.push_back(warn);
+  AccessorDecoder decoder(model, name);
+  ImportNodes(model, name, scene);
   ImportMeshes(model, decoder, scene);
   ImportSkins(model, decoder, scene);
   ImportClips(model, decoder, scene);
-  ImportMaterials(model, path, scene);
+  ImportMaterials(model, name, scene);
   return scene;
+}
+
+RawScene ImportGltf(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ContentError(path, "is a directory, not a glTF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ContentError(path, "cannot open the file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff length = in.tellg();
+  if (length < 0) throw ContentError(path, "cannot read the file");
+  if (uint64_t(length) > uint64_t(UINT_MAX))
+    throw ContentError(path, "the file is too large for glTF");
+  std::vector<uint8_t> bytes(static_cast<size_t>(length));
+  in.seekg(0);
+  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), length))
+    throw ContentError(path, "cannot read the file");
+  // External buffers and images resolve next to the file, as tinygltf's own file loaders do.
+  std::string baseDir = std::filesystem::path(path).parent_path().string();
+  if (baseDir.empty()) baseDir = ".";
+  return ImportGltfFromMemory(bytes.data(), bytes.size(), path, &baseDir);
 }
 
 }  // namespace pipeline

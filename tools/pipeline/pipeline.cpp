@@ -8,8 +8,9 @@
 
 namespace pipeline {
 
-engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
-  RawScene scene = ImportGltf(inputPath);
+namespace {
+
+engine::ModelData ProcessScene(const RawScene& scene, std::vector<std::string>* warnings) {
   AnimatedModelProcessor processor(scene);
   engine::ModelData model = processor.Process();
   if (warnings) {
@@ -17,6 +18,18 @@ engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::st
     warnings->insert(warnings->end(), processor.Warnings().begin(), processor.Warnings().end());
   }
   return model;
+}
+
+}  // namespace
+
+engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
+  return ProcessScene(ImportGltf(inputPath), warnings);
+}
+
+engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size,
+                                         const std::string& name,
+                                         std::vector<std::string>* warnings) {
+  return ProcessScene(ImportGltfFromMemory(bytes, size, name), warnings);
 }
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,

@@ -6,6 +6,8 @@
 // writers, checks that the bytes read back, and replaces OUT atomically. Both throw
 // engine::ContentError naming the file and the problem; warnings go to `warnings` when given.
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,12 @@ namespace pipeline {
 
 engine::ModelData CompileModel(const std::string& inputPath,
                                std::vector<std::string>* warnings = nullptr);
+
+// The same compile from bytes in memory (a .gltf's text or a .glb); `name` is used in errors. Any
+// external buffer or image reference is refused, so hostile bytes cannot reach the filesystem.
+engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size,
+                                         const std::string& name,
+                                         std::vector<std::string>* warnings = nullptr);
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
                     std::vector<std::string>* warnings = nullptr);

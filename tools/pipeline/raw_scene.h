@@ -68,6 +68,7 @@ struct RawImage {
   uint32_t width = 0;
   uint32_t height = 0;
   std::vector<uint8_t> rgba;
+  bool isPlaceholder = false;  // a checker standing in for a missing or undecodable image
 };
 
 struct RawMaterial {

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang-14 (ASan + UBSan + coverage) in build-fuzz/ and runs
+# each for FUZZ_SECONDS (default 60) from the committed seed corpus. New inputs go to a scratch
+# corpus under build-fuzz/, never into the repository. Exits non-zero on any crash, leak,
+# timeout or out-of-memory; the failing input is kept as build-fuzz/artifacts/<target>-*.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds="${FUZZ_SECONDS:-60}"
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DWALKER_FUZZ=ON -DWALKER_BUILD_TESTS=OFF -DWALKER_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build build-fuzz -j"${JOBS:-$(nproc)}" --target fuzz_model_reader fuzz_gltf_import
+mkdir -p build-fuzz/artifacts
+status=0
+for target in fuzz_model_reader fuzz_gltf_import; do
+  work="build-fuzz/corpus/$target"
+  mkdir -p "$work"
+  echo "== $target for ${seconds}s"
+  if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "build-fuzz/bin/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+    -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target-" \
+    "$work" "tests/fuzz/corpus/$target" 2>"build-fuzz/$target.log"; then
+    status=1
+    tail -n 60 "build-fuzz/$target.log"
+  fi
+  # libFuzzer's final stats: executions run, speed, peak memory.
+  grep -E '^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb|#[0-9]+\s+DONE)' \
+    "build-fuzz/$target.log" || true
+done
+exit "$status"

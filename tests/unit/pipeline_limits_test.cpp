@@ -1,0 +1,275 @@
+// The pipeline's limits on hostile or broken sources, one case per limit: each must give a
+// ContentError naming the file and the problem (or, for textures, a loud warning and a checker),
+// never a crash. The cases the older pipeline tests already pin down (index past the vertex
+// count, NaN keys, node cycles, truncated files) live in pipeline_gltf_cases_test.cpp.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+
+#include "content_test_model.h"
+#include "engine/content/content_error.h"
+#include "engine/content/content_format.h"
+#include "engine/graphics/palette_limit.h"
+#include "pipeline_test_gltf.h"
+#include "tools/pipeline/pipeline.h"
+
+namespace {
+
+using nlohmann::json;
+using pipeline_test::GltfBuilder;
+
+const std::vector<float> kTriangle = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+
+std::string ErrorOf(GltfBuilder& b, const content_test::TempDir& dir) {
+  const std::string path = dir / "bad.gltf";
+  b.Write(path);
+  try {
+    pipeline::CompileModel(path);
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), path);
+    return e.Problem();
+  }
+  return "(no error)";
+}
+
+void ExpectError(GltfBuilder& b, const content_test::TempDir& dir, const std::string& words) {
+  const std::string problem = ErrorOf(b, dir);
+  EXPECT_NE(problem.find(words), std::string::npos) << problem;
+}
+
+// A one-node scene with a triangle, and one clip animating that node's translation.
+void AddAnimatedBox(GltfBuilder& b, int times, int values) {
+  int pos = b.Floats(kTriangle, "VEC3");
+  b.doc["nodes"] = {{{"name", "Box"}, {"mesh", 0}}};
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
+  json sampler = {{"input", times}, {"output", values}, {"interpolation", "LINEAR"}};
+  json channel = {{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}};
+  b.doc["animations"] = {{{"name", "Move"}, {"samplers", {sampler}}, {"channels", {channel}}}};
+}
+
+// A skinned triangle on `joints` joints, all vertices on joint 0.
+void AddSkinned(GltfBuilder& b, int joints) {
+  int pos = b.Floats(kTriangle, "VEC3");
+  int idx = b.Add(std::vector<uint16_t>{0, 1, 2}, GltfBuilder::kU16, "SCALAR");
+  int j = b.Add(std::vector<uint16_t>(12, 0), GltfBuilder::kU16, "VEC4");
+  int w = b.Floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  pipeline_test::AddSkinnedScene(b, joints, pos, idx, {{"JOINTS_0", j}, {"WEIGHTS_0", w}});
+}
+
+TEST(PipelineLimits, JointsBeyondThePaletteLimitAreRefused) {
+  content_test::TempDir dir;
+  {
+    GltfBuilder b;
+    AddSkinned(b, engine::kMaxPaletteBones);  // exactly at the limit: fine
+    b.Write(dir / "ok.gltf");
+    EXPECT_EQ(pipeline::CompileModel(dir / "ok.gltf").skeleton.BoneCount(),
+              size_t(engine::kMaxPaletteBones));
+  }
+  GltfBuilder b;
+  AddSkinned(b, engine::kMaxPaletteBones + 1);
+  ExpectError(b, dir, "more than 1024 bones, the palette limit");
+}
+
+TEST(PipelineLimits, AbsurdKeyCountsAreRefused) {
+  content_test::TempDir dir;
+  // Accessors without a buffer view read as zeros, so a huge key count costs nothing in the file.
+  GltfBuilder b;
+  int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+  b.doc["accessors"].push_back({{"componentType", GltfBuilder::kFloat},
+                                {"count", engine::content_format::kMaxKeysPerTrack + 1},
+                                {"type", "SCALAR"}});
+  const int times = int(b.doc["accessors"].size()) - 1;
+  AddAnimatedBox(b, times, values);
+  ExpectError(b, dir, "channel 0 has 4194305 keys, more than the limit of 4194304");
+}
+
+TEST(PipelineLimits, AccessorsPastTheirBuffersAreRefused) {
+  content_test::TempDir dir;
+  {
+    GltfBuilder b;  // the accessor's elements run past its buffer view
+    const int times = b.Floats({0, 1}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    b.doc["accessors"][size_t(times)]["count"] = 40;
+    ExpectError(b, dir, "key times reads past the end of buffer view 0");
+  }
+  {
+    GltfBuilder b;  // the buffer view runs past its buffer
+    const int times = b.Floats({0, 1}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    b.doc["bufferViews"][0]["byteOffset"] = 4096;
+    const std::string problem = ErrorOf(b, dir);
+    // tinygltf may catch this one itself; either way the error names the range.
+    EXPECT_TRUE(problem.find("runs past its buffer") != std::string::npos ||
+                problem.find("not a readable glTF file") != std::string::npos)
+        << problem;
+  }
+  {
+    GltfBuilder b;  // a hostile element count, refused before anything is allocated
+    int pos = b.Floats(kTriangle, "VEC3");
+    b.doc["accessors"][0]["count"] = (1 << 24) + 1;
+    b.doc["accessors"][0]["type"] = "MAT4";
+    b.doc["nodes"] = {{{"mesh", 0}}};
+    b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}}};
+    ExpectError(b, dir, "has 16 components per element, expected 3");
+    b.doc["accessors"][0]["type"] = "VEC3";
+    b.doc["accessors"][0].erase("bufferView");
+    ExpectError(b, dir, "POSITION has 16777217 elements, more than the limit of 16777216");
+  }
+}
+
+TEST(PipelineLimits, NonFiniteTransformsAndKeysAreRefused) {
+  content_test::TempDir dir;
+  {
+    GltfBuilder b;  // 1e39 does not fit a float: it would become +Inf
+    const int times = b.Floats({0, 1}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    b.doc["nodes"][0]["translation"] = {0, 1e39, 0};
+    ExpectError(b, dir, "node 0 ('Box') has a transform that is not finite");
+  }
+  {
+    GltfBuilder b;  // a non-finite matrix
+    const int times = b.Floats({0, 1}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    b.doc["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1e300, 0, 0, 1};
+    ExpectError(b, dir, "node 0 ('Box')");
+  }
+  {
+    GltfBuilder b;  // +Inf in the key values (NaN is covered in pipeline_gltf_cases_test)
+    const float inf = std::numeric_limits<float>::infinity();
+    const int times = b.Floats({0, 1}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, inf, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    ExpectError(b, dir, "key values holds a value that is not finite");
+  }
+  {
+    GltfBuilder b;  // NaN in an inverse bind matrix
+    AddSkinned(b, 2);
+    std::vector<float> bad(32, 0.0f);
+    bad[5] = std::numeric_limits<float>::quiet_NaN();
+    b.doc["skins"][0]["inverseBindMatrices"] = b.Floats(bad, "MAT4");
+    ExpectError(b, dir, "inverseBindMatrices holds a value that is not finite");
+  }
+}
+
+TEST(PipelineLimits, ZeroLengthClipsAreRefused) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  const int times = b.Floats({0}, "SCALAR");
+  const int values = b.Floats({0, 0, 0}, "VEC3");
+  AddAnimatedBox(b, times, values);
+  ExpectError(b, dir, "clip 'Move' has zero length: every key is at time 0");
+  GltfBuilder two;  // two keys, both at 0
+  const int times2 = two.Floats({0, 0}, "SCALAR");
+  const int values2 = two.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+  AddAnimatedBox(two, times2, values2);
+  ExpectError(two, dir, "has zero length");
+}
+
+TEST(PipelineLimits, SkinJointsOutsideTheSceneAreRefused) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddSkinned(b, 2);
+  // Node 3 sits outside the scene's node tree; make it the skin's second joint.
+  b.doc["nodes"].push_back({{"name", "Stray"}});
+  b.doc["skins"][0]["joints"] = {0, 3};
+  ExpectError(b, dir, "skin joint 'Stray' is not in the scene");
+}
+
+// A textured triangle whose base colour image is `image` (a glTF image object).
+void AddTexturedTriangle(GltfBuilder& b, const json& image) {
+  int pos = b.Floats(kTriangle, "VEC3");
+  int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  b.doc["nodes"] = {{{"name", "Box"}, {"mesh", 0}}};
+  b.doc["meshes"] = {
+      {{"primitives",
+        {{{"attributes", {{"POSITION", pos}, {"TEXCOORD_0", uv}}}, {"material", 0}}}}}};
+  b.doc["materials"] = {
+      {{"name", "Painted"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  b.doc["textures"] = {{{"source", 0}}};
+  b.doc["images"] = {image};
+}
+
+void ExpectChecker(const engine::ModelData& model, const std::vector<std::string>& warnings,
+                   const std::string& words) {
+  bool warned = false;
+  for (const std::string& w : warnings) warned |= w.find(words) != std::string::npos;
+  EXPECT_TRUE(warned) << "no warning mentioning '" << words << "'";
+  ASSERT_EQ(model.textures.size(), 1u);
+  ASSERT_EQ(model.materials.size(), 1u);
+  EXPECT_EQ(model.materials[0].texture, 0);
+  const engine::TextureData& t = model.textures[0];
+  ASSERT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
+  ASSERT_GE(t.width, 16u);
+  // Magenta at the origin, black one cell across: a pattern no one authors by accident.
+  EXPECT_EQ(t.rgba[0], 255);
+  EXPECT_EQ(t.rgba[1], 0);
+  EXPECT_EQ(t.rgba[2], 255);
+  const size_t across = size_t(t.width / 8) * 4;
+  EXPECT_EQ(t.rgba[across], 0);
+  EXPECT_EQ(t.rgba[across + 2], 0);
+}
+
+TEST(PipelineLimits, MissingTextureWarnsAndShowsAChecker) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddTexturedTriangle(b, {{"uri", "textures/lost.png"}});
+  b.Write(dir / "model.gltf");
+  std::vector<std::string> warnings;
+  engine::ModelData model = pipeline::CompileModel(dir / "model.gltf", &warnings);
+  ExpectChecker(model, warnings,
+                "file 'textures/lost.png') is missing or cannot be decoded; a checker texture");
+}
+
+TEST(PipelineLimits, UndecodableTextureWarnsAndShowsAChecker) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddTexturedTriangle(b, {{"uri", "broken.png"}});
+  std::ofstream(dir / "broken.png", std::ios::binary) << "\x89PNG\r\n\x1a\n this is not a PNG";
+  b.Write(dir / "model.gltf");
+  std::vector<std::string> warnings;
+  engine::ModelData model = pipeline::CompileModel(dir / "model.gltf", &warnings);
+  ExpectChecker(model, warnings, "file 'broken.png') is missing or cannot be decoded");
+  bool reason = false;
+  for (const std::string& w : warnings)
+    reason |= w.find("cannot be decoded: ") != std::string::npos;
+  EXPECT_TRUE(reason) << "the decoder's reason is missing from the warnings";
+}
+
+TEST(PipelineLimits, CompileFromMemoryMatchesTheFileAndRefusesExternalFiles) {
+  const std::string path = std::string(WALKER_SOURCE_DIR) + "/tests/data/three_joint.gltf";
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  const auto* bytes = reinterpret_cast<const uint8_t*>(text.data());
+  engine::ModelData fromFile = pipeline::CompileModel(path);
+  engine::ModelData fromMemory = pipeline::CompileModelFromMemory(bytes, text.size(), "mem.gltf");
+  EXPECT_EQ(fromMemory.vertices.size(), fromFile.vertices.size());
+  EXPECT_EQ(fromMemory.indices, fromFile.indices);
+  EXPECT_EQ(fromMemory.skeleton.boneNames, fromFile.skeleton.boneNames);
+
+  // The same document with its buffer moved out to a file: refused in memory, by name.
+  GltfBuilder b;
+  const int times = b.Floats({0, 1}, "SCALAR");
+  const int values = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+  AddAnimatedBox(b, times, values);
+  content_test::TempDir dir;
+  b.Write(dir / "x.gltf");
+  json doc = json::parse(std::ifstream(dir / "x.gltf"));
+  doc["buffers"][0]["uri"] = "/etc/hostname";
+  const std::string external = doc.dump();
+  try {
+    pipeline::CompileModelFromMemory(reinterpret_cast<const uint8_t*>(external.data()),
+                                     external.size(), "mem.gltf");
+    ADD_FAILURE() << "an external buffer was read from memory input";
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), "mem.gltf");
+    EXPECT_NE(e.Problem().find("not a readable glTF file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
