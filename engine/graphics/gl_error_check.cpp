@@ -20,16 +20,24 @@ char lastDebugError[512] = {};
 
 }  // namespace
 
-void SetGlErrorChecks(bool enabled) { checksEnabled = enabled; }
-bool GlErrorChecksEnabled() { return checksEnabled; }
+void SetGlErrorChecks(bool enabled) {
+  checksEnabled = enabled;
+}
+bool GlErrorChecksEnabled() {
+  return checksEnabled;
+}
 
 void NoteGlDebugError(const char* message) {
   ++debugErrors;
   std::strncpy(lastDebugError, message ? message : "", sizeof(lastDebugError) - 1);
 }
 
-size_t GlDebugErrorCount() { return debugErrors; }
-std::string LastGlDebugError() { return lastDebugError; }
+size_t GlDebugErrorCount() {
+  return debugErrors;
+}
+std::string LastGlDebugError() {
+  return lastDebugError;
+}
 void ResetGlDebugErrors() {
   debugErrors = 0;
   debugErrorsAtLastCheck = 0;
@@ -44,7 +52,8 @@ void CheckGlErrors(const char* pass) {
     errors += (errors.empty() ? "" : "; ") + std::string("KHR_debug: ") + lastDebugError;
     debugErrorsAtLastCheck = seen;
   }
-  if (!errors.empty()) throw std::runtime_error(std::string("GL error after ") + pass + ": " + errors);
+  if (!errors.empty())
+    throw std::runtime_error(std::string("GL error after ") + pass + ": " + errors);
 }
 
 }  // namespace engine

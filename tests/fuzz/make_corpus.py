@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the glTF seed corpus for fuzz_gltf_import from tests/data/three_joint.gltf.
+"""Writes the seed corpora of the fuzz targets.
 
-Seeds: the valid file (text and .glb), then one file per malformed case the pipeline tests pin
-down (each a small edit of the valid one), so the fuzzer starts next to every error path. The
-.model seeds for fuzz_model_reader are compiled by contentc (see .ci/run); this script only
-writes the glTF ones. Usage: make_corpus.py SOURCE_DIR OUT_DIR
+glTF seeds (fuzz_gltf_import), from tests/data/three_joint.gltf: the valid file (text and .glb),
+then one file per malformed case the pipeline tests pin down (each a small edit of the valid
+one), so the fuzzer starts next to every error path. Model seeds (fuzz_model_reader), from a
+.model compiled by contentc: the valid file plus the container cases of the reader tests
+(truncations, bad magic, version, byte order, section count, checksum).
+Usage: make_corpus.py SOURCE_DIR GLTF_OUT_DIR [MODEL_FILE MODEL_OUT_DIR]
 """
 import base64
 import copy
@@ -79,5 +81,33 @@ def main():
             f.write(text)
 
 
+def model_seeds(model_path, out):
+    with open(model_path, "rb") as f:
+        good = f.read()
+    os.makedirs(out, exist_ok=True)
+
+    def patched(at, data):
+        return good[:at] + data + good[at + len(data):]
+
+    seeds = {
+        "valid.model": good,
+        "header_only.model": good[:16],
+        "half.model": good[: len(good) // 2],
+        "one_short.model": good[:-1],
+        "trailing.model": good + b"\0",
+        "bad_magic.model": patched(0, b"XKCF"),
+        "bad_version.model": patched(4, struct.pack("<H", 99)),
+        "swapped_bom.model": patched(6, struct.pack("<H", 0xFFFE)),
+        "many_sections.model": patched(14, struct.pack("<H", 0xFFFF)),
+        "huge_section.model": patched(24, struct.pack("<I", 0xFFFFFFF0)),
+        "bad_crc.model": patched(28, b"\xde\xad\xbe\xef"),
+    }
+    for name, data in seeds.items():
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data)
+
+
 if __name__ == "__main__":
     main()
+    if len(sys.argv) > 4:
+        model_seeds(sys.argv[3], sys.argv[4])

@@ -21,8 +21,7 @@ class GlErrorGuard : public ::testing::Environment {
   }
 };
 
-const ::testing::Environment* const kGuard =
-    ::testing::AddGlobalTestEnvironment(new GlErrorGuard);
+const ::testing::Environment* const kGuard = ::testing::AddGlobalTestEnvironment(new GlErrorGuard);
 
 class GlErrorChecks : public ::testing::TestWithParam<engine::Backend> {};
 
@@ -56,6 +55,8 @@ TEST_P(GlErrorChecks, AnErrorFailsTheCheckNamingThePass) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, GlErrorChecks,
                          ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) { return std::string(engine::BackendName(info.param)); });
+                         [](const auto& info) {
+                           return std::string(engine::BackendName(info.param));
+                         });
 
 }  // namespace

@@ -553,8 +553,7 @@ void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawS
       const std::string where = src.uri.empty() || src.uri.compare(0, 5, "data:") == 0
                                     ? std::string("embedded data")
                                     : "file '" + src.uri + "'";
-      scene.warnings.push_back("WARNING: image " + std::to_string(i) + " ('" + image.name +
-                               "', " + where +
+      scene.warnings.push_back("image " + std::to_string(i) + " ('" + image.name + "', " + where +
                                ") is missing or cannot be decoded; a checker texture stands in");
       FillChecker(image);
       image.isPlaceholder = true;
@@ -613,8 +612,12 @@ void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawS
 }
 
 // Filesystem callbacks that refuse every external reference, for bytes of unknown origin.
-bool NoFileExists(const std::string&, void*) { return false; }
-std::string NoExpand(const std::string& path, void*) { return path; }
+bool NoFileExists(const std::string&, void*) {
+  return false;
+}
+std::string NoExpand(const std::string& path, void*) {
+  return path;
+}
 bool NoRead(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
   if (err) *err += "external file '" + path + "' is not allowed here\n";
   return false;
@@ -635,10 +638,10 @@ RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::stri
   std::string err, warn;
   const std::string base = baseDir ? *baseDir : std::string();
   const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
-  bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), base)
-                   : loader.LoadASCIIFromString(&model, &err, &warn,
-                                                reinterpret_cast<const char*>(bytes),
-                                                unsigned(size), base);
+  bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), base)
+             : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
+                                          unsigned(size), base);
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw ContentError(

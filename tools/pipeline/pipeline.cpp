@@ -26,8 +26,7 @@ engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::st
   return ProcessScene(ImportGltf(inputPath), warnings);
 }
 
-engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size,
-                                         const std::string& name,
+engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
                                          std::vector<std::string>* warnings) {
   return ProcessScene(ImportGltfFromMemory(bytes, size, name), warnings);
 }

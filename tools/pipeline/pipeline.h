@@ -20,8 +20,7 @@ engine::ModelData CompileModel(const std::string& inputPath,
 
 // The same compile from bytes in memory (a .gltf's text or a .glb); `name` is used in errors. Any
 // external buffer or image reference is refused, so hostile bytes cannot reach the filesystem.
-engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size,
-                                         const std::string& name,
+engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
                                          std::vector<std::string>* warnings = nullptr);
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
