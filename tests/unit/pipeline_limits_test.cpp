@@ -203,6 +203,7 @@ void ExpectChecker(const engine::ModelData& model, const std::vector<std::string
   ASSERT_EQ(model.materials.size(), 1u);
   EXPECT_EQ(model.materials[0].texture, 0);
   const engine::TextureData& t = model.textures[0];
+  EXPECT_EQ(t.name.rfind("missing: ", 0), 0u) << t.name;
   ASSERT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
   ASSERT_GE(t.width, 16u);
   // Magenta at the origin, black one cell across: a pattern no one authors by accident.

@@ -195,7 +195,9 @@ engine::MaterialData AnimatedModelProcessor::ConvertMaterial(const RawMaterial& 
     if (texture < 0) {
       const RawImage& image = scene_.images[size_t(raw.baseColorImage)];
       texture = int(model.textures.size());
-      model.textures.push_back({image.name, image.width, image.height, image.rgba});
+      // A stand-in checker says so in its name, so `contentc dump` shows the problem too.
+      const std::string name = image.isPlaceholder ? "missing: " + image.name : image.name;
+      model.textures.push_back({name, image.width, image.height, image.rgba});
     }
     material.texture = texture;
   }
