@@ -14,8 +14,11 @@ namespace {
 void APIENTRY PrintDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
                                   GLsizei length, const GLchar* message, const void* user) {
   // `user` is non-null when debug output was asked for; otherwise only errors are reported.
-  if (type == GL_DEBUG_TYPE_ERROR) NoteGlDebugError(message);
-  else if (!user || severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
+  // Shader compile errors come back through the info log and ShaderProgram throws on them; they
+  // are not API misuse, so they are not counted.
+  const bool error = type == GL_DEBUG_TYPE_ERROR;
+  if (error && source != GL_DEBUG_SOURCE_SHADER_COMPILER) NoteGlDebugError(message);
+  if (!error && (!user || severity == GL_DEBUG_SEVERITY_NOTIFICATION)) return;
   std::fprintf(stderr, "GL debug: %s\n", message);
 }
 

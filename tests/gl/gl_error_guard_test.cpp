@@ -47,7 +47,9 @@ TEST_P(GlErrorChecks, AnErrorFailsTheCheckNamingThePass) {
     const std::string what = e.what();
     EXPECT_NE(what.find("GL error after the bad pass"), std::string::npos) << what;
     EXPECT_NE(what.find("GL_INVALID_ENUM"), std::string::npos) << what;
-    if (engine::GlHasDebugOutput()) EXPECT_GT(engine::GlDebugErrorCount(), 0u);
+    if (engine::GlHasDebugOutput()) {
+      EXPECT_GT(engine::GlDebugErrorCount(), 0u);
+    }
   }
   EXPECT_NO_THROW(engine::CheckGlErrors("the pass after"));  // each error is reported once
   engine::ResetGlDebugErrors();  // the provoked error must not fail the run
