@@ -11,7 +11,7 @@ namespace {
 
 // glTF stays the primary importer; Assimp reads the older formats that carry skinned animation.
 const Importer kImporters[] = {
-    {"gltf", {".glb", ".gltf"}, &ImportGltf},
+    {kGltfImporterName, {".glb", ".gltf"}, &ImportGltf},
     {"assimp", {".x", ".fbx", ".dae"}, &ImportWithAssimp},
 };
 

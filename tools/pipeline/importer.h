@@ -14,6 +14,9 @@
 
 namespace pipeline {
 
+// The glTF importer's name; the from-memory path uses it too.
+constexpr const char* kGltfImporterName = "gltf";
+
 struct Importer {
   const char* name;
   std::initializer_list<const char*> extensions;  // with the dot, lower case

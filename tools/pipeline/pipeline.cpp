@@ -3,22 +3,36 @@
 #include "engine/content/content_error.h"
 #include "engine/content/model_reader.h"
 #include "tools/pipeline/animated_model_processor.h"
+#include "tools/pipeline/gltf_importer.h"
 #include "tools/pipeline/importer.h"
 #include "tools/pipeline/model_writer.h"
 
 namespace pipeline {
 
-engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
-  const Importer& importer = ImporterFor(inputPath);
-  RawScene scene = importer.import(inputPath);
+namespace {
+
+engine::ModelData ProcessScene(const RawScene& scene, const std::string& importerName,
+                               std::vector<std::string>* warnings) {
   AnimatedModelProcessor processor(scene);
   engine::ModelData model = processor.Process();
-  model.importer = importer.name;
+  model.importer = importerName;
   if (warnings) {
     warnings->insert(warnings->end(), scene.warnings.begin(), scene.warnings.end());
     warnings->insert(warnings->end(), processor.Warnings().begin(), processor.Warnings().end());
   }
   return model;
+}
+
+}  // namespace
+
+engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
+  const Importer& importer = ImporterFor(inputPath);
+  return ProcessScene(importer.import(inputPath), importer.name, warnings);
+}
+
+engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
+                                         std::vector<std::string>* warnings) {
+  return ProcessScene(ImportGltfFromMemory(bytes, size, name), kGltfImporterName, warnings);
 }
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
