@@ -156,18 +156,26 @@ TEST(PipelineLimits, NonFiniteTransformsAndKeysAreRefused) {
   }
 }
 
-TEST(PipelineLimits, ZeroLengthClipsAreRefused) {
+// A clip whose keys all sit at time 0 is a single pose: kept, with duration 0, and a warning that
+// names it (X files ship bind-pose clips like that).
+TEST(PipelineLimits, ZeroLengthClipsBecomeStillPosesWithAWarning) {
   content_test::TempDir dir;
-  GltfBuilder b;
-  const int times = b.Floats({0}, "SCALAR");
-  const int values = b.Floats({0, 0, 0}, "VEC3");
-  AddAnimatedBox(b, times, values);
-  ExpectError(b, dir, "clip 'Move' has zero length: every key is at time 0");
-  GltfBuilder two;  // two keys, both at 0
-  const int times2 = two.Floats({0, 0}, "SCALAR");
-  const int values2 = two.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
-  AddAnimatedBox(two, times2, values2);
-  ExpectError(two, dir, "has zero length");
+  for (const std::vector<float>& keyTimes : {std::vector<float>{0}, std::vector<float>{0, 0}}) {
+    GltfBuilder b;
+    const int times = b.Floats(keyTimes, "SCALAR");
+    std::vector<float> values;
+    for (size_t k = 0; k < keyTimes.size(); ++k) values.insert(values.end(), {float(k), 0, 0});
+    AddAnimatedBox(b, times, b.Floats(values, "VEC3"));
+    const std::string path = dir / "pose.gltf";
+    b.Write(path);
+    std::vector<std::string> warnings;
+    const engine::ModelData model = pipeline::CompileModel(path, &warnings);
+    ASSERT_EQ(model.skeleton.animations.size(), 1u);
+    EXPECT_EQ(model.skeleton.animations[0].duration, 0.0f);
+    bool warned = false;
+    for (const std::string& w : warnings) warned |= w.find("clip 'Move' has zero length") != std::string::npos;
+    EXPECT_TRUE(warned) << keyTimes.size() << " keys at time 0 gave no warning";
+  }
 }
 
 TEST(PipelineLimits, SkinJointsOutsideTheSceneAreRefused) {

@@ -131,10 +131,13 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
     }
     for (const engine::AnimationTrack& track : clip.tracks)
       clip.duration = std::max(clip.duration, track.times.back());
-    // A clip that animates bones but never leaves time 0 cannot be played or looped; a clip with
-    // no usable tracks at all is kept as an empty entry (its channels were reported above).
-    if (!clip.tracks.empty() && !(clip.duration > 0.0f))
-      Fail("clip '" + clip.name + "' has zero length: every key is at time 0");
+    // A clip that never leaves time 0 is a single pose (X files ship bind-pose clips like that):
+    // it is kept, plays as a still pose, and the author hears about it. A clip with no usable
+    // tracks at all is kept as an empty entry (its channels were reported above).
+    if (!clip.tracks.empty() && !(clip.duration > 0.0f)) {
+      warnings_.push_back("clip '" + clip.name +
+                          "' has zero length: every key is at time 0; it plays as a still pose");
+    }
     size_t keyTimes = 0;
     for (const engine::AnimationTrack& track : clip.tracks) keyTimes += track.times.size();
     if (keyTimes > engine::content_format::kMaxKeyframesPerClip) {
