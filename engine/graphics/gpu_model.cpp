@@ -57,6 +57,20 @@ void GpuModel::Draw(AnimatedModelEffect& effect) const {
   }
 }
 
+size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instances) const {
+  mesh_->Bind();
+  for (const Part& part : parts_) {
+    const Material& material = materials_[part.material];
+    lighting.SetMaterial(material.light);
+    lighting.SetTexture(material.texture, material.uvTile);
+    glDrawElementsInstancedBaseVertex(
+        GL_TRIANGLES, static_cast<GLsizei>(part.indexCount), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<size_t>(part.firstIndex) * sizeof(uint32_t)),
+        static_cast<GLsizei>(instances), static_cast<GLint>(part.firstVertex));
+  }
+  return parts_.size();
+}
+
 void GpuModel::DrawGeometry() const {
   mesh_->Bind();
   for (const Part& part : parts_) mesh_->DrawRange(part.firstIndex, part.indexCount, part.firstVertex);

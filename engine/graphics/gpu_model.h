@@ -13,6 +13,7 @@
 #include "engine/content/model_data.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/light_material.h"
+#include "engine/graphics/lighting_uniforms.h"
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/texture2d.h"
 
@@ -25,6 +26,9 @@ class GpuModel {
 
   // Draws every part with `effect`, whose camera, lights and palette are already set.
   void Draw(AnimatedModelEffect& effect) const;
+  // Draws every part `instances` times, one instanced draw per part, setting each part's material
+  // through `lighting` (the instanced crowd effect, whose program is current). Returns the draws.
+  size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances) const;
   // Draws the parts with whatever program and material are current (debug passes).
   void DrawGeometry() const;
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/animation/animated_model.h"
+#include "engine/animation/crowd.h"
 #include "engine/animation/pose_blend.h"
 #include "unit/animation_rig.h"
 
@@ -116,6 +117,24 @@ TEST(AnimationAllocation, UpdateAndDrawAllocateNothing) {
     EXPECT_EQ(counter.Count(), 0) << "sampler " << static_cast<int>(kind);
     EXPECT_GT(rig::MaxDifference(before, model.BoneAbsolute(2)), 1e-3f);  // it did animate
   }
+}
+
+// A crowd's update, on the caller or on a pool of worker threads, allocates nothing once the pool
+// has been used (the first update sizes each thread's scratch).
+TEST(AnimationAllocation, CrowdUpdateAllocatesNothing) {
+  engine::Crowd crowd(rig::ArmModel(), 500);
+  for (int i = 0; i < 500; ++i) crowd.Add(i % 4, 0.01f * i, 1.0f + 0.001f * i, glm::mat4(1.0f));
+  engine::CrowdWorkers workers(2);
+  crowd.Update(1.0f / 60.0f, &workers);
+  const glm::mat4 before = crowd.Palette(4)[1];  // instance 4 plays "bend", which turns bone 1
+
+  AllocationCounter counter;
+  for (int frame = 0; frame < 100; ++frame) {
+    crowd.Update(1.0f / 60.0f, frame % 2 ? &workers : nullptr);
+    if (frame == 50) crowd.Play(7, 2, 0.2f);  // a clip change rebinds cursors in place
+  }
+  EXPECT_EQ(counter.Count(), 0);
+  EXPECT_GT(rig::MaxDifference(before, crowd.Palette(4)[1]), 1e-3f);  // it did animate
 }
 
 }  // namespace

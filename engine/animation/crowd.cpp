@@ -1,0 +1,111 @@
+#include "engine/animation/crowd.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "engine/animation/pose.h"
+#include "engine/animation/skeleton_validation.h"
+
+namespace engine {
+namespace {
+
+// Instances per chunk: big enough that taking a chunk costs nothing next to posing it (about
+// 64 * 1.5 us), small enough that two threads finish within a chunk of each other.
+constexpr size_t kInstancesPerChunk = 64;
+
+}  // namespace
+
+Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
+  if (!model) throw std::invalid_argument("Crowd: no model");
+  const std::string error = ValidateSkeleton(model->skeleton);
+  if (!error.empty()) throw std::invalid_argument("Crowd: " + error);
+  model_ = std::move(model);
+  boneCount_ = model_->skeleton.BoneCount();
+  for (const AnimationData& clip : model_->skeleton.animations) {
+    maxTracks_ = std::max(maxTracks_, clip.tracks.size());
+  }
+  instances_.reserve(capacity);
+  palettes_.reserve(capacity * boneCount_);
+  worlds_.reserve(capacity);
+  scratch_.resize(1);
+  scratch_[0].pose.resize(boneCount_);
+  scratch_[0].local.resize(boneCount_);
+  scratch_[0].absolute.resize(boneCount_);
+}
+
+size_t Crowd::Add(int clip, float time, float speed, const glm::mat4& world, bool loop) {
+  const size_t index = instances_.size();
+  instances_.emplace_back();
+  instances_.back().sampler.Reserve(maxTracks_);
+  palettes_.resize(palettes_.size() + boneCount_, glm::mat4(1.0f));
+  worlds_.push_back(world);
+  Play(index, clip, time, loop);
+  instances_.back().clip.speed = speed;
+  PoseInstance(index, scratch_[0]);
+  return index;
+}
+
+bool Crowd::Play(size_t instance, int clip, float time, bool loop) {
+  if (instance >= instances_.size()) return false;
+  CrowdInstance& target = instances_[instance];
+  if (clip < 0 || clip >= ClipCount()) {
+    target.clip.clip = -1;
+    target.sampler.Bind(nullptr);
+    return false;
+  }
+  const AnimationData& data = model_->skeleton.animations[clip];
+  target.clip.clip = clip;
+  target.clip.duration = data.duration;
+  target.clip.loop = loop;
+  target.clip.Seek(time);
+  target.sampler.Bind(&data);
+  return true;
+}
+
+void Crowd::PoseInstance(size_t instance, Scratch& scratch) {
+  const AnimatedModelData& skeleton = model_->skeleton;
+  CrowdInstance& target = instances_[instance];
+  std::copy(skeleton.bonesBindPose.begin(), skeleton.bonesBindPose.end(), scratch.pose.begin());
+  if (target.clip.Active())
+    target.sampler.Sample(target.clip.time, scratch.pose.data(), boneCount_);
+  PoseToMatrices(scratch.pose.data(), nullptr, boneCount_, scratch.local.data());
+  LocalToAbsolute(skeleton.bonesParent.data(), scratch.local.data(), boneCount_, glm::mat4(1.0f),
+                  scratch.absolute.data());
+  ComputePalette(scratch.absolute.data(), skeleton.bonesInverseBindPose.data(), boneCount_,
+                 palettes_.data() + instance * boneCount_);
+}
+
+void Crowd::UpdateChunk(void* self, size_t begin, size_t end, int thread) {
+  Crowd& crowd = *static_cast<Crowd*>(self);
+  Scratch& scratch = crowd.scratch_[thread];
+  for (size_t i = begin; i < end; ++i) {
+    crowd.instances_[i].clip.Advance(crowd.elapsed_);
+    crowd.PoseInstance(i, scratch);
+  }
+}
+
+void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
+  elapsed_ = elapsedSeconds;
+  const int threads = workers ? workers->ThreadCount() : 1;
+  if (scratch_.size() < static_cast<size_t>(threads)) {
+    scratch_.resize(threads);
+    for (Scratch& scratch : scratch_) {
+      scratch.pose.resize(boneCount_);
+      scratch.local.resize(boneCount_);
+      scratch.absolute.resize(boneCount_);
+    }
+  }
+  if (threads <= 1) {
+    UpdateChunk(this, 0, instances_.size(), 0);
+    return;
+  }
+  workers->Run(&Crowd::UpdateChunk, this, instances_.size(), kInstancesPerChunk);
+}
+
+size_t Crowd::BytesPerInstance() const {
+  return sizeof(CrowdInstance) + maxTracks_ * sizeof(uint32_t) + boneCount_ * sizeof(glm::mat4) +
+         sizeof(glm::mat4);
+}
+
+}  // namespace engine

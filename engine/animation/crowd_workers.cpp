@@ -1,0 +1,68 @@
+#include "engine/animation/crowd_workers.h"
+
+namespace engine {
+
+CrowdWorkers::CrowdWorkers(int threads) {
+  const int extra = threads > 1 ? threads - 1 : 0;
+  workers_.reserve(extra);
+  for (int i = 0; i < extra; ++i) workers_.emplace_back(&CrowdWorkers::WorkerLoop, this, i + 1);
+}
+
+CrowdWorkers::~CrowdWorkers() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  for (std::thread& worker : workers_) worker.join();
+}
+
+void CrowdWorkers::Drain(int thread) {
+  for (;;) {
+    const size_t begin = next_.fetch_add(chunk_, std::memory_order_relaxed);
+    if (begin >= count_) return;
+    const size_t end = begin + chunk_ < count_ ? begin + chunk_ : count_;
+    job_(context_, begin, end, thread);
+  }
+}
+
+void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
+  if (count == 0) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = job;
+    context_ = context;
+    count_ = count;
+    chunk_ = chunk > 0 ? chunk : 1;
+    next_.store(0, std::memory_order_relaxed);
+    running_ = static_cast<int>(workers_.size());
+    ++generation_;
+  }
+  if (!workers_.empty()) wake_.notify_all();
+  Drain(0);
+  if (workers_.empty()) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  finished_.wait(lock, [this] { return running_ == 0; });
+}
+
+void CrowdWorkers::WorkerLoop(int thread) {
+  uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+      if (stopping_) return;
+      seen = generation_;
+    }
+    // The job fields were written under the mutex before generation_ changed, so they are visible.
+    Drain(thread);
+    bool last = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last = --running_ == 0;
+    }
+    if (last) finished_.notify_one();
+  }
+}
+
+}  // namespace engine

@@ -1,0 +1,58 @@
+#pragma once
+// CrowdWorkers: a small persistent pool of threads that share one job, split into chunks.
+//
+// A pool of T threads is the calling thread plus T - 1 std::threads started once, at
+// construction, and parked on a condition variable between jobs. Run() publishes a job (a plain
+// function pointer and a context pointer, so nothing is allocated), wakes the workers, and then
+// every participant, the caller included, takes chunks of [0, count) from one atomic counter until
+// none are left; Run() returns when all of them have finished. Taking chunks rather than fixed
+// halves keeps both cores busy when one of them is also serving other processes. A participant
+// index in [0, T) is passed to the job so it can use per-thread scratch.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace engine {
+
+class CrowdWorkers {
+ public:
+  // begin/end: a chunk of the job's items; thread: the participant index, 0 for the caller.
+  using Job = void (*)(void* context, size_t begin, size_t end, int thread);
+
+  // threads < 1 counts as 1 (everything runs on the caller).
+  explicit CrowdWorkers(int threads);
+  ~CrowdWorkers();
+  CrowdWorkers(const CrowdWorkers&) = delete;
+  CrowdWorkers& operator=(const CrowdWorkers&) = delete;
+
+  int ThreadCount() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // Runs `job` over [0, count) in chunks of `chunk` items on every thread and waits for it. Not
+  // reentrant: one Run() at a time, from one thread.
+  void Run(Job job, void* context, size_t count, size_t chunk);
+
+ private:
+  void WorkerLoop(int thread);
+  void Drain(int thread);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable finished_;
+  uint64_t generation_ = 0;  // bumped once per Run(); workers start when it changes
+  int running_ = 0;          // workers still inside the current job
+  bool stopping_ = false;
+
+  Job job_ = nullptr;
+  void* context_ = nullptr;
+  size_t count_ = 0;
+  size_t chunk_ = 1;
+  std::atomic<size_t> next_{0};
+};
+
+}  // namespace engine

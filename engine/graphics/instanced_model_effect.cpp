@@ -1,0 +1,128 @@
+#include "engine/graphics/instanced_model_effect.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/graphics/gl.h"
+#include "engine/graphics/gpu_model.h"
+#include "engine/graphics/palette_limit.h"
+
+namespace engine {
+namespace {
+
+// Unit 0 holds the diffuse texture, as in the single-character effect.
+constexpr int kPaletteTextureUnit = 1;
+constexpr int kWorldTextureUnit = 2;
+
+std::vector<std::string> Defines(InstancedSkinning skinning) {
+  if (skinning == InstancedSkinning::kPassThrough) return {"PASS_THROUGH 1"};
+  return {};
+}
+
+void MakeTextureBuffer(unsigned* buffer, unsigned* texture) {
+  glGenBuffers(1, buffer);
+  glBindBuffer(GL_TEXTURE_BUFFER, *buffer);
+  const glm::mat4 identity(1.0f);  // so a draw before the first upload reads something defined
+  glBufferData(GL_TEXTURE_BUFFER, sizeof(identity), &identity, GL_STREAM_DRAW);
+  glGenTextures(1, texture);
+  glBindTexture(GL_TEXTURE_BUFFER, *texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, *buffer);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+}  // namespace
+
+InstancedModelEffect::InstancedModelEffect(InstancedSkinning skinning)
+    : program_("animated_model_instanced.vert", "animated_model.frag", Defines(skinning)),
+      lighting_(program_),
+      viewProjection_(program_.Location("matVP")),
+      viewInverse_(program_.Location("matVI")),
+      bonesPerInstance_(program_.Location("bonesPerInstance")),
+      debugBone_(program_.Location("debugBone")) {
+  MakeTextureBuffer(&paletteBuffer_, &paletteTexture_);
+  MakeTextureBuffer(&worldBuffer_, &worldTexture_);
+  paletteCapacity_ = worldCapacity_ = sizeof(glm::mat4);
+  GLint maxTexels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+  maxTexels_ = maxTexels > 0 ? static_cast<size_t>(maxTexels) : 65536;  // GL 3.3's minimum
+  program_.Use();
+  glUniform1i(program_.Location("bonePalette"), kPaletteTextureUnit);
+  glUniform1i(program_.Location("instanceWorlds"), kWorldTextureUnit);
+  glUniform1i(debugBone_, -1);  // animated_model.frag's heatmap stays off
+}
+
+InstancedModelEffect::~InstancedModelEffect() {
+  if (paletteTexture_) glDeleteTextures(1, &paletteTexture_);
+  if (paletteBuffer_) glDeleteBuffers(1, &paletteBuffer_);
+  if (worldTexture_) glDeleteTextures(1, &worldTexture_);
+  if (worldBuffer_) glDeleteBuffers(1, &worldBuffer_);
+}
+
+void InstancedModelEffect::SetView(const glm::mat4& view) {
+  viewMatrix_ = view;
+  cameraDirty_ = true;
+}
+
+void InstancedModelEffect::SetProjection(const glm::mat4& projection) {
+  projectionMatrix_ = projection;
+  cameraDirty_ = true;
+}
+
+void InstancedModelEffect::Apply() {
+  program_.Use();
+  if (cameraDirty_) {
+    const glm::mat4 viewProjection = projectionMatrix_ * viewMatrix_;
+    const glm::mat4 viewInverse = glm::inverse(viewMatrix_);
+    glUniformMatrix4fv(viewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniformMatrix4fv(viewInverse_, 1, GL_FALSE, glm::value_ptr(viewInverse));
+    cameraDirty_ = false;
+  }
+}
+
+size_t InstancedModelEffect::MaxInstancesPerBatch(size_t bonesPerInstance) const {
+  const size_t texelsPerInstance = 4 * (bonesPerInstance > 0 ? bonesPerInstance : 1);
+  const size_t perBatch = maxTexels_ / texelsPerInstance;
+  return perBatch > 0 ? perBatch : 1;
+}
+
+void InstancedModelEffect::Upload(unsigned buffer, size_t* capacity, const void* data,
+                                  size_t bytes) {
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+  // Orphan the old storage (same size, so the driver can recycle it) and write the frame whole.
+  if (bytes > *capacity) *capacity = bytes;
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(*capacity), nullptr, GL_STREAM_DRAW);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void InstancedModelEffect::DrawInstances(const GpuModel& model, const glm::mat4* palettes,
+                                         size_t bonesPerInstance, const glm::mat4* worlds,
+                                         size_t count) {
+  if (bonesPerInstance > static_cast<size_t>(kMaxPaletteBones)) {
+    throw std::length_error("instanced palette of " + std::to_string(bonesPerInstance) +
+                            " bones exceeds the " + std::to_string(kMaxPaletteBones) +
+                            "-bone limit");
+  }
+  if (count == 0) return;
+  program_.Use();
+  glUniform1i(bonesPerInstance_, static_cast<GLint>(bonesPerInstance));
+  const size_t perBatch = MaxInstancesPerBatch(bonesPerInstance);
+  for (size_t first = 0; first < count; first += perBatch) {
+    const size_t batch = count - first < perBatch ? count - first : perBatch;
+    Upload(paletteBuffer_, &paletteCapacity_, palettes + first * bonesPerInstance,
+           sizeof(glm::mat4) * batch * bonesPerInstance);
+    Upload(worldBuffer_, &worldCapacity_, worlds + first, sizeof(glm::mat4) * batch);
+    ++uploads_;
+    glActiveTexture(GL_TEXTURE0 + kPaletteTextureUnit);
+    glBindTexture(GL_TEXTURE_BUFFER, paletteTexture_);
+    glActiveTexture(GL_TEXTURE0 + kWorldTextureUnit);
+    glBindTexture(GL_TEXTURE_BUFFER, worldTexture_);
+    glActiveTexture(GL_TEXTURE0);
+    drawCalls_ += model.DrawInstanced(lighting_, static_cast<uint32_t>(batch));
+  }
+}
+
+}  // namespace engine

@@ -1,0 +1,69 @@
+#pragma once
+// InstancedModelEffect: draws every character of a crowd that shares one model with one
+// instanced draw call per mesh part, skinned on the GPU.
+//
+// Per frame, DrawInstances() uploads the crowd's palettes (instance i's bonesPerInstance matrices
+// follow instance i - 1's) into one texture buffer and the world matrices into a second, each
+// once, by orphaning the buffer and writing it whole, so the GPU never waits on last frame's data.
+// The vertex stage (shaders/animated_model_instanced.vert) finds its character's palette and world
+// matrix through gl_InstanceID; the pixel stage is the single-character effect's
+// animated_model.frag, so both paths light alike. When a crowd's palettes exceed the GPU's texture
+// buffer size, the instances are drawn in as many batches as needed (each palette is still
+// uploaded once). The single-character AnimatedModelEffect is unchanged; this is a second path.
+
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
+#include "engine/graphics/lighting_uniforms.h"
+#include "engine/graphics/shader_program.h"
+
+namespace engine {
+
+class GpuModel;
+
+enum class InstancedSkinning { kSkinned, kPassThrough };
+
+class InstancedModelEffect {
+ public:
+  // kPassThrough compiles the same shader without the palette blend (the bind pose), as the
+  // baseline of the skinning-cost benchmark.
+  explicit InstancedModelEffect(InstancedSkinning skinning = InstancedSkinning::kSkinned);
+  ~InstancedModelEffect();
+  InstancedModelEffect(const InstancedModelEffect&) = delete;
+  InstancedModelEffect& operator=(const InstancedModelEffect&) = delete;
+
+  void SetView(const glm::mat4& view);
+  void SetProjection(const glm::mat4& projection);
+
+  // Makes the program current and uploads the camera when it changed. Set lights after this.
+  void Apply();
+
+  // Draws `count` instances of `model`: palettes holds count * bonesPerInstance matrices, worlds
+  // count matrices. Throws std::length_error when bonesPerInstance exceeds kMaxPaletteBones.
+  void DrawInstances(const GpuModel& model, const glm::mat4* palettes, size_t bonesPerInstance,
+                     const glm::mat4* worlds, size_t count);
+
+  const LightingUniforms& Lighting() const { return lighting_; }
+  const ShaderProgram& Program() const { return program_; }
+  size_t DrawCalls() const { return drawCalls_; }  // instanced draws issued so far, for tests
+  size_t Uploads() const { return uploads_; }      // palette uploads so far, for tests
+  size_t MaxInstancesPerBatch(size_t bonesPerInstance) const;
+
+ private:
+  void Upload(unsigned buffer, size_t* capacity, const void* data, size_t bytes);
+
+  ShaderProgram program_;
+  LightingUniforms lighting_;
+  int viewProjection_, viewInverse_, bonesPerInstance_, debugBone_;
+  unsigned paletteBuffer_ = 0, paletteTexture_ = 0;
+  unsigned worldBuffer_ = 0, worldTexture_ = 0;
+  size_t paletteCapacity_ = 0, worldCapacity_ = 0;  // bytes
+  size_t maxTexels_ = 0;
+  glm::mat4 viewMatrix_{1.0f}, projectionMatrix_{1.0f};
+  bool cameraDirty_ = true;
+  size_t drawCalls_ = 0;
+  size_t uploads_ = 0;
+};
+
+}  // namespace engine

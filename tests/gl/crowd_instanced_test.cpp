@@ -1,0 +1,203 @@
+// The instanced crowd path draws the same image as one AnimatedModelEffect draw per character, in
+// one draw call per mesh part, on both headless backends: a crowd of synthetic chains each bent
+// its own way, and, when the shared test assets are present, a crowd of robots animated by Crowd.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/animation/crowd.h"
+#include "engine/graphics/animated_model_effect.h"
+#include "engine/graphics/camera.h"
+#include "engine/graphics/gl.h"
+#include "engine/graphics/gpu_model.h"
+#include "engine/graphics/graphics_device.h"
+#include "engine/graphics/instanced_model_effect.h"
+#include "engine/graphics/palette_limit.h"
+#include "support/image_compare.h"
+#include "support/synthetic_models.h"
+#if __has_include("tools/pipeline/pipeline.h")
+#include "tools/pipeline/pipeline.h"
+#define WALKER_TEST_HAS_PIPELINE 1
+#endif
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+struct CrowdFrame {
+  const engine::ModelData* model = nullptr;
+  std::vector<glm::mat4> palettes;  // count * bones
+  std::vector<glm::mat4> worlds;
+  size_t bones = 0;
+  engine::Camera camera;
+  engine::SceneLights lights;
+};
+
+void ClearFrame(engine::GraphicsDevice& device) {
+  device.BeginFrame();
+  glClearColor(0.05f, 0.05f, 0.08f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+}
+
+engine::Image DrawPerCharacter(engine::GraphicsDevice& device, const CrowdFrame& frame,
+                               const engine::GpuModel& gpu) {
+  engine::AnimatedModelEffect effect;
+  ClearFrame(device);
+  effect.SetView(frame.camera.View());
+  effect.SetProjection(frame.camera.Projection());
+  for (size_t i = 0; i < frame.worlds.size(); ++i) {
+    effect.SetWorld(frame.worlds[i]);
+    effect.SetBonePalette(frame.palettes.data() + i * frame.bones, frame.bones);
+    effect.Apply();
+    effect.Lighting().SetLights(frame.lights, frame.camera.position);
+    gpu.Draw(effect);
+  }
+  EXPECT_EQ(engine::GlErrorString(), "");
+  return device.ReadPixels();
+}
+
+engine::Image DrawInstanced(engine::GraphicsDevice& device, const CrowdFrame& frame,
+                            const engine::GpuModel& gpu, size_t* drawCalls) {
+  engine::InstancedModelEffect effect;
+  ClearFrame(device);
+  effect.SetView(frame.camera.View());
+  effect.SetProjection(frame.camera.Projection());
+  effect.Apply();
+  effect.Lighting().SetLights(frame.lights, frame.camera.position);
+  effect.DrawInstances(gpu, frame.palettes.data(), frame.bones, frame.worlds.data(),
+                       frame.worlds.size());
+  *drawCalls = effect.DrawCalls();
+  EXPECT_EQ(effect.Uploads(), 1u);
+  EXPECT_EQ(engine::GlErrorString(), "");
+  return device.ReadPixels();
+}
+
+double CoveredFraction(const engine::Image& image) {
+  size_t covered = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
+  return static_cast<double>(covered) / (image.rgba.size() / 4);
+}
+
+class CrowdInstanced : public ::testing::TestWithParam<engine::Backend> {
+ protected:
+  std::unique_ptr<engine::GraphicsDevice> MakeDevice() {
+    engine::DeviceSettings settings;
+    settings.backend = GetParam();
+    settings.headless = true;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    return engine::GraphicsDevice::Create(settings);
+  }
+
+  // Draws both ways, saves both, and checks they agree and that the instances differ.
+  void ExpectPathsAgree(const CrowdFrame& frame, const std::string& name) {
+    auto device = MakeDevice();
+    engine::GpuModel gpu(*frame.model, name);
+    const engine::Image reference = DrawPerCharacter(*device, frame, gpu);
+    size_t drawCalls = 0;
+    const engine::Image instanced = DrawInstanced(*device, frame, gpu, &drawCalls);
+    const std::string backend = engine::BackendName(GetParam());
+    engine::SavePng(reference, testing_support::TestOutputPath(name + "_each_" + backend + ".png"));
+    engine::SavePng(instanced,
+                    testing_support::TestOutputPath(name + "_instanced_" + backend + ".png"));
+
+    EXPECT_EQ(drawCalls, frame.model->parts.size()) << "one draw call per part for the crowd";
+    EXPECT_GT(CoveredFraction(instanced), 0.03);
+    const testing_support::Tolerance tolerance{24, 0.003};
+    const auto result = testing_support::CompareImages(instanced, reference, tolerance);
+    EXPECT_TRUE(result.Passed(tolerance))
+        << result.differentFraction * 100.0 << "% of pixels differ between the two paths";
+
+    // The instances' own palettes matter: every instance given instance 0's palette looks
+    // different.
+    CrowdFrame uniform = frame;
+    for (size_t i = 1; i < uniform.worlds.size(); ++i) {
+      std::copy(frame.palettes.begin(), frame.palettes.begin() + frame.bones,
+                uniform.palettes.begin() + i * frame.bones);
+    }
+    const engine::Image same = DrawInstanced(*device, uniform, gpu, &drawCalls);
+    EXPECT_GT(testing_support::CompareImages(instanced, same, tolerance).differentFraction, 0.01)
+        << "gl_InstanceID did not select each instance's palette";
+  }
+};
+
+TEST_P(CrowdInstanced, ChainCrowdMatchesOneDrawPerCharacter) {
+  constexpr int kBones = 40;
+  const auto model =
+      testing_support::MakeChainTube(kBones, 0.04f, 0.08f, glm::vec4(0.8f, 0.5f, 0.3f, 1.0f));
+  CrowdFrame frame;
+  frame.model = &model;
+  frame.bones = kBones;
+  for (int i = 0; i < 6; ++i) {
+    const auto pose =
+        testing_support::CurlPose(model, (0.01f + 0.012f * i) * (i % 2 ? 1 : -1), 0.01f * i);
+    const auto palette = testing_support::PaletteFor(model, pose);
+    frame.palettes.insert(frame.palettes.end(), palette.begin(), palette.end());
+    frame.worlds.push_back(
+        glm::translate(glm::mat4(1.0f), glm::vec3((i % 3 - 1) * 1.1f, 0, -(i / 3) * 1.2f)));
+  }
+  frame.camera.position = glm::vec3(0.0f, 1.2f, 4.5f);
+  frame.camera.target = glm::vec3(0.0f, 0.8f, -0.6f);
+  frame.camera.aspect = static_cast<float>(kWidth) / kHeight;
+  frame.lights.ambient = glm::vec3(0.2f);
+  frame.lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.7f)};
+  frame.lights.lights[1] = {glm::vec3(-4.0f, 1.0f, 2.0f), glm::vec3(0.3f, 0.35f, 0.6f)};
+  ExpectPathsAgree(frame, "crowd_chain");
+}
+
+TEST_P(CrowdInstanced, RobotCrowdMatchesOneDrawPerCharacter) {
+#ifndef WALKER_TEST_HAS_PIPELINE
+  GTEST_SKIP() << "the content pipeline is not built";
+#else
+  const std::string path = std::string(WALKER_SHARED_ASSETS) + "/robot.glb";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test asset missing: " << path;
+  auto model = std::make_shared<engine::ModelData>(pipeline::CompileModel(path));
+  engine::Crowd crowd(model);
+  for (int i = 0; i < 8; ++i) {
+    const glm::mat4 world =
+        glm::translate(glm::mat4(1.0f), glm::vec3((i % 4 - 1.5f) * 3.0f, 0, -(i / 4) * 4.0f));
+    crowd.Add(i % crowd.ClipCount(), 0.23f * i, 1.0f, world);
+  }
+  crowd.Update(0.1f);
+  CrowdFrame frame;
+  frame.model = model.get();
+  frame.bones = crowd.BoneCount();
+  frame.palettes.assign(crowd.Palettes(), crowd.Palettes() + crowd.Count() * crowd.BoneCount());
+  frame.worlds.assign(crowd.Worlds(), crowd.Worlds() + crowd.Count());
+  frame.camera.position = glm::vec3(0.0f, 6.0f, 14.0f);
+  frame.camera.target = glm::vec3(0.0f, 2.0f, -2.0f);
+  frame.camera.aspect = static_cast<float>(kWidth) / kHeight;
+  frame.lights.ambient = glm::vec3(0.25f);
+  frame.lights.lights[0] = {glm::vec3(5.0f, 10.0f, 8.0f), glm::vec3(0.9f, 0.85f, 0.8f)};
+  frame.lights.lights[1] = {glm::vec3(-6.0f, 3.0f, 4.0f), glm::vec3(0.3f, 0.35f, 0.5f)};
+  ExpectPathsAgree(frame, "crowd_robot");
+#endif
+}
+
+TEST_P(CrowdInstanced, PaletteOverTheLimitIsRefused) {
+  auto device = MakeDevice();
+  const auto model = testing_support::MakeChainTube(2, 0.1f, 0.05f, glm::vec4(1.0f));
+  engine::GpuModel gpu(model, "chain");
+  engine::InstancedModelEffect effect;
+  const size_t bones = engine::kMaxPaletteBones + 1;
+  const std::vector<glm::mat4> palette(bones, glm::mat4(1.0f));
+  const glm::mat4 world(1.0f);
+  EXPECT_THROW(effect.DrawInstances(gpu, palette.data(), bones, &world, 1), std::length_error);
+  EXPECT_GT(effect.MaxInstancesPerBatch(44), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced,
+                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
+                         [](const auto& info) {
+                           return std::string(engine::BackendName(info.param));
+                         });
+
+}  // namespace
