@@ -1,0 +1,93 @@
+// The CPU cost of one 60 Hz crowd update: N robot.glb characters (mixed clips, independent phases
+// and speeds) advanced and posed into one contiguous palette buffer, on 1 and 2 threads, in one
+// run. Reports ms per frame (wall clock) and ns per joint (wall time / (N * bones)); the CPU
+// column is the whole process's CPU time, so CPU time close to the 1-thread figure on 2 threads
+// means the split costs little, while the wall time shows the speed-up the machine allowed.
+//
+// robot.glb is compiled through the content pipeline from the shared test assets; without them
+// every benchmark is skipped with a message.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/animation/crowd.h"
+#include "engine/animation/crowd_workers.h"
+#if __has_include("tools/pipeline/pipeline.h")
+#include "tools/pipeline/pipeline.h"
+#define WALKER_BENCH_HAS_PIPELINE 1
+#endif
+
+namespace {
+
+std::shared_ptr<const engine::ModelData> Robot(std::string* error) {
+#ifndef WALKER_BENCH_HAS_PIPELINE
+  *error = "the content pipeline is not built";
+  return nullptr;
+#else
+  static std::shared_ptr<const engine::ModelData> robot;
+  static std::string failure;
+  if (!robot && failure.empty()) {
+    const std::string path = std::string(WALKER_SHARED_ASSETS) + "/robot.glb";
+    if (!std::filesystem::exists(path)) {
+      failure = "shared test asset missing: " + path;
+    } else {
+      robot = std::make_shared<engine::ModelData>(pipeline::CompileModel(path));
+    }
+  }
+  *error = failure;
+  return robot;
+#endif
+}
+
+void BM_CrowdUpdate(benchmark::State& state) {
+  std::string error;
+  auto robot = Robot(&error);
+  if (!robot) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const size_t count = static_cast<size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  engine::Crowd crowd(robot, count);
+  const int clips = crowd.ClipCount();
+  for (size_t i = 0; i < count; ++i) {
+    // Every clip in turn, each instance at its own phase and a speed between 0.8 and 1.2.
+    const glm::mat4 world =
+        glm::translate(glm::mat4(1.0f), glm::vec3(float(i % 100) * 2.0f, 0, float(i / 100) * 2.0f));
+    crowd.Add(static_cast<int>(i % clips), 0.0137f * i, 0.8f + 0.4f * ((i * 37) % 101) / 100.0f,
+              world);
+  }
+  engine::CrowdWorkers workers(threads);
+  crowd.Update(1.0f / 60.0f, &workers);  // sizes the per-thread scratch
+  for (auto _ : state) {
+    crowd.Update(1.0f / 60.0f, &workers);
+    benchmark::DoNotOptimize(crowd.Palettes());
+    benchmark::ClobberMemory();
+  }
+  const double joints = static_cast<double>(count * crowd.BoneCount());
+  state.counters["bones"] = static_cast<double>(crowd.BoneCount());
+  state.counters["bytes_per_instance"] = static_cast<double>(crowd.BytesPerInstance());
+  // Per-iteration figures from wall time (this benchmark runs on real time).
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_joint"] = benchmark::Counter(
+      1e-9 * joints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_CrowdUpdate)
+    ->ArgNames({"N", "threads"})
+    ->Args({1000, 1})
+    ->Args({1000, 2})
+    ->Args({10000, 1})
+    ->Args({10000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Crowd figures on a machine with an NVIDIA GPU, through headless EGL: the draw benchmark at the
+# usual sizes plus 1,000 and 10,000 robots (goal: 10,000 at 60 fps), and the CPU update benchmark.
+#
+# Usage: tools/gpu/crowd_check.sh [BUILD_DIR]
+#   BUILD_DIR  an existing build to use (default: build-gpu, configured and built here).
+# It needs the shared test assets (robot.glb) next to the repository, as the tests do. The NVIDIA
+# EGL vendor library is preferred when installed, so Mesa's software renderer is not picked by
+# mistake; the renderer actually used is printed in each benchmark's context ("renderer").
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$root/build-gpu}"
+
+if [[ ! -x "$build/bin/bench_crowd_draw" || ! -x "$build/bin/bench_crowd_update" ]]; then
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
+  cmake --build "$build" -j"$(nproc)" --target bench_crowd_draw bench_crowd_update
+fi
+
+for vendor in /usr/share/glvnd/egl_vendor.d/10_nvidia.json /etc/glvnd/egl_vendor.d/10_nvidia.json; do
+  if [[ -f "$vendor" && -z "${__EGL_VENDOR_LIBRARY_FILENAMES:-}" ]]; then
+    export __EGL_VENDOR_LIBRARY_FILENAMES="$vendor"
+  fi
+done
+command -v nvidia-smi >/dev/null && nvidia-smi --query-gpu=name,driver_version --format=csv,noheader
+
+echo "== draw: instanced vs one draw per character, skinning vs pass-through (EGL, 1280x720)"
+"$build/bin/bench_crowd_draw" --crowd_sizes=10,50,100,200,1000,10000 \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_min_time=0.5
+
+echo "== CPU update: 1,000 and 10,000 robots on 1 and 2 threads"
+"$build/bin/bench_crowd_update" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+renderer_note="check the 'renderer' line above: it must name the NVIDIA GPU, not llvmpipe"
+echo "$renderer_note"
