@@ -21,6 +21,7 @@
 #include "engine/graphics/debug_draw.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/light_material.h"
+#include "engine/graphics/shadow_map.h"
 #include "engine/graphics/sky_gradient.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/text_overlay.h"
@@ -29,6 +30,9 @@
 #include "engine/input/input_state.h"
 #include "game/character_controller.h"
 #include "game/follow_camera.h"
+#ifdef WALKER_HAS_IMGUI
+#include "game/imgui_layer.h"
+#endif
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
@@ -41,6 +45,7 @@ enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe };
 class WalkerGame : public engine::Game {
  public:
   explicit WalkerGame(const Options& options);
+  ~WalkerGame() override;
 
   void Initialize() override;
   void LoadContent() override;
@@ -55,10 +60,18 @@ class WalkerGame : public engine::Game {
  private:
   void HandleKeys();
   void UpdateCamera(float dt);
-  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world);
+  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
+                     const engine::Camera& camera);
+  void DrawCharacters(const engine::Camera& camera);
+  // The key light's view of the scene, centred on the character.
+  engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawOverlay();
+  void DrawStatusText();
   void UpdateTitle();
+  void BuildPanel();
+  void StartBrowsing(int clip);  // plays `clip` in place; -1 returns to gameplay
+  const char* ModeName() const;  // "pose", "browse" or the gait
   void WriteStatsFile();
   glm::mat4 CharacterWorld(const glm::vec3& position, float heading) const;
 
@@ -70,6 +83,8 @@ class WalkerGame : public engine::Game {
   CharacterModel model_;
   float modelScale_ = 1.0f;  // model units to metres
   float modelLift_ = 0.0f;   // puts the bind pose's lowest point on the ground
+  int pelvisBone_ = 0;       // the bone the blob shadow follows
+  float pelvisRestHeight_ = 0.0f;
   engine::AnimatedModel* animation_ = nullptr;
   std::vector<engine::AnimatedModel*> crowd_;
   std::vector<glm::vec3> crowdPositions_;
@@ -88,18 +103,24 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::GpuModel> gpuModel_;
   std::unique_ptr<engine::SkyGradient> sky_;
   std::unique_ptr<engine::BlobShadow> shadow_;
+  std::unique_ptr<engine::ShadowMap> shadowMap_;
   std::unique_ptr<engine::DebugDraw> lines_;
   std::unique_ptr<engine::TextOverlay> text_;
+#ifdef WALKER_HAS_IMGUI
+  std::unique_ptr<ImGuiLayer> panel_;  // windowed runs only: headless frames stay reproducible
+#endif
   std::vector<glm::mat4> bindPosePalette_;
 
   DebugView debugView_ = DebugView::kNone;
   int debugBone_ = 0;
+  int browsedClip_ = -1;  // the clip browser's clip (C cycles), or -1 for gameplay
+  float browseSpeed_ = 1.0f;
   bool showHelp_ = false;
   bool paused_ = false;
   bool gamepadActionHeld_ = false;
   bool screenshotRequested_ = false;
   int screenshotCount_ = 0;
-  double titleClock_ = 0.0;
+  int framesSinceTitle_ = 0;
   char titleBuffer_[256] = {};
   char textBuffer_[1024] = {};
 };
