@@ -5,7 +5,8 @@
 // turns toward +X), "speed" (m/s), "walk_speed" and "run_speed" (the clips' ground speeds, m/s),
 // "gait", "clips": [{"name", "weight"}...] (the clips shaping the pose, weights summing to 1 before
 // the layer), "frame_ms" and "update_ms" ({"mean", "median", "max", "count"}), "updates",
-// "game_time"}. Written atomically.
+// "game_time", and with --crowd "crowd": {"count", "threads", "update_ms"} (the crowd's
+// multithreaded pose update per step)}. Written atomically.
 
 #include <string>
 #include <utility>
@@ -28,6 +29,9 @@ struct StatsReport {
   long long updates = 0;
   double gameTime = 0.0;
   std::string model;
+  int crowd = 0;  // 0: no crowd, and no "crowd" entry
+  int crowdThreads = 0;
+  engine::TimingSummary crowdUpdateMs;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -160,15 +161,18 @@ void WalkerGame::LoadContent() {
         upperBody >= 0 ? engine::SubtreeMask(skeleton, upperBody) : std::vector<float>());
   }
 
-  // A crowd stands in rows behind the start, each instance at its own phase.
-  for (int i = 0; i < options_.crowd; ++i) {
-    engine::AnimatedModel* member = AddComponent<engine::AnimatedModel>();
-    member->Load(model_.data);
-    const int clip = clips_.idle >= 0 ? clips_.idle : (clips_.walk >= 0 ? clips_.walk : 0);
-    if (member->ClipCount() > 0) member->Play(clip, true);
-    member->Seek(0.37f * i);
-    crowd_.push_back(member);
-    crowdPositions_.push_back(glm::vec3((i % 10 - 4.5f) * 1.4f, 0.0f, -4.0f - (i / 10) * 1.8f));
+  // A crowd stands in rows behind the start, each member with its own clip, phase and speed.
+  if (options_.crowd > 0) {
+    crowd_ = std::make_unique<engine::Crowd>(model_.data, options_.crowd);
+    crowdWorkers_ = std::make_unique<engine::CrowdWorkers>(2);
+    const int gaits[3] = {clips_.idle, clips_.walk, clips_.run};
+    for (int i = 0; i < options_.crowd; ++i) {
+      int clip = gaits[i % 3];
+      if (clip < 0) clip = crowd_->ClipCount() > 0 ? i % crowd_->ClipCount() : -1;
+      const glm::vec3 position((i % 10 - 4.5f) * 1.4f, 0.0f, -4.0f - (i / 10) * 1.8f);
+      crowd_->Add(clip, 0.37f * i, 0.8f + 0.05f * (i % 9), CharacterWorld(position, 0.0f));
+      crowdPositions_.push_back(position);
+    }
   }
 
   // The debug view and heatmap bone asked for on the command line, resolved once here.
@@ -186,6 +190,7 @@ void WalkerGame::LoadContent() {
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
+  if (crowd_) crowdEffect_ = std::make_unique<engine::InstancedModelEffect>();
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
   shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
@@ -224,6 +229,7 @@ void WalkerGame::UnloadContent() {
   shadowMap_.reset();
   sky_.reset();
   gpuModel_.reset();
+  crowdEffect_.reset();
   animatedEffect_.reset();
   staticEffect_.reset();
   glfwInput_.reset();
@@ -327,6 +333,13 @@ void WalkerGame::Update(const engine::GameTime& time) {
     lights_.lights[1].position =
         controller_.Position() + glm::vec3(7.0f * std::cos(angle), 3.5f, 7.0f * std::sin(angle));
     engine::Game::Update(time);
+    if (crowd_) {
+      const auto start = std::chrono::steady_clock::now();
+      crowd_->Update(dt, crowdWorkers_.get());
+      crowdUpdateTimes_.Record(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+    }
   }
   UpdateCamera(dt);
   input_.EndStep();
@@ -345,8 +358,13 @@ engine::Camera WalkerGame::LightCamera() const {
 
 void WalkerGame::DrawCharacters(const engine::Camera& camera) {
   DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
-  for (size_t i = 0; i < crowd_.size(); ++i) {
-    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f), camera);
+  if (crowd_ && crowd_->Count() > 0) {
+    // One instanced draw per part for the whole crowd; the palettes went up once this frame.
+    crowdEffect_->SetView(camera.View());
+    crowdEffect_->SetProjection(camera.Projection());
+    crowdEffect_->Apply();
+    crowdEffect_->Lighting().SetLights(lights_, camera.position);
+    crowdEffect_->Draw(*gpuModel_);
   }
 }
 
@@ -483,6 +501,10 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // open meshes and thin props still block the light.
   const engine::Camera lightCamera = LightCamera();
   const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
+  if (crowd_) {
+    crowdEffect_->SetInstances(crowd_->Palettes(), crowd_->BoneCount(), crowd_->Worlds(),
+                               crowd_->Count());
+  }
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
   world_.DrawProps(*staticEffect_, lightCamera, lights_);
@@ -514,7 +536,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const float shrink = 1.0f / (1.0f + 1.5f * lift);
   shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
                 0.4f * shrink);
-  for (size_t i = 0; i < crowd_.size(); ++i) {
+  for (size_t i = 0; i < crowdPositions_.size(); ++i) {
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
   }
 
@@ -575,6 +597,11 @@ void WalkerGame::WriteStatsFile() {
   report.frameMs = FrameTimes().Summary();
   report.updateMs = UpdateTimes().Summary();
   report.updates = UpdateCount();
+  if (crowd_) {
+    report.crowd = static_cast<int>(crowd_->Count());
+    report.crowdThreads = crowdWorkers_->ThreadCount();
+    report.crowdUpdateMs = crowdUpdateTimes_.Summary();
+  }
   report.gameTime = Time().total;
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());

@@ -14,12 +14,16 @@
 #include <vector>
 
 #include "engine/animation/animated_model.h"
+#include "engine/animation/crowd.h"
+#include "engine/animation/crowd_workers.h"
+#include "engine/core/frame_stats.h"
 #include "engine/core/game.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/blob_shadow.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/debug_draw.h"
 #include "engine/graphics/gpu_model.h"
+#include "engine/graphics/instanced_model_effect.h"
 #include "engine/graphics/light_material.h"
 #include "engine/graphics/shadow_map.h"
 #include "engine/graphics/sky_gradient.h"
@@ -86,8 +90,12 @@ class WalkerGame : public engine::Game {
   int pelvisBone_ = 0;       // the bone the blob shadow follows
   float pelvisRestHeight_ = 0.0f;
   engine::AnimatedModel* animation_ = nullptr;
-  std::vector<engine::AnimatedModel*> crowd_;
+  // --crowd N: N characters sharing the model, posed by a two-thread update and drawn instanced.
+  std::unique_ptr<engine::Crowd> crowd_;
+  std::unique_ptr<engine::CrowdWorkers> crowdWorkers_;
+  std::unique_ptr<engine::InstancedModelEffect> crowdEffect_;
   std::vector<glm::vec3> crowdPositions_;
+  engine::FrameStats crowdUpdateTimes_;
   CharacterController controller_;
   MovementTuning tuning_;
   Locomotion locomotion_;

@@ -35,13 +35,15 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
     count_ = count;
     chunk_ = chunk > 0 ? chunk : 1;
     next_.store(0, std::memory_order_relaxed);
-    running_ = static_cast<int>(workers_.size());
+    running_ = 0;
+    open_ = true;
     ++generation_;
   }
   if (!workers_.empty()) wake_.notify_all();
   Drain(0);
   if (workers_.empty()) return;
   std::unique_lock<std::mutex> lock(mutex_);
+  open_ = false;  // every chunk is taken; only the workers that joined can still be busy
   finished_.wait(lock, [this] { return running_ == 0; });
 }
 
@@ -53,8 +55,11 @@ void CrowdWorkers::WorkerLoop(int thread) {
       wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
       if (stopping_) return;
       seen = generation_;
+      if (!open_) continue;  // woke too late: the caller has finished this job alone
+      ++running_;
     }
-    // The job fields were written under the mutex before generation_ changed, so they are visible.
+    // The job fields were written under the mutex before generation_ changed, and the next job
+    // cannot rewrite them until this worker has left (running_ > 0), so reading them is safe.
     Drain(thread);
     bool last = false;
     {

@@ -5,8 +5,11 @@
 // construction, and parked on a condition variable between jobs. Run() publishes a job (a plain
 // function pointer and a context pointer, so nothing is allocated), wakes the workers, and then
 // every participant, the caller included, takes chunks of [0, count) from one atomic counter until
-// none are left; Run() returns when all of them have finished. Taking chunks rather than fixed
-// halves keeps both cores busy when one of them is also serving other processes. A participant
+// none are left. A worker joins a job only while it is open: once the caller has found no chunk
+// left it closes the job and waits only for the workers that joined, so a worker that the system
+// schedules late (a busy machine) never delays the frame; the caller simply does more chunks.
+// Taking chunks rather than fixed halves keeps both cores busy when one of them is also serving
+// other processes. A participant
 // index in [0, T) is passed to the job so it can use per-thread scratch.
 
 #include <atomic>
@@ -45,7 +48,8 @@ class CrowdWorkers {
   std::condition_variable wake_;
   std::condition_variable finished_;
   uint64_t generation_ = 0;  // bumped once per Run(); workers start when it changes
-  int running_ = 0;          // workers still inside the current job
+  int running_ = 0;          // workers that joined the current job and have not finished
+  bool open_ = false;        // whether a worker may still join the current job
   bool stopping_ = false;
 
   Job job_ = nullptr;

@@ -98,31 +98,59 @@ void InstancedModelEffect::Upload(unsigned buffer, size_t* capacity, const void*
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-void InstancedModelEffect::DrawInstances(const GpuModel& model, const glm::mat4* palettes,
-                                         size_t bonesPerInstance, const glm::mat4* worlds,
-                                         size_t count) {
+void InstancedModelEffect::UploadBatch(size_t first, size_t batch) {
+  Upload(paletteBuffer_, &paletteCapacity_, palettes_ + first * bonesPerInstanceValue_,
+         sizeof(glm::mat4) * batch * bonesPerInstanceValue_);
+  Upload(worldBuffer_, &worldCapacity_, worlds_ + first, sizeof(glm::mat4) * batch);
+  ++uploads_;
+}
+
+void InstancedModelEffect::BindBuffers() {
+  glActiveTexture(GL_TEXTURE0 + kPaletteTextureUnit);
+  glBindTexture(GL_TEXTURE_BUFFER, paletteTexture_);
+  glActiveTexture(GL_TEXTURE0 + kWorldTextureUnit);
+  glBindTexture(GL_TEXTURE_BUFFER, worldTexture_);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void InstancedModelEffect::SetInstances(const glm::mat4* palettes, size_t bonesPerInstance,
+                                        const glm::mat4* worlds, size_t count) {
   if (bonesPerInstance > static_cast<size_t>(kMaxPaletteBones)) {
     throw std::length_error("instanced palette of " + std::to_string(bonesPerInstance) +
                             " bones exceeds the " + std::to_string(kMaxPaletteBones) +
                             "-bone limit");
   }
-  if (count == 0) return;
+  palettes_ = palettes;
+  worlds_ = worlds;
+  bonesPerInstanceValue_ = bonesPerInstance;
+  count_ = count;
+  uploaded_ = count > 0 && count <= MaxInstancesPerBatch(bonesPerInstance);
+  if (uploaded_) UploadBatch(0, count);
+}
+
+void InstancedModelEffect::Draw(const GpuModel& model) {
+  if (count_ == 0) return;
   program_.Use();
-  glUniform1i(bonesPerInstance_, static_cast<GLint>(bonesPerInstance));
-  const size_t perBatch = MaxInstancesPerBatch(bonesPerInstance);
-  for (size_t first = 0; first < count; first += perBatch) {
-    const size_t batch = count - first < perBatch ? count - first : perBatch;
-    Upload(paletteBuffer_, &paletteCapacity_, palettes + first * bonesPerInstance,
-           sizeof(glm::mat4) * batch * bonesPerInstance);
-    Upload(worldBuffer_, &worldCapacity_, worlds + first, sizeof(glm::mat4) * batch);
-    ++uploads_;
-    glActiveTexture(GL_TEXTURE0 + kPaletteTextureUnit);
-    glBindTexture(GL_TEXTURE_BUFFER, paletteTexture_);
-    glActiveTexture(GL_TEXTURE0 + kWorldTextureUnit);
-    glBindTexture(GL_TEXTURE_BUFFER, worldTexture_);
-    glActiveTexture(GL_TEXTURE0);
+  glUniform1i(bonesPerInstance_, static_cast<GLint>(bonesPerInstanceValue_));
+  BindBuffers();
+  if (uploaded_) {
+    drawCalls_ += model.DrawInstanced(lighting_, static_cast<uint32_t>(count_));
+    return;
+  }
+  const size_t perBatch = MaxInstancesPerBatch(bonesPerInstanceValue_);
+  for (size_t first = 0; first < count_; first += perBatch) {
+    const size_t batch = count_ - first < perBatch ? count_ - first : perBatch;
+    UploadBatch(first, batch);
+    BindBuffers();
     drawCalls_ += model.DrawInstanced(lighting_, static_cast<uint32_t>(batch));
   }
+}
+
+void InstancedModelEffect::DrawInstances(const GpuModel& model, const glm::mat4* palettes,
+                                         size_t bonesPerInstance, const glm::mat4* worlds,
+                                         size_t count) {
+  SetInstances(palettes, bonesPerInstance, worlds, count);
+  Draw(model);
 }
 
 }  // namespace engine

@@ -2,14 +2,14 @@
 // InstancedModelEffect: draws every character of a crowd that shares one model with one
 // instanced draw call per mesh part, skinned on the GPU.
 //
-// Per frame, DrawInstances() uploads the crowd's palettes (instance i's bonesPerInstance matrices
+// Per frame, SetInstances() uploads the crowd's palettes (instance i's bonesPerInstance matrices
 // follow instance i - 1's) into one texture buffer and the world matrices into a second, each
 // once, by orphaning the buffer and writing it whole, so the GPU never waits on last frame's data.
 // The vertex stage (shaders/animated_model_instanced.vert) finds its character's palette and world
 // matrix through gl_InstanceID; the pixel stage is the single-character effect's
 // animated_model.frag, so both paths light alike. When a crowd's palettes exceed the GPU's texture
-// buffer size, the instances are drawn in as many batches as needed (each palette is still
-// uploaded once). The single-character AnimatedModelEffect is unchanged; this is a second path.
+// buffer size, the instances are drawn in as many batches as needed, each Draw() then uploading
+// batch by batch. The single-character AnimatedModelEffect is unchanged; this is a second path.
 
 #include <cstddef>
 
@@ -39,8 +39,16 @@ class InstancedModelEffect {
   // Makes the program current and uploads the camera when it changed. Set lights after this.
   void Apply();
 
-  // Draws `count` instances of `model`: palettes holds count * bonesPerInstance matrices, worlds
-  // count matrices. Throws std::length_error when bonesPerInstance exceeds kMaxPaletteBones.
+  // Takes this frame's instances: palettes holds count * bonesPerInstance matrices, worlds count
+  // matrices; both must stay valid until the frame's last Draw(). Uploads them once, now, when they
+  // fit one batch (otherwise each Draw() uploads batch by batch). Throws std::length_error when
+  // bonesPerInstance exceeds kMaxPaletteBones.
+  void SetInstances(const glm::mat4* palettes, size_t bonesPerInstance, const glm::mat4* worlds,
+                    size_t count);
+  // Draws every instance of `model`, one instanced draw per part (per batch). Several passes of a
+  // frame (a shadow pass, the main pass) reuse one upload.
+  void Draw(const GpuModel& model);
+  // SetInstances() then Draw().
   void DrawInstances(const GpuModel& model, const glm::mat4* palettes, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
 
@@ -52,6 +60,8 @@ class InstancedModelEffect {
 
  private:
   void Upload(unsigned buffer, size_t* capacity, const void* data, size_t bytes);
+  void UploadBatch(size_t first, size_t batch);
+  void BindBuffers();
 
   ShaderProgram program_;
   LightingUniforms lighting_;
@@ -62,6 +72,10 @@ class InstancedModelEffect {
   size_t maxTexels_ = 0;
   glm::mat4 viewMatrix_{1.0f}, projectionMatrix_{1.0f};
   bool cameraDirty_ = true;
+  const glm::mat4* palettes_ = nullptr;
+  const glm::mat4* worlds_ = nullptr;
+  size_t bonesPerInstanceValue_ = 0, count_ = 0;
+  bool uploaded_ = false;  // the whole frame is in the buffers
   size_t drawCalls_ = 0;
   size_t uploads_ = 0;
 };

@@ -194,6 +194,23 @@ TEST_P(CrowdInstanced, PaletteOverTheLimitIsRefused) {
   EXPECT_GT(effect.MaxInstancesPerBatch(44), 0u);
 }
 
+// A shadow pass and a main pass draw the same frame's instances from one upload.
+TEST_P(CrowdInstanced, TwoPassesShareOneUpload) {
+  auto device = MakeDevice();
+  const auto model = testing_support::MakeChainTube(4, 0.1f, 0.05f, glm::vec4(1.0f));
+  engine::GpuModel gpu(model, "chain");
+  engine::InstancedModelEffect effect;
+  const std::vector<glm::mat4> palettes(3 * 4, glm::mat4(1.0f));
+  const std::vector<glm::mat4> worlds(3, glm::mat4(1.0f));
+  effect.SetInstances(palettes.data(), 4, worlds.data(), worlds.size());
+  effect.Apply();
+  effect.Draw(gpu);
+  effect.Draw(gpu);
+  EXPECT_EQ(effect.Uploads(), 1u);
+  EXPECT_EQ(effect.DrawCalls(), 2 * model.parts.size());
+  EXPECT_EQ(engine::GlErrorString(), "");
+}
+
 INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced,
                          ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
                          [](const auto& info) {
