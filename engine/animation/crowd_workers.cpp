@@ -28,6 +28,10 @@ void CrowdWorkers::Drain(int thread) {
 
 void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
   if (count == 0) return;
+  if (workers_.empty() || count <= chunk) {
+    job(context, 0, count, 0);  // one chunk: waking a worker would cost more than it saves
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = job;
@@ -39,9 +43,8 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
     open_ = true;
     ++generation_;
   }
-  if (!workers_.empty()) wake_.notify_all();
+  wake_.notify_all();
   Drain(0);
-  if (workers_.empty()) return;
   std::unique_lock<std::mutex> lock(mutex_);
   open_ = false;  // every chunk is taken; only the workers that joined can still be busy
   finished_.wait(lock, [this] { return running_ == 0; });

@@ -10,7 +10,8 @@
 // schedules late (a busy machine) never delays the frame; the caller simply does more chunks.
 // Taking chunks rather than fixed halves keeps both cores busy when one of them is also serving
 // other processes. A participant
-// index in [0, T) is passed to the job so it can use per-thread scratch.
+// index in [0, T) is passed to the job so it can use per-thread scratch. A job of one chunk runs
+// on the caller alone.
 
 #include <atomic>
 #include <condition_variable>
