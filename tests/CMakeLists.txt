@@ -28,6 +28,7 @@ target_link_libraries(gl_tests PRIVATE engine GTest::gtest GTest::gtest_main nlo
 if(TARGET pipeline)
   target_link_libraries(gl_tests PRIVATE pipeline)
 endif()
+target_link_libraries(gl_tests PRIVATE walker_game)
 add_dependencies(gl_tests walker content)
 gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 
