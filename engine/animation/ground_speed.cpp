@@ -26,13 +26,14 @@ float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootB
   const glm::vec3 upAxis = glm::normalize(up);
   for (const AnimationTrack& track : data.tracks) {
     if (static_cast<int32_t>(track.bone) != rootBone || track.target != TrackTarget::kTranslation ||
-        track.times.size() < 2) {
+        track.KeyCount() < 2) {
       continue;
     }
     const size_t stride = track.ValuesPerKey();
     const size_t offset = stride == 3 ? 1 : 0;
-    const glm::vec3 first(track.values[offset]);
-    const glm::vec3 last(track.values[(track.times.size() - 1) * stride + offset]);
+    const glm::vec4* values = data.Values(track);
+    const glm::vec3 first(values[offset]);
+    const glm::vec3 last(values[(track.KeyCount() - 1) * stride + offset]);
     return glm::length(Horizontal(last - first, upAxis)) / data.duration;
   }
   return 0.0f;

@@ -23,12 +23,14 @@ std::string ValidateClip(const AnimationData& clip, size_t clipIndex, size_t bon
     if (static_cast<uint8_t>(track.interpolation) > 2) {
       return trackWhere + " has an unknown interpolation";
     }
-    if (track.values.size() != track.times.size() * track.ValuesPerKey()) {
-      return trackWhere + " has " + std::to_string(track.values.size()) + " values for " +
-             std::to_string(track.times.size()) + " keys";
+    if (!clip.RunsInRange(track)) {
+      return trackWhere + " has key runs outside the clip's pools (" +
+             std::to_string(track.keyCount) + " keys, " + std::to_string(track.ValueCount()) +
+             " values)";
     }
-    for (size_t k = 0; k < track.times.size(); ++k) {
-      if (!std::isfinite(track.times[k]) || (k > 0 && track.times[k] < track.times[k - 1])) {
+    const float* times = clip.Times(track);
+    for (size_t k = 0; k < track.KeyCount(); ++k) {
+      if (!std::isfinite(times[k]) || (k > 0 && times[k] < times[k - 1])) {
         return trackWhere + " has unsorted or non-finite key times";
       }
     }

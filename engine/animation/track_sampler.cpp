@@ -60,10 +60,10 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
   const std::vector<AnimationTrack>& tracks = clip_->tracks;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const AnimationTrack& track = tracks[i];
-    const uint32_t count = static_cast<uint32_t>(track.times.size());
+    const uint32_t count = track.keyCount;
     if (count == 0 || track.bone >= boneCount) continue;
-    const float* times = track.times.data();
-    const glm::vec4* values = track.values.data();
+    const float* times = clip_->Times(track);
+    const glm::vec4* values = clip_->Values(track);
 
     // The common case, inline: time is still inside the cursor's key interval.
     uint32_t key = cursors_[i];

@@ -5,9 +5,15 @@
 // transform at each of its key times, sorted by time; used by the reference sampler), and the
 // authored per-channel tracks with their interpolation (used by the default sampler). Tracks are
 // sorted by bone, then by target.
+//
+// Layout: the tracks' keys are pooled per clip. keyTimes holds every run of key times back to
+// back and keyValues every track's values; a track names its runs by index (animation_track.h).
+// Times(track) and Values(track) give a track's runs; AddTrack() appends a track with its own keys.
 
 #include <string>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "engine/content/animation_track.h"
 #include "engine/content/keyframe.h"
@@ -19,6 +25,32 @@ struct AnimationData {
   float duration = 0.0f;  // seconds; the last key time of any track
   std::vector<Keyframe> keyframes;
   std::vector<AnimationTrack> tracks;
+  std::vector<float> keyTimes;       // pooled key time runs of all tracks
+  std::vector<glm::vec4> keyValues;  // pooled key values of all tracks
+
+  // A track's runs; the track must be one of this clip's and its runs in range (the reader and
+  // ValidateSkeleton check that).
+  const float* Times(const AnimationTrack& track) const {
+    return keyTimes.data() + track.firstTime;
+  }
+  float* Times(const AnimationTrack& track) { return keyTimes.data() + track.firstTime; }
+  const glm::vec4* Values(const AnimationTrack& track) const {
+    return keyValues.data() + track.firstValue;
+  }
+  glm::vec4* Values(const AnimationTrack& track) { return keyValues.data() + track.firstValue; }
+
+  // True when the track's runs lie inside the pools.
+  bool RunsInRange(const AnimationTrack& track) const {
+    return uint64_t(track.firstTime) + track.keyCount <= keyTimes.size() &&
+           uint64_t(track.firstValue) + track.ValueCount() <= keyValues.size();
+  }
 };
+
+// Appends a track whose keys are `times` (keyCount of them) and `values` (ValuesPerKey() per key),
+// copying both into the clip's pools; returns the new track. Offline and test code use it to build
+// clips; the reader fills the pools directly.
+AnimationTrack& AddTrack(AnimationData& clip, uint32_t bone, TrackTarget target,
+                         Interpolation interpolation, const std::vector<float>& times,
+                         const std::vector<glm::vec4>& values);
 
 }  // namespace engine

@@ -1,5 +1,6 @@
-// Type reader for AnimationData clips: key time arrays (shared by the tracks that use them), the
-// chapter's flat keyframe list, and the authored tracks. Bulk runs are copied, then validated.
+// Type reader for AnimationData clips: key time runs (shared by the tracks that use them), the
+// chapter's flat keyframe list, and the authored tracks. Runs are copied into the clip's pools,
+// then validated.
 #include <cmath>
 
 #include "engine/content/content_format.h"
@@ -14,15 +15,35 @@ static_assert(sizeof(glm::vec4) == 16, "tracks hold packed vec4 values");
 
 namespace {
 
-void ReadKeyframes(ByteReader& in, AnimationData& clip, uint32_t boneCount) {
-  uint32_t count = in.Count("keyframe count", cf::kMaxKeyframesPerClip, cf::kKeyframeRecordSize);
-  const uint64_t recordsAt = in.Offset();
-  const uint8_t* records = in.Take(size_t(count) * cf::kKeyframeRecordSize, "keyframes");
-  clip.keyframes.resize(count);
-  // The record is the struct's layout: time, bone, then TRS floats, all 4-byte words.
-  CopyWords(clip.keyframes.data(), records, size_t(count) * cf::kKeyframeRecordSize / 4);
-  float previousTime = 0.0f;
+// The fast checks below test whole blocks with branch-free loops; only when one fails does a slow
+// scan find the first bad item, so every error still names its item and byte offset.
+
+// True when the run is finite, non-decreasing and inside [0, duration].
+bool TimesValid(const float* times, size_t count, float duration) {
+  if (count == 0 || !AllFinite(times, count)) return false;
+  bool bad = times[0] < 0.0f || times[count - 1] > duration;
+  for (size_t k = 1; k < count; ++k) bad |= times[k] < times[k - 1];
+  return !bad;
+}
+
+[[noreturn]] void FailOnTimes(const ByteReader& in, const AnimationData& clip, const float* times,
+                              uint32_t count, uint64_t timesAt) {
   for (uint32_t k = 0; k < count; ++k) {
+    const float t = times[k];
+    if (!std::isfinite(t) || t < 0.0f || t > clip.duration || (k > 0 && t < times[k - 1])) {
+      in.FailAt(timesAt + 4 * uint64_t(k),
+                "key time " + std::to_string(k) + " of clip '" + clip.name +
+                    "' is not finite, out of order or past the duration");
+    }
+  }
+  in.FailAt(timesAt, "key times of clip '" + clip.name + "' are invalid");
+}
+
+// The exact error for a keyframe block that failed the fast check.
+[[noreturn]] void FailOnKeyframes(const ByteReader& in, const AnimationData& clip,
+                                  uint64_t recordsAt, uint32_t boneCount) {
+  float previousTime = 0.0f;
+  for (uint32_t k = 0; k < clip.keyframes.size(); ++k) {
     const Keyframe& key = clip.keyframes[k];
     const uint64_t at = recordsAt + uint64_t(k) * cf::kKeyframeRecordSize;
     if (key.bone >= boneCount) {
@@ -39,6 +60,49 @@ void ReadKeyframes(ByteReader& in, AnimationData& clip, uint32_t boneCount) {
     }
     previousTime = key.time;
   }
+  in.FailAt(recordsAt, "keyframes of clip '" + clip.name + "' are invalid");
+}
+
+void ReadKeyframes(ByteReader& in, AnimationData& clip, uint32_t boneCount) {
+  uint32_t count = in.Count("keyframe count", cf::kMaxKeyframesPerClip, cf::kKeyframeRecordSize);
+  const uint64_t recordsAt = in.Offset();
+  const uint8_t* records = in.Take(size_t(count) * cf::kKeyframeRecordSize, "keyframes");
+  clip.keyframes.resize(count);
+  if (count == 0) return;
+  // The record is the struct's layout: time, bone, then TRS floats, all 4-byte words.
+  CopyWords(clip.keyframes.data(), records, size_t(count) * cf::kKeyframeRecordSize / 4);
+  // One finiteness pass over every word: a bone word only looks non-finite when it is far out of
+  // range, which the scan then reports as such.
+  bool bad = !AllFinite(&clip.keyframes[0].time, size_t(count) * cf::kKeyframeRecordSize / 4);
+  bad |= clip.keyframes[0].time < 0.0f || clip.keyframes[count - 1].time > clip.duration;
+  float previousTime = 0.0f;
+  for (const Keyframe& key : clip.keyframes) {
+    bad |= key.bone >= boneCount;
+    bad |= key.time < previousTime;
+    previousTime = key.time;
+  }
+  if (bad) FailOnKeyframes(in, clip, recordsAt, boneCount);
+}
+
+// Sums the values of the track records ahead, so the pool is sized once. It stops quietly at the
+// first record it cannot follow; the real pass then reports that record.
+size_t CountTrackValues(ByteReader in, uint32_t trackCount, const std::vector<uint32_t>& runKeys) {
+  size_t total = 0;
+  for (uint32_t i = 0; i < trackCount && in.Remaining() >= 12; ++i) {
+    const uint8_t* header = in.Take(12, "track");
+    const uint8_t target = header[4], interpolation = header[5];
+    const uint32_t run = LoadU32(header + 8);
+    if (target > uint8_t(TrackTarget::kScale) ||
+        interpolation > uint8_t(Interpolation::kCubicSpline) || run >= runKeys.size())
+      break;
+    const size_t values =
+        size_t(runKeys[run]) * (interpolation == uint8_t(Interpolation::kCubicSpline) ? 3 : 1);
+    const size_t bytes = values * (target == uint8_t(TrackTarget::kRotation) ? 16 : 12);
+    if (bytes > in.Remaining()) break;
+    in.Take(bytes, "track values");
+    total += values;
+  }
+  return total;
 }
 
 }  // namespace
@@ -47,7 +111,8 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
   const uint32_t boneCount = uint32_t(skeleton.BoneCount());
   uint32_t clipCount = in.Count("clip count", cf::kMaxClips, 20);
   skeleton.animations.resize(clipCount);
-  std::vector<std::vector<float>> timeArrays;
+  // Per stored key time run: where it starts in the clip's keyTimes and how many keys it has.
+  std::vector<uint32_t> runFirst, runKeys;
   for (AnimationData& clip : skeleton.animations) {
     clip.name = in.String("clip name");
     const uint64_t durationAt = in.Offset();
@@ -55,29 +120,29 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
     if (clip.duration < 0.0f)
       in.FailAt(durationAt, "clip '" + clip.name + "' has a negative duration");
 
-    uint32_t arrayCount = in.Count("key time array count", cf::kMaxTracksPerClip, 8);
-    timeArrays.resize(arrayCount);
-    for (std::vector<float>& times : timeArrays) {
+    uint32_t runCount = in.Count("key time array count", cf::kMaxTracksPerClip, 8);
+    runFirst.resize(runCount);
+    runKeys.resize(runCount);
+    for (uint32_t r = 0; r < runCount; ++r) {
       const uint64_t countAt = in.Offset();
       uint32_t keys = in.Count("key time count", cf::kMaxKeysPerTrack, 4);
       if (keys == 0) in.FailAt(countAt, "key time array is empty");
       const uint64_t timesAt = in.Offset();
-      times.resize(keys);
-      CopyWords(times.data(), in.Take(size_t(keys) * 4, "key times"), keys);
-      for (uint32_t k = 0; k < keys; ++k) {
-        const float t = times[k];
-        if (!std::isfinite(t) || t < 0.0f || t > clip.duration || (k > 0 && t < times[k - 1])) {
-          in.FailAt(timesAt + 4 * uint64_t(k),
-                    "key time " + std::to_string(k) + " of clip '" + clip.name +
-                        "' is not finite, out of order or past the duration");
-        }
-      }
+      const uint8_t* stored = in.Take(size_t(keys) * 4, "key times");
+      runFirst[r] = uint32_t(clip.keyTimes.size());
+      runKeys[r] = keys;
+      clip.keyTimes.resize(clip.keyTimes.size() + keys);
+      float* times = clip.keyTimes.data() + runFirst[r];
+      CopyWords(times, stored, keys);
+      if (!TimesValid(times, keys, clip.duration)) FailOnTimes(in, clip, times, keys, timesAt);
     }
 
     ReadKeyframes(in, clip, boneCount);
 
     uint32_t trackCount = in.Count("track count", cf::kMaxTracksPerClip, 12);
     clip.tracks.resize(trackCount);
+    // Bounded by the bytes left, so a hostile count cannot make this reserve huge.
+    clip.keyValues.reserve(CountTrackValues(in, trackCount, runKeys));
     for (AnimationTrack& track : clip.tracks) {
       const uint64_t trackAt = in.Offset();
       track.bone = in.U32("track bone");
@@ -94,26 +159,29 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
       track.target = TrackTarget(target);
       track.interpolation = Interpolation(interpolation);
       const uint64_t arrayAt = in.Offset();
-      uint32_t array = in.U32("track key time array");
-      if (array >= arrayCount) {
-        in.FailAt(arrayAt, "track key time array " + std::to_string(array) + " is out of range");
+      uint32_t run = in.U32("track key time array");
+      if (run >= runCount) {
+        in.FailAt(arrayAt, "track key time array " + std::to_string(run) + " is out of range");
       }
-      track.times = timeArrays[array];
+      track.firstTime = runFirst[run];
+      track.keyCount = runKeys[run];
       // Rotations are stored as 4 floats per value, translations and scales as 3.
       const size_t components = track.target == TrackTarget::kRotation ? 4 : 3;
-      const size_t valueCount = track.times.size() * track.ValuesPerKey();
+      const size_t valueCount = track.ValueCount();
       const uint64_t valuesAt = in.Offset();
-      const uint8_t* values = in.Take(valueCount * components * 4, "track values");
-      track.values.resize(valueCount);
+      const uint8_t* stored = in.Take(valueCount * components * 4, "track values");
+      track.firstValue = uint32_t(clip.keyValues.size());
+      clip.keyValues.resize(clip.keyValues.size() + valueCount);
+      glm::vec4* values = clip.keyValues.data() + track.firstValue;
       if (components == 4) {
-        CopyWords(track.values.data(), values, valueCount * 4);
+        CopyWords(values, stored, valueCount * 4);
       } else {
         for (size_t v = 0; v < valueCount; ++v) {
-          CopyWords(&track.values[v].x, values + 12 * v, 3);
-          track.values[v].w = 0.0f;
+          CopyWords(&values[v].x, stored + 12 * v, 3);
+          values[v].w = 0.0f;
         }
       }
-      if (!AllFinite(&track.values[0].x, valueCount * 4)) {
+      if (!AllFinite(&values[0].x, valueCount * 4)) {
         in.FailAt(valuesAt, "key value of clip '" + clip.name + "' is not finite");
       }
     }

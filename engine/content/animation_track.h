@@ -1,15 +1,16 @@
 #pragma once
 // AnimationTrack: one animated channel (translation, rotation or scale) of one bone, as authored.
 //
-// Layout: `times` holds the key times in seconds, non-decreasing. `values` holds one vec4 per key
-// for Step and Linear (translation/scale in xyz, rotation as quaternion x, y, z, w), and three per
+// A track is a small view record; its keys live in pools owned by the clip (see animation_data.h),
+// so loading a clip costs a few allocations instead of two per track. `keyCount` key times start
+// at `firstTime` in the clip's keyTimes, non-decreasing, in seconds; several tracks may share one
+// run of times. Values start at `firstValue` in the clip's keyValues: one vec4 per key for Step
+// and Linear (translation/scale in xyz, w = 0; rotation as quaternion x, y, z, w), and three per
 // key for CubicSpline, in glTF order: in-tangent, value, out-tangent. Tangents are stored as
 // authored, i.e. already multiplied by the key interval as glTF defines them (per second).
 
+#include <cstddef>
 #include <cstdint>
-#include <vector>
-
-#include <glm/glm.hpp>
 
 namespace engine {
 
@@ -20,11 +21,13 @@ struct AnimationTrack {
   uint32_t bone = 0;
   TrackTarget target = TrackTarget::kTranslation;
   Interpolation interpolation = Interpolation::kLinear;
-  std::vector<float> times;
-  std::vector<glm::vec4> values;
+  uint32_t firstTime = 0;  // index into AnimationData::keyTimes
+  uint32_t keyCount = 0;
+  uint32_t firstValue = 0;  // index into AnimationData::keyValues
 
-  size_t KeyCount() const { return times.size(); }
+  size_t KeyCount() const { return keyCount; }
   size_t ValuesPerKey() const { return interpolation == Interpolation::kCubicSpline ? 3 : 1; }
+  size_t ValueCount() const { return size_t(keyCount) * ValuesPerKey(); }
 };
 
 }  // namespace engine

@@ -63,24 +63,24 @@ std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
     for (engine::TrackTarget target :
          {engine::TrackTarget::kTranslation, engine::TrackTarget::kRotation,
           engine::TrackTarget::kScale}) {
-      engine::AnimationTrack track;
-      track.bone = joint;
-      track.target = target;
+      std::vector<float> times;
+      std::vector<glm::vec4> values;
       for (int k = 0; k < kKeys; ++k) {
         const float t = k / kKeyRate;
         const float phase = t * 6.2831853f / clip.duration * 4.0f + joint;
-        track.times.push_back(t);
+        times.push_back(t);
         if (target == engine::TrackTarget::kRotation) {
           const glm::quat q =
               glm::angleAxis(0.5f * std::sin(phase), glm::normalize(glm::vec3(1, joint % 2, 0.5f)));
-          track.values.emplace_back(q.x, q.y, q.z, q.w);
+          values.emplace_back(q.x, q.y, q.z, q.w);
         } else if (target == engine::TrackTarget::kTranslation) {
-          track.values.emplace_back(0.01f * std::sin(phase), 0.1f, 0.01f * std::cos(phase), 0);
+          values.emplace_back(0.01f * std::sin(phase), 0.1f, 0.01f * std::cos(phase), 0);
         } else {
-          track.values.emplace_back(1.0f + 0.01f * std::sin(phase), 1.0f, 1.0f, 0);
+          values.emplace_back(1.0f + 0.01f * std::sin(phase), 1.0f, 1.0f, 0);
         }
       }
-      clip.tracks.push_back(std::move(track));
+      engine::AddTrack(clip, uint32_t(joint), target, engine::Interpolation::kLinear, times,
+                       values);
     }
   }
   // The chapter's keyframes: every joint's full transform at every key time, sorted by time.
@@ -89,9 +89,9 @@ std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
       engine::Keyframe key;
       key.time = k / kKeyRate;
       key.bone = joint;
-      key.transform.translation = glm::vec3(clip.tracks[joint * 3].values[k]);
-      key.transform.rotation = clip.tracks[joint * 3 + 1].values[k];
-      key.transform.scale = glm::vec3(clip.tracks[joint * 3 + 2].values[k]);
+      key.transform.translation = glm::vec3(clip.Values(clip.tracks[joint * 3])[k]);
+      key.transform.rotation = clip.Values(clip.tracks[joint * 3 + 1])[k];
+      key.transform.scale = glm::vec3(clip.Values(clip.tracks[joint * 3 + 2])[k]);
       clip.keyframes.push_back(key);
     }
   }

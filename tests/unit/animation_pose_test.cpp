@@ -83,12 +83,14 @@ TEST(AnimationPose, LoadRejectsInconsistentSkeletons) {
   }
 
   auto shortValues = rig::ArmModel();
-  shortValues->skeleton.animations[1].tracks[0].values.pop_back();
+  // The last track's values now run past the end of the clip's pool.
+  shortValues->skeleton.animations[1].keyValues.pop_back();
   EXPECT_THROW(model.Load(shortValues), std::invalid_argument);
 
   auto unsorted = rig::ArmModel();
-  std::swap(unsorted->skeleton.animations[0].tracks[0].times[0],
-            unsorted->skeleton.animations[0].tracks[0].times[2]);
+  engine::AnimationData& unsortedClip = unsorted->skeleton.animations[0];
+  std::swap(unsortedClip.Times(unsortedClip.tracks[0])[0],
+            unsortedClip.Times(unsortedClip.tracks[0])[2]);
   EXPECT_THROW(model.Load(unsorted), std::invalid_argument);
 
   auto badVertex = rig::ArmModel();

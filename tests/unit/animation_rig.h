@@ -42,24 +42,20 @@ inline void AddBoneKeys(engine::AnimationData& clip, uint32_t bone, const std::v
   using engine::TrackTarget;
   for (TrackTarget target :
        {TrackTarget::kTranslation, TrackTarget::kRotation, TrackTarget::kScale}) {
-    engine::AnimationTrack track;
-    track.bone = bone;
-    track.target = target;
-    track.interpolation = interpolation;
-    track.times = times;
+    std::vector<glm::vec4> values;
     for (const engine::BoneTransform& key : keys) {
       glm::vec4 value = target == TrackTarget::kTranslation ? glm::vec4(key.translation, 0.0f)
                         : target == TrackTarget::kRotation  ? key.rotation
                                                             : glm::vec4(key.scale, 0.0f);
       if (interpolation == engine::Interpolation::kCubicSpline) {
-        track.values.push_back(glm::vec4(0.0f));  // flat tangents
-        track.values.push_back(value);
-        track.values.push_back(glm::vec4(0.0f));
+        values.push_back(glm::vec4(0.0f));  // flat tangents
+        values.push_back(value);
+        values.push_back(glm::vec4(0.0f));
       } else {
-        track.values.push_back(value);
+        values.push_back(value);
       }
     }
-    clip.tracks.push_back(track);
+    engine::AddTrack(clip, bone, target, interpolation, times, values);
   }
   for (size_t k = 0; k < times.size(); ++k) {
     clip.keyframes.push_back({times[k], bone, keys[k]});

@@ -101,14 +101,10 @@ TEST(AnimationSampler, LinearStepAndCubicValues) {
   // middle (s = 0.5): h00 0.5 * 0 + h10 0.125 * 2 s * 1 + h01 0.5 * 1 + h11 (-0.125) * 2 * 0 =
   // 0.75.
   engine::AnimationData cubic;
-  engine::AnimationTrack track;
-  track.bone = 0;
-  track.target = engine::TrackTarget::kTranslation;
-  track.interpolation = engine::Interpolation::kCubicSpline;
-  track.times = {0.0f, 2.0f};
-  track.values = {glm::vec4(0), glm::vec4(0),          glm::vec4(1, 0, 0, 0),
-                  glm::vec4(0), glm::vec4(1, 0, 0, 0), glm::vec4(0)};
-  cubic.tracks = {track};
+  engine::AddTrack(cubic, 0, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline,
+                   {0.0f, 2.0f},
+                   {glm::vec4(0), glm::vec4(0), glm::vec4(1, 0, 0, 0), glm::vec4(0),
+                    glm::vec4(1, 0, 0, 0), glm::vec4(0)});
   cubic.duration = 2.0f;
   sampler.Bind(&cubic);
   sampler.Sample(1.0f, pose.data(), pose.size());

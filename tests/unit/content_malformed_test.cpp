@@ -52,7 +52,7 @@ void ExpectConsistent(const engine::ModelData& m) {
   for (const auto& t : m.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
   for (const auto& clip : m.skeleton.animations) {
     for (const auto& k : clip.keyframes) EXPECT_LT(k.bone, bones);
-    for (const auto& t : clip.tracks) EXPECT_EQ(t.values.size(), t.times.size() * t.ValuesPerKey());
+    for (const auto& t : clip.tracks) EXPECT_TRUE(clip.RunsInRange(t));
   }
 }
 
@@ -167,10 +167,10 @@ TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
   m.skeleton.animations[0].keyframes[2].transform.rotation.y = inf;
   ExpectError(pipeline::WriteModel(m), "not finite");
   m = MakeSampleModel();
-  m.skeleton.animations[0].tracks[0].times[1] = nan;
+  m.skeleton.animations[0].Times(m.skeleton.animations[0].tracks[0])[1] = nan;
   ExpectError(pipeline::WriteModel(m), "key time");
   m = MakeSampleModel();
-  m.skeleton.animations[0].tracks[1].values[4].x = nan;
+  m.skeleton.animations[0].Values(m.skeleton.animations[0].tracks[1])[4].x = nan;
   ExpectError(pipeline::WriteModel(m), "not finite");
   m = MakeSampleModel();
   m.skeleton.bonesBindPose[1].scale.z = nan;

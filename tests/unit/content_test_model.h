@@ -44,20 +44,11 @@ inline engine::ModelData MakeSampleModel() {
     key.transform.translation = glm::vec3(k, 0.0f, 1.0f);
     clip.keyframes.push_back(key);
   }
-  engine::AnimationTrack linear;
-  linear.bone = 1;
-  linear.target = engine::TrackTarget::kRotation;
-  linear.interpolation = engine::Interpolation::kLinear;
-  linear.times = {0.0f, 1.0f, 2.0f};
-  linear.values = {{0, 0, 0, 1}, {0, 0.7071f, 0, 0.7071f}, {0, 1, 0, 0}};
-  engine::AnimationTrack cubic;
-  cubic.bone = 2;
-  cubic.target = engine::TrackTarget::kTranslation;
-  cubic.interpolation = engine::Interpolation::kCubicSpline;
-  cubic.times = {0.0f, 2.0f};
-  cubic.values = {{0, 0, 0, 0},    {1, 2, 3, 0}, {0.5f, 0, 0, 0},
-                  {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}};
-  clip.tracks = {linear, cubic};
+  engine::AddTrack(clip, 1, engine::TrackTarget::kRotation, engine::Interpolation::kLinear,
+                   {0.0f, 1.0f, 2.0f}, {{0, 0, 0, 1}, {0, 0.7071f, 0, 0.7071f}, {0, 1, 0, 0}});
+  engine::AddTrack(
+      clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline, {0.0f, 2.0f},
+      {{0, 0, 0, 0}, {1, 2, 3, 0}, {0.5f, 0, 0, 0}, {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}});
   s.animations.push_back(clip);
   engine::AnimationData empty;
   empty.name = "still";
@@ -168,8 +159,12 @@ inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData&
       EXPECT_EQ(x.tracks[k].bone, y.tracks[k].bone);
       EXPECT_EQ(x.tracks[k].target, y.tracks[k].target);
       EXPECT_EQ(x.tracks[k].interpolation, y.tracks[k].interpolation);
-      EXPECT_EQ(x.tracks[k].times, y.tracks[k].times);
-      EXPECT_EQ(x.tracks[k].values, y.tracks[k].values);
+      ASSERT_EQ(x.tracks[k].keyCount, y.tracks[k].keyCount);
+      ASSERT_TRUE(x.RunsInRange(x.tracks[k]) && y.RunsInRange(y.tracks[k]));
+      for (size_t i = 0; i < x.tracks[k].KeyCount(); ++i)
+        EXPECT_EQ(x.Times(x.tracks[k])[i], y.Times(y.tracks[k])[i]);
+      for (size_t i = 0; i < x.tracks[k].ValueCount(); ++i)
+        EXPECT_EQ(x.Values(x.tracks[k])[i], y.Values(y.tracks[k])[i]);
     }
   }
 }

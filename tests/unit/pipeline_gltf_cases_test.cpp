@@ -295,9 +295,10 @@ TEST(PipelineGltf, CubicSplineKeepsTangentsAndUnnamedClipGetsAName) {
   EXPECT_FLOAT_EQ(clip.duration, 2.0f);
   ASSERT_EQ(clip.tracks.size(), 1u);
   EXPECT_EQ(clip.tracks[0].interpolation, engine::Interpolation::kCubicSpline);
-  ASSERT_EQ(clip.tracks[0].values.size(), 6u);
-  EXPECT_EQ(clip.tracks[0].values[2], glm::vec4(1, 0, 0, 0));  // out-tangent of key 0
-  EXPECT_EQ(clip.tracks[0].values[4], glm::vec4(4, 0, 0, 0));
+  ASSERT_EQ(clip.tracks[0].ValueCount(), 6u);
+  ASSERT_TRUE(clip.RunsInRange(clip.tracks[0]));
+  EXPECT_EQ(clip.Values(clip.tracks[0])[2], glm::vec4(1, 0, 0, 0));  // out-tangent of key 0
+  EXPECT_EQ(clip.Values(clip.tracks[0])[4], glm::vec4(4, 0, 0, 0));
 }
 
 TEST(PipelineGltf, OutOfRangeJointIndexIsAnError) {

@@ -110,13 +110,8 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
         }
         continue;
       }
-      engine::AnimationTrack track;
-      track.bone = uint32_t(bone);
-      track.target = channel.target;
-      track.interpolation = channel.interpolation;
-      track.times = channel.times;
-      track.values = channel.values;
-      clip.tracks.push_back(std::move(track));
+      engine::AddTrack(clip, uint32_t(bone), channel.target, channel.interpolation, channel.times,
+                       channel.values);
     }
     std::stable_sort(clip.tracks.begin(), clip.tracks.end(), [](const auto& a, const auto& b) {
       return a.bone != b.bone ? a.bone < b.bone : a.target < b.target;
@@ -130,7 +125,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
       clip.tracks.erase(duplicate, clip.tracks.end());
     }
     for (const engine::AnimationTrack& track : clip.tracks)
-      clip.duration = std::max(clip.duration, track.times.back());
+      clip.duration = std::max(clip.duration, clip.Times(track)[track.KeyCount() - 1]);
 
     // The chapter's keyframes: each animated bone's full local pose at each of its key times.
     size_t first = 0;
@@ -139,8 +134,10 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
       while (last < clip.tracks.size() && clip.tracks[last].bone == clip.tracks[first].bone) ++last;
       const uint32_t bone = clip.tracks[first].bone;
       std::vector<float> times;
-      for (size_t t = first; t < last; ++t)
-        times.insert(times.end(), clip.tracks[t].times.begin(), clip.tracks[t].times.end());
+      for (size_t t = first; t < last; ++t) {
+        const float* run = clip.Times(clip.tracks[t]);
+        times.insert(times.end(), run, run + clip.tracks[t].KeyCount());
+      }
       std::sort(times.begin(), times.end());
       times.erase(std::unique(times.begin(), times.end()), times.end());
       for (float time : times) {
@@ -149,7 +146,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
         key.bone = bone;
         key.transform = skeleton.bonesBindPose[bone];
         for (size_t t = first; t < last; ++t) {
-          glm::vec4 v = SampleTrack(clip.tracks[t], time);
+          glm::vec4 v = SampleTrack(clip, clip.tracks[t], time);
           switch (clip.tracks[t].target) {
             case engine::TrackTarget::kTranslation:
               key.transform.translation = glm::vec3(v);

@@ -8,10 +8,12 @@
 
 #include <glm/glm.hpp>
 
-#include "engine/content/animation_track.h"
+#include "engine/content/animation_data.h"
 
 namespace pipeline {
 
-glm::vec4 SampleTrack(const engine::AnimationTrack& track, float time);
+// `track` is one of `clip`'s tracks.
+glm::vec4 SampleTrack(const engine::AnimationData& clip, const engine::AnimationTrack& track,
+                      float time);
 
 }  // namespace pipeline
