@@ -4,6 +4,7 @@
 // section in a compiled file and recompute section checksums after a test has edited the bytes.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cstring>
@@ -207,7 +208,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("walker-") +
+    // The process id keeps test runs that happen at the same time out of each other's folders.
+    std::string name = std::string("walker-") + std::to_string(::getpid()) + "-" +
                        (info ? info->test_suite_name() + std::string("-") + info->name() : "test");
     for (char& c : name) {
       if (c == '/') c = '_';
