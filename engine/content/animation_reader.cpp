@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/content/content_format.h"
+#include "engine/content/finite_copy.h"
 #include "engine/content/type_readers.h"
 
 namespace engine {
@@ -18,9 +19,10 @@ namespace {
 // The fast checks below test whole blocks with branch-free loops; only when one fails does a slow
 // scan find the first bad item, so every error still names its item and byte offset.
 
-// True when the run is finite, non-decreasing and inside [0, duration].
+// True when the run is non-decreasing and inside [0, duration].
+// The run is already known to be finite.
 bool TimesValid(const float* times, size_t count, float duration) {
-  if (count == 0 || !AllFinite(times, count)) return false;
+  if (count == 0) return false;
   bool bad = times[0] < 0.0f || times[count - 1] > duration;
   for (size_t k = 1; k < count; ++k) bad |= times[k] < times[k - 1];
   return !bad;
@@ -69,11 +71,11 @@ void ReadKeyframes(ByteReader& in, AnimationData& clip, uint32_t boneCount) {
   const uint8_t* records = in.Take(size_t(count) * cf::kKeyframeRecordSize, "keyframes");
   clip.keyframes.resize(count);
   if (count == 0) return;
-  // The record is the struct's layout: time, bone, then TRS floats, all 4-byte words.
-  CopyWords(clip.keyframes.data(), records, size_t(count) * cf::kKeyframeRecordSize / 4);
-  // One finiteness pass over every word: a bone word only looks non-finite when it is far out of
-  // range, which the scan then reports as such.
-  bool bad = !AllFinite(&clip.keyframes[0].time, size_t(count) * cf::kKeyframeRecordSize / 4);
+  // The record is the struct's layout: time, bone, then TRS floats, all 4-byte words. The copy
+  // checks every word: a bone word only looks non-finite when it is far out of range, which the
+  // scan then reports as such.
+  bool bad =
+      !CopyFiniteWords(clip.keyframes.data(), records, size_t(count) * cf::kKeyframeRecordSize / 4);
   bad |= clip.keyframes[0].time < 0.0f || clip.keyframes[count - 1].time > clip.duration;
   float previousTime = 0.0f;
   for (const Keyframe& key : clip.keyframes) {
@@ -133,16 +135,18 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
       runKeys[r] = keys;
       clip.keyTimes.resize(clip.keyTimes.size() + keys);
       float* times = clip.keyTimes.data() + runFirst[r];
-      CopyWords(times, stored, keys);
-      if (!TimesValid(times, keys, clip.duration)) FailOnTimes(in, clip, times, keys, timesAt);
+      if (!CopyFiniteWords(times, stored, keys) || !TimesValid(times, keys, clip.duration))
+        FailOnTimes(in, clip, times, keys, timesAt);
     }
 
     ReadKeyframes(in, clip, boneCount);
 
     uint32_t trackCount = in.Count("track count", cf::kMaxTracksPerClip, 12);
     clip.tracks.resize(trackCount);
-    // Bounded by the bytes left, so a hostile count cannot make this reserve huge.
-    clip.keyValues.reserve(CountTrackValues(in, trackCount, runKeys));
+    // Sized once; bounded by the bytes left, so a hostile count cannot make it huge. Should the
+    // count fall short, the pool grows as tracks are read, and is trimmed to what they use.
+    clip.keyValues.resize(CountTrackValues(in, trackCount, runKeys));
+    size_t usedValues = 0;
     for (AnimationTrack& track : clip.tracks) {
       const uint64_t trackAt = in.Offset();
       track.bone = in.U32("track bone");
@@ -170,21 +174,17 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
       const size_t valueCount = track.ValueCount();
       const uint64_t valuesAt = in.Offset();
       const uint8_t* stored = in.Take(valueCount * components * 4, "track values");
-      track.firstValue = uint32_t(clip.keyValues.size());
-      clip.keyValues.resize(clip.keyValues.size() + valueCount);
+      track.firstValue = uint32_t(usedValues);
+      usedValues += valueCount;
+      if (usedValues > clip.keyValues.size()) clip.keyValues.resize(usedValues);
       glm::vec4* values = clip.keyValues.data() + track.firstValue;
-      if (components == 4) {
-        CopyWords(values, stored, valueCount * 4);
-      } else {
-        for (size_t v = 0; v < valueCount; ++v) {
-          CopyWords(&values[v].x, stored + 12 * v, 3);
-          values[v].w = 0.0f;
-        }
-      }
-      if (!AllFinite(&values[0].x, valueCount * 4)) {
+      const bool finite = components == 4 ? CopyFiniteWords(values, stored, valueCount * 4)
+                                          : CopyFiniteVec3s(values, stored, valueCount);
+      if (!finite) {
         in.FailAt(valuesAt, "key value of clip '" + clip.name + "' is not finite");
       }
     }
+    clip.keyValues.resize(usedValues);
   }
   in.ExpectEnd("the animation section");
 }
