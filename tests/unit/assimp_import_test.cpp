@@ -136,14 +136,16 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
       const engine::AnimationTrack* translation = track(engine::TrackTarget::kTranslation);
       ASSERT_NE(rotation, nullptr) << channel.mNodeName.C_Str();
       ASSERT_NE(translation, nullptr) << channel.mNodeName.C_Str();
-      ASSERT_EQ(rotation->times.size(), channel.mNumRotationKeys);
-      ASSERT_EQ(translation->times.size(), channel.mNumPositionKeys);
+      ASSERT_EQ(rotation->KeyCount(), channel.mNumRotationKeys);
+      ASSERT_EQ(translation->KeyCount(), channel.mNumPositionKeys);
+      ASSERT_TRUE(compiled.RunsInRange(*rotation));
+      const float* rotationTimes = compiled.Times(*rotation);
+      const glm::vec4* rotationValues = compiled.Values(*rotation);
       for (unsigned k = 0; k < channel.mNumRotationKeys; ++k) {
-        EXPECT_NEAR(rotation->times[k], channel.mRotationKeys[k].mTime / clip.mTicksPerSecond,
-                    1e-5);
+        EXPECT_NEAR(rotationTimes[k], channel.mRotationKeys[k].mTime / clip.mTicksPerSecond, 1e-5);
         const aiQuaternion& q = channel.mRotationKeys[k].mValue;
-        EXPECT_NEAR(rotation->values[k].w, q.w, 1e-6f);
-        EXPECT_NEAR(rotation->values[k].x, q.x, 1e-6f);
+        EXPECT_NEAR(rotationValues[k].w, q.w, 1e-6f);
+        EXPECT_NEAR(rotationValues[k].x, q.x, 1e-6f);
       }
       for (unsigned k = 0; k < channel.mNumPositionKeys; ++k)
         lastTick = std::max(lastTick, channel.mPositionKeys[k].mTime);
