@@ -110,13 +110,8 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
         }
         continue;
       }
-      engine::AnimationTrack track;
-      track.bone = uint32_t(bone);
-      track.target = channel.target;
-      track.interpolation = channel.interpolation;
-      track.times = channel.times;
-      track.values = channel.values;
-      clip.tracks.push_back(std::move(track));
+      engine::AddTrack(clip, uint32_t(bone), channel.target, channel.interpolation, channel.times,
+                       channel.values);
     }
     std::stable_sort(clip.tracks.begin(), clip.tracks.end(), [](const auto& a, const auto& b) {
       return a.bone != b.bone ? a.bone < b.bone : a.target < b.target;
@@ -130,7 +125,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
       clip.tracks.erase(duplicate, clip.tracks.end());
     }
     for (const engine::AnimationTrack& track : clip.tracks)
-      clip.duration = std::max(clip.duration, track.times.back());
+      clip.duration = std::max(clip.duration, clip.Times(track)[track.KeyCount() - 1]);
     // A clip that never leaves time 0 is a single pose (X files ship bind-pose clips like that):
     // it is kept, plays as a still pose, and the author hears about it. A clip with no usable
     // tracks at all is kept as an empty entry (its channels were reported above).
@@ -139,7 +134,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
                           "' has zero length: every key is at time 0; it plays as a still pose");
     }
     size_t keyTimes = 0;
-    for (const engine::AnimationTrack& track : clip.tracks) keyTimes += track.times.size();
+    for (const engine::AnimationTrack& track : clip.tracks) keyTimes += track.KeyCount();
     if (keyTimes > engine::content_format::kMaxKeyframesPerClip) {
       Fail("clip '" + clip.name + "' has " + std::to_string(keyTimes) +
            " keys, more than the limit of " +
@@ -153,8 +148,10 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
       while (last < clip.tracks.size() && clip.tracks[last].bone == clip.tracks[first].bone) ++last;
       const uint32_t bone = clip.tracks[first].bone;
       std::vector<float> times;
-      for (size_t t = first; t < last; ++t)
-        times.insert(times.end(), clip.tracks[t].times.begin(), clip.tracks[t].times.end());
+      for (size_t t = first; t < last; ++t) {
+        const float* run = clip.Times(clip.tracks[t]);
+        times.insert(times.end(), run, run + clip.tracks[t].KeyCount());
+      }
       std::sort(times.begin(), times.end());
       times.erase(std::unique(times.begin(), times.end()), times.end());
       for (float time : times) {
@@ -163,7 +160,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
         key.bone = bone;
         key.transform = skeleton.bonesBindPose[bone];
         for (size_t t = first; t < last; ++t) {
-          glm::vec4 v = SampleTrack(clip.tracks[t], time);
+          glm::vec4 v = SampleTrack(clip, clip.tracks[t], time);
           switch (clip.tracks[t].target) {
             case engine::TrackTarget::kTranslation:
               key.transform.translation = glm::vec3(v);
