@@ -11,6 +11,11 @@ const std::vector<Command>& Commands() {
       {"pose", "FILE --clip NAME --time T [--time T ...]",
        "JSON: joint matrices and skinned vertices of a clip at each time (.glb/.gltf or .model)",
        &RunPose},
+      {"contact-sheet",
+       "FILE [--clip NAME] [--frames N | --time T ...] [--bind] [--skeleton] [--heatmap BONE] "
+       "[--columns N] [--size WxH] [--no-labels] [--backend egl|osmesa] -o OUT.png",
+       "render poses of a model headless into one PNG, each frame labelled with clip and time",
+       &RunContactSheet},
   };
   return commands;
 }

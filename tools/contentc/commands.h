@@ -19,6 +19,7 @@ struct Command {
 int RunBuild(const Args& args);
 int RunDump(const Args& args);
 int RunPose(const Args& args);
+int RunContactSheet(const Args& args);
 
 const std::vector<Command>& Commands();
 

@@ -1,6 +1,8 @@
-// contentc dump FILE [--json]: what a compiled .model holds (bones, clips, meshes, materials).
+// contentc dump FILE [--json]: what a compiled .model holds (bones, clips, meshes, materials),
+// with the bone hierarchy drawn as an indented tree (and nested in the JSON).
 #include <cstdio>
 #include <iostream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,45 @@ size_t TrackKeyCount(const engine::AnimationData& clip) {
   size_t keys = 0;
   for (const engine::AnimationTrack& track : clip.tracks) keys += track.KeyCount();
   return keys;
+}
+
+// Depth of each bone below its root. Bones are stored parents first, so one forward pass does;
+// a parent that does not precede its child (never written by the pipeline) counts as a root
+// rather than being followed.
+std::vector<int> BoneDepths(const engine::AnimatedModelData& s) {
+  std::vector<int> depth(s.BoneCount(), 0);
+  for (size_t i = 0; i < s.BoneCount(); ++i) {
+    const int32_t parent = s.bonesParent[i];
+    if (parent >= 0 && static_cast<size_t>(parent) < i) depth[i] = depth[parent] + 1;
+  }
+  return depth;
+}
+
+bool IsRoot(const engine::AnimatedModelData& s, size_t bone) {
+  const int32_t parent = s.bonesParent[bone];
+  return parent < 0 || static_cast<size_t>(parent) >= bone;
+}
+
+// The hierarchy as nested objects {name, index, joint, children}. Children always follow their
+// parent, so walking backwards builds every child before the parent that takes it.
+nlohmann::json HierarchyJson(const engine::AnimatedModelData& s) {
+  using nlohmann::json;
+  std::vector<json> nodes(s.BoneCount());
+  std::vector<std::vector<size_t>> children(s.BoneCount());
+  for (size_t i = 0; i < s.BoneCount(); ++i)
+    if (!IsRoot(s, i)) children[s.bonesParent[i]].push_back(i);
+  for (size_t i = s.BoneCount(); i-- > 0;) {
+    json kids = json::array();
+    for (size_t child : children[i]) kids.push_back(std::move(nodes[child]));
+    nodes[i] = {{"name", s.boneNames[i]},
+                {"index", i},
+                {"joint", s.bonesIsJoint[i] != 0},
+                {"children", std::move(kids)}};
+  }
+  json roots = json::array();
+  for (size_t i = 0; i < s.BoneCount(); ++i)
+    if (IsRoot(s, i)) roots.push_back(std::move(nodes[i]));
+  return roots;
 }
 
 nlohmann::json ToJson(const engine::ModelData& model) {
@@ -66,6 +107,7 @@ nlohmann::json ToJson(const engine::ModelData& model) {
   size_t joints = 0;
   for (uint8_t j : s.bonesIsJoint) joints += j;
   return {{"bones", bones},
+          {"hierarchy", HierarchyJson(s)},
           {"joint_count", joints},
           {"clips", clips},
           {"meshes", meshes},
@@ -84,6 +126,13 @@ void PrintText(const engine::ModelData& model) {
   for (size_t i = 0; i < s.BoneCount(); ++i) {
     std::printf("  %3zu %-32s parent %3d%s\n", i, s.boneNames[i].c_str(), s.bonesParent[i],
                 s.bonesIsJoint[i] ? "  joint" : "");
+  }
+  // The same bones as a tree: each child indented under its parent, joints marked with '*'.
+  std::printf("hierarchy:\n");
+  const std::vector<int> depth = BoneDepths(s);
+  for (size_t i = 0; i < s.BoneCount(); ++i) {
+    std::printf("  %*s%s %s\n", 2 * depth[i], "", s.bonesIsJoint[i] ? "*" : "-",
+                s.boneNames[i].c_str());
   }
   std::printf("clips: %zu\n", s.animations.size());
   for (const engine::AnimationData& clip : s.animations) {

@@ -1,0 +1,102 @@
+#include "engine/graphics/contact_sheet.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "engine/graphics/gl.h"
+#include "engine/graphics/text_overlay.h"
+
+namespace engine {
+namespace {
+
+constexpr int kMaxCellSide = 4096;
+constexpr int kMaxSheetSide = 16384;
+constexpr float kLabelScale = 2.0f;
+
+Bounds Union(const Bounds& a, const Bounds& b) {
+  return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
+}
+
+}  // namespace
+
+std::vector<SheetFrame> EvenFrames(const AnimationData& clip, int count) {
+  std::vector<SheetFrame> frames;
+  for (int i = 0; i < count; ++i) {
+    frames.push_back({clip.name, clip.duration * static_cast<float>(i) / static_cast<float>(count)});
+  }
+  return frames;
+}
+
+std::string FrameLabel(const SheetFrame& frame) {
+  if (frame.clip.empty()) return "bind pose";
+  char time[32];
+  std::snprintf(time, sizeof(time), "  %.3f s", frame.time);
+  return frame.clip + time;
+}
+
+Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& request) {
+  if (!request.model) throw std::runtime_error("contact sheet: no model");
+  if (request.frames.empty()) throw std::runtime_error("contact sheet: no frames to render");
+  if (request.cellWidth < 16 || request.cellHeight < 16 || request.cellWidth > kMaxCellSide ||
+      request.cellHeight > kMaxCellSide) {
+    throw std::runtime_error("contact sheet: cell size must be between 16 and 4096 pixels");
+  }
+  const int count = static_cast<int>(request.frames.size());
+  const int columns = request.columns > 0 ? std::min(request.columns, count) : count;
+  const int rows = (count + columns - 1) / columns;
+  if (static_cast<long>(columns) * request.cellWidth > kMaxSheetSide ||
+      static_cast<long>(rows) * request.cellHeight > kMaxSheetSide) {
+    throw std::runtime_error("contact sheet: the sheet would be larger than 16384 pixels a side");
+  }
+  if (device.IsHeadless()) device.ResizeOffscreen(request.cellWidth, request.cellHeight);
+  if (device.Width() != request.cellWidth || device.Height() != request.cellHeight) {
+    throw std::runtime_error("contact sheet: the device does not match the cell size");
+  }
+
+  PosedModelRenderer renderer(request.model);
+  Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
+  for (const SheetFrame& frame : request.frames) framing = Union(framing, renderer.Pose(frame.clip, frame.time));
+
+  Image sheet;
+  sheet.width = columns * request.cellWidth;
+  sheet.height = rows * request.cellHeight;
+  sheet.rgba.resize(static_cast<size_t>(sheet.width) * sheet.height * 4);
+  const glm::vec4& bg = request.picture.background;
+  for (size_t p = 0; p < sheet.rgba.size(); p += 4) {
+    sheet.rgba[p + 0] = static_cast<uint8_t>(bg.r * 255.0f + 0.5f);
+    sheet.rgba[p + 1] = static_cast<uint8_t>(bg.g * 255.0f + 0.5f);
+    sheet.rgba[p + 2] = static_cast<uint8_t>(bg.b * 255.0f + 0.5f);
+    sheet.rgba[p + 3] = 255;
+  }
+
+  TextOverlay text(1024);
+  for (int i = 0; i < count; ++i) {
+    const SheetFrame& frame = request.frames[i];
+    renderer.Pose(frame.clip, frame.time);
+    device.BeginFrame();
+    renderer.Draw(request.cellWidth, request.cellHeight, framing, request.picture);
+    if (request.labels) {
+      const std::string label = FrameLabel(frame);
+      text.Clear();
+      text.Panel(0.0f, 0.0f, static_cast<float>(request.cellWidth), 7.0f * kLabelScale + 8.0f,
+                 glm::vec4(0.0f, 0.0f, 0.0f, 0.6f));
+      text.Print(5.0f, 5.0f, label.c_str(), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), kLabelScale);
+      text.Draw(request.cellWidth, request.cellHeight);
+    }
+    const Image cell = device.ReadPixels();
+    const int x0 = (i % columns) * request.cellWidth;
+    const int y0 = (i / columns) * request.cellHeight;
+    const size_t rowBytes = static_cast<size_t>(request.cellWidth) * 4;
+    for (int y = 0; y < request.cellHeight; ++y) {
+      std::memcpy(&sheet.rgba[(static_cast<size_t>(y0 + y) * sheet.width + x0) * 4],
+                  &cell.rgba[static_cast<size_t>(y) * rowBytes], rowBytes);
+    }
+  }
+  const std::string errors = GlErrorString();
+  if (!errors.empty()) throw std::runtime_error("contact sheet: GL errors: " + errors);
+  return sheet;
+}
+
+}  // namespace engine

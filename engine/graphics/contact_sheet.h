@@ -1,0 +1,46 @@
+#pragma once
+// Contact sheet: several poses of one model rendered headless side by side into one image, each
+// cell labelled with its clip and time. Used for the guide's pictures, bug reports and reviewing
+// content.
+//
+// Layout: cells of cellWidth x cellHeight pixels, `columns` per row (0: all frames in one row),
+// filled left to right and top to bottom; unused cells stay the background colour. All frames
+// share one framing (the union of their skinned bounds), so motion reads as motion and not as
+// the camera moving. A label strip sits at the top of each cell.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/content/animation_data.h"
+#include "engine/content/model_data.h"
+#include "engine/graphics/graphics_device.h"
+#include "engine/graphics/posed_model_renderer.h"
+
+namespace engine {
+
+struct SheetFrame {
+  std::string clip;  // empty: the bind pose
+  float time = 0.0f;
+};
+
+struct ContactSheetRequest {
+  std::shared_ptr<const ModelData> model;
+  std::vector<SheetFrame> frames;
+  int cellWidth = 256;
+  int cellHeight = 256;
+  int columns = 0;
+  bool labels = true;
+  PosePictureOptions picture;
+};
+
+// `count` frames spread evenly over one loop of `clip`: times duration * i / count.
+std::vector<SheetFrame> EvenFrames(const AnimationData& clip, int count);
+
+// "walk  0.250 s", or "bind pose".
+std::string FrameLabel(const SheetFrame& frame);
+
+// Renders through `device` (resized to one cell when headless). Throws std::runtime_error naming
+// the problem: no frames, a cell size out of range, an unknown clip.
+Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& request);
+
+}  // namespace engine

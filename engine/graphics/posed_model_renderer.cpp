@@ -1,0 +1,70 @@
+#include "engine/graphics/posed_model_renderer.h"
+
+#include <stdexcept>
+
+#include "engine/animation/cpu_skinning.h"
+#include "engine/graphics/gl.h"
+
+namespace engine {
+
+PosedModelRenderer::PosedModelRenderer(std::shared_ptr<const ModelData> model)
+    : model_(std::move(model)),
+      character_(nullptr),
+      gpuModel_(*model_, "posed model"),
+      skinned_(model_->vertices.size()) {
+  character_.Load(model_);
+}
+
+Bounds PosedModelRenderer::Pose(const std::string& clip, float time) {
+  if (clip.empty()) {
+    character_.Stop();
+  } else {
+    if (!character_.Play(clip, true)) throw std::runtime_error("no clip named '" + clip + "'");
+    character_.Seek(time);
+  }
+  character_.UpdateAnimation();
+  const std::vector<glm::mat4>& palette = character_.BonesAnimation();
+  SkinVertices(model_->vertices.data(), skinned_.size(), palette.data(), palette.size(),
+               skinned_.data(), nullptr);
+  return BoundsOf(skinned_.data(), skinned_.size());
+}
+
+void PosedModelRenderer::Draw(int width, int height, const Bounds& framing,
+                              const PosePictureOptions& options) {
+  camera_.aspect = static_cast<float>(width) / static_cast<float>(height);
+  FrameBounds(framing, options.viewDirection, &camera_);
+  const float radius = framing.Radius();
+  SceneLights lights;
+  lights.ambient = glm::vec3(0.25f);
+  lights.lights[0] = {framing.Center() + radius * glm::vec3(2.0f, 3.0f, 4.0f),
+                      glm::vec3(0.85f, 0.8f, 0.7f)};
+  lights.lights[1] = {framing.Center() + radius * glm::vec3(-4.0f, 1.0f, 1.0f),
+                      glm::vec3(0.3f, 0.35f, 0.55f)};
+
+  glClearColor(options.background.r, options.background.g, options.background.b,
+               options.background.a);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  const std::vector<glm::mat4>& palette = character_.BonesAnimation();
+  effect_.SetView(camera_.View());
+  effect_.SetProjection(camera_.Projection());
+  effect_.SetWorld(glm::mat4(1.0f));
+  effect_.SetBonePalette(palette.data(), palette.size());
+  effect_.SetDebugBone(options.heatmapBone);
+  effect_.Apply();
+  effect_.Lighting().SetLights(lights, camera_.position);
+  gpuModel_.Draw(effect_);
+
+  if (options.skeleton) {
+    const AnimatedModelData& skeleton = model_->skeleton;
+    debugDraw_.Skeleton(character_.BonesAbsolute().data(), skeleton.bonesParent.data(),
+                        skeleton.BoneCount(), glm::mat4(1.0f), glm::vec4(1.0f, 0.85f, 0.2f, 1.0f),
+                        glm::vec4(1.0f, 0.3f, 0.2f, 1.0f));
+    debugDraw_.Flush(camera_.Projection() * camera_.View(), 7.0f);
+  }
+  const std::string errors = GlErrorString();
+  if (!errors.empty()) throw std::runtime_error("GL errors while drawing a pose: " + errors);
+}
+
+}  // namespace engine

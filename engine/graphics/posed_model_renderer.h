@@ -1,0 +1,59 @@
+#pragma once
+// PosedModelRenderer: draws one compiled model, posed at a clip time, into the device's current
+// target, for pictures made without a game loop (contact sheets, the guide's figures, tests).
+//
+// It owns an AnimatedModel, the skinning effect, the model's GPU buffers and a DebugDraw. Pose()
+// samples a clip (or the bind pose) and returns the bounds of the skinned vertices, computed on the
+// CPU so that several poses can share one framing; Draw() clears the target, frames `framing` from
+// a fixed three-quarter view, draws the skinned mesh and, on request, the skeleton on top or the
+// weight heatmap of one bone instead of the lit colours.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/animation/animated_model.h"
+#include "engine/content/model_data.h"
+#include "engine/graphics/animated_model_effect.h"
+#include "engine/graphics/camera.h"
+#include "engine/graphics/debug_draw.h"
+#include "engine/graphics/gpu_model.h"
+#include "engine/graphics/model_framing.h"
+
+namespace engine {
+
+struct PosePictureOptions {
+  bool skeleton = false;  // bone lines and joint points over the mesh
+  int heatmapBone = -1;   // >= 0: shade by how much this bone moves each pixel
+  glm::vec3 viewDirection{-0.45f, -0.25f, -1.0f};  // towards the model
+  glm::vec4 background{0.16f, 0.18f, 0.22f, 1.0f};
+};
+
+class PosedModelRenderer {
+ public:
+  // Needs a current GL 3.3 context. Throws std::invalid_argument for an inconsistent skeleton.
+  explicit PosedModelRenderer(std::shared_ptr<const ModelData> model);
+
+  // Poses the model: `clip` empty means the bind pose. Throws std::runtime_error naming an
+  // unknown clip. Returns the bounds of the skinned vertices.
+  Bounds Pose(const std::string& clip, float time);
+
+  // Draws the last pose, framed so that `framing` fills the view, at the device's size.
+  void Draw(int width, int height, const Bounds& framing, const PosePictureOptions& options);
+
+  const AnimatedModel& Character() const { return character_; }
+  // The camera of the last Draw().
+  const Camera& LastCamera() const { return camera_; }
+
+ private:
+  std::shared_ptr<const ModelData> model_;
+  AnimatedModel character_;
+  AnimatedModelEffect effect_;
+  GpuModel gpuModel_;
+  DebugDraw debugDraw_;
+  Camera camera_;
+  std::vector<glm::vec3> skinned_;
+};
+
+}  // namespace engine
