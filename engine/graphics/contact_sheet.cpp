@@ -24,7 +24,8 @@ Bounds Union(const Bounds& a, const Bounds& b) {
 std::vector<SheetFrame> EvenFrames(const AnimationData& clip, int count) {
   std::vector<SheetFrame> frames;
   for (int i = 0; i < count; ++i) {
-    frames.push_back({clip.name, clip.duration * static_cast<float>(i) / static_cast<float>(count)});
+    frames.push_back(
+        {clip.name, clip.duration * static_cast<float>(i) / static_cast<float>(count)});
   }
   return frames;
 }
@@ -57,7 +58,8 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
 
   PosedModelRenderer renderer(request.model);
   Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
-  for (const SheetFrame& frame : request.frames) framing = Union(framing, renderer.Pose(frame.clip, frame.time));
+  for (const SheetFrame& frame : request.frames)
+    framing = Union(framing, renderer.Pose(frame.clip, frame.time));
 
   Image sheet;
   sheet.width = columns * request.cellWidth;

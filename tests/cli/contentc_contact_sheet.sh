@@ -33,7 +33,7 @@ check_error() {
   if "$CONTENTC" contact-sheet "$@" -o "$WORK/bad.png" 2>"$WORK/err.txt" >/dev/null; then
     fail "'$*' gave exit 0"
   fi
-  grep -q "$want" "$WORK/err.txt" || fail "'$*': message lacks '$want': $(cat "$WORK/err.txt")"
+  grep -q -e "$want" "$WORK/err.txt" || fail "'$*': message lacks '$want': $(cat "$WORK/err.txt")"
   [ ! -e "$WORK/bad.png" ] || fail "'$*' left a PNG"
 }
 check_error "no clip 'Nope'" "$WORK/three.model" --clip Nope

@@ -89,7 +89,8 @@ TEST(ContactSheet, GridSizeCellsDrawnAndLabelled) {
     const int x0 = (i % 3) * kCell, y0 = (i / 3) * kCell;
     EXPECT_GT(ForegroundPixels(sheet, x0, y0 + labelHeight, kCell, kCell - labelHeight), 300)
         << "cell " << i << " shows no character";
-    EXPECT_GT(BrightPixels(sheet, x0, y0, kCell, labelHeight), 20) << "cell " << i << " has no label";
+    EXPECT_GT(BrightPixels(sheet, x0, y0, kCell, labelHeight), 20)
+        << "cell " << i << " has no label";
   }
   // The sixth cell is unused and stays empty.
   EXPECT_EQ(ForegroundPixels(sheet, 2 * kCell, kCell, kCell, kCell), 0);
@@ -98,7 +99,8 @@ TEST(ContactSheet, GridSizeCellsDrawnAndLabelled) {
 
   request.labels = false;
   const engine::Image bare = engine::RenderContactSheet(*f.device, request);
-  EXPECT_LT(BrightPixels(bare, 0, 0, kCell, labelHeight), BrightPixels(sheet, 0, 0, kCell, labelHeight));
+  EXPECT_LT(BrightPixels(bare, 0, 0, kCell, labelHeight),
+            BrightPixels(sheet, 0, 0, kCell, labelHeight));
 }
 
 TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {

@@ -13,7 +13,8 @@ const std::vector<Command>& Commands() {
        &RunPose},
       {"contact-sheet",
        "FILE [--clip NAME] [--frames N | --time T ...] [--bind] [--skeleton] [--heatmap BONE] "
-       "[--columns N] [--size WxH] [--no-labels] [--backend egl|osmesa] -o OUT.png",
+       "[--view three-quarter|side|front] [--columns N] [--size WxH] [--no-labels] [--backend "
+       "egl|osmesa] -o OUT.png",
        "render poses of a model headless into one PNG, each frame labelled with clip and time",
        &RunContactSheet},
   };

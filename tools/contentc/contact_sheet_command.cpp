@@ -1,7 +1,7 @@
 // contentc contact-sheet FILE [--clip NAME] [--frames N | --time T ...] [--bind] -o OUT.png:
 // poses of a model rendered headless into one labelled PNG (engine/graphics/contact_sheet.h).
 // FILE is a .gltf/.glb (compiled in memory) or a compiled .model. --skeleton draws the bones on
-// top, --heatmap BONE shades the mesh by that bone's weight.
+// top, --heatmap BONE shades the mesh by that bone's weight, --view picks the camera direction.
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -49,6 +49,20 @@ bool ParseSize(const std::string& text, int* width, int* height) {
          ParseCount(text.substr(x + 1), 16, 4096, height);
 }
 
+// Directions the camera looks along (towards the model), for a model facing +Z with Y up.
+bool ParseView(const std::string& name, glm::vec3* direction) {
+  if (name == "three-quarter") {
+    *direction = engine::PosePictureOptions().viewDirection;
+  } else if (name == "side") {
+    *direction = glm::vec3(-1.0f, -0.12f, 0.0f);  // from the character's left
+  } else if (name == "front") {
+    *direction = glm::vec3(0.0f, -0.12f, -1.0f);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 const engine::AnimationData* FindClip(const engine::AnimatedModelData& skeleton,
                                       const std::string& name) {
   for (const engine::AnimationData& clip : skeleton.animations)
@@ -87,7 +101,8 @@ int RunContactSheet(const Args& args) {
       if (!ParseCount(args[++i], 1, 256, &frameCount))
         return Error("--frames: '" + args[i] + "' is not a count from 1 to 256");
     } else if (arg == "--time" && hasValue) {
-      if (!ParseNumber(args[++i], &number)) return Error("--time: '" + args[i] + "' is not a number");
+      if (!ParseNumber(args[++i], &number))
+        return Error("--time: '" + args[i] + "' is not a number");
       times.push_back(static_cast<float>(number));
     } else if (arg == "--columns" && hasValue) {
       if (!ParseCount(args[++i], 1, 256, &request.columns))
@@ -99,6 +114,9 @@ int RunContactSheet(const Args& args) {
       if (!engine::ParseBackend(args[++i], &settings.backend) ||
           settings.backend == engine::Backend::kGlfw)
         return Error("--backend: '" + args[i] + "' is not egl or osmesa");
+    } else if (arg == "--view" && hasValue) {
+      if (!ParseView(args[++i], &request.picture.viewDirection))
+        return Error("--view: '" + args[i] + "' is not three-quarter, side or front");
     } else if (arg == "--heatmap" && hasValue) {
       heatmapBone = args[++i];
     } else if (arg == "-o" && hasValue) {
