@@ -44,6 +44,8 @@ constexpr HelpLine kHelp[] = {
     {"2", "skin-weight heatmap"},
     {"3", "bind pose"},
     {"4", "wireframe"},
+    {"T", "teaching view: bone keys, snapped vs interpolated"},
+    {"M / N", "teaching view: slow motion / single step"},
     {"P", "pause"},
     {"F12", "screenshot"},
     {"F1", "this help"},
@@ -107,6 +109,7 @@ void WalkerGame::LoadContent() {
 
   animation_ = AddComponent<engine::AnimatedModel>();
   animation_->Load(model_.data);
+  teaching_.Load(model_.data);
   clips_ =
       ResolveLocomotionClips(skeleton, {options_.idleClip, options_.walkClip, options_.runClip});
 
@@ -196,6 +199,7 @@ void WalkerGame::HandleKeys() {
   if (input_.Pressed(engine::Key::kP)) paused_ = !paused_;
   if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
   if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
+  teaching_.HandleKeys(input_, &paused_);
   const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
                                    engine::Key::k4};
   for (int i = 0; i < 4; ++i) {
@@ -232,12 +236,15 @@ void WalkerGame::UpdateCamera(float dt) {
   follow_.Apply(camera_);
 }
 
-void WalkerGame::Update(const engine::GameTime& time) {
-  const float dt = static_cast<float>(time.elapsed);
+void WalkerGame::Update(const engine::GameTime& realTime) {
   // Scripted keys are applied at the step's start time: W:0-2 holds W for exactly 2 s of steps.
-  if (!script_.Empty()) script_.Apply(time.total - time.elapsed, input_);
+  if (!script_.Empty()) script_.Apply(realTime.total - realTime.elapsed, input_);
   if (glfwInput_) glfwInput_->PollGamepad();
   HandleKeys();
+  // The teaching view's slow motion scales the simulated step; the script keeps real game time.
+  engine::GameTime time = realTime;
+  time.elapsed *= teaching_.TimeScale();
+  const float dt = static_cast<float>(time.elapsed);
 
   const engine::GamepadState& pad = input_.Gamepad();
   if (input_.MouseDown(0) || input_.MouseDown(1)) {
@@ -251,7 +258,8 @@ void WalkerGame::Update(const engine::GameTime& time) {
   }
   follow_.Zoom(input_.Wheel());
 
-  if (!paused_) {
+  const bool singleStep = teaching_.TakeStep();
+  if (!paused_ || singleStep) {
     if (!posing_) {
       using engine::Key;
       MoveIntent intent;
@@ -273,6 +281,7 @@ void WalkerGame::Update(const engine::GameTime& time) {
         controller_.Position() + glm::vec3(7.0f * std::cos(angle), 3.5f, 7.0f * std::sin(angle));
     engine::Game::Update(time);
   }
+  teaching_.Update(*animation_);
   UpdateCamera(dt);
   input_.EndStep();
 }
@@ -401,6 +410,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   for (size_t i = 0; i < crowd_.size(); ++i) {
     DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f));
   }
+  if (teaching_.Active()) DrawCharacter(teaching_.Snapped(), teaching_.SnappedWorld(world));
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
@@ -410,6 +420,12 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+  if (teaching_.Active()) {
+    // No timings in this panel, so it is drawn headless too and screenshots stay reproducible.
+    text_->Clear();
+    teaching_.AddText(*text_, device.Width(), device.Height(), camera_, world);
+    text_->Draw(device.Width(), device.Height());
+  }
   engine::Game::Draw(time);
 
   if (screenshotRequested_) {

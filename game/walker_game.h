@@ -32,6 +32,7 @@
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
+#include "game/teaching_view.h"
 #include "game/world.h"
 
 namespace walker {
@@ -92,6 +93,7 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::TextOverlay> text_;
   std::vector<glm::mat4> bindPosePalette_;
 
+  TeachingView teaching_;
   DebugView debugView_ = DebugView::kNone;
   int debugBone_ = 0;
   bool showHelp_ = false;

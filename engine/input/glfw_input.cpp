@@ -30,6 +30,15 @@ bool MapKey(int glfwKey, Key* key) {
     case GLFW_KEY_E:
       *key = Key::kE;
       return true;
+    case GLFW_KEY_T:
+      *key = Key::kT;
+      return true;
+    case GLFW_KEY_M:
+      *key = Key::kM;
+      return true;
+    case GLFW_KEY_N:
+      *key = Key::kN;
+      return true;
     case GLFW_KEY_UP:
       *key = Key::kUp;
       return true;

@@ -22,7 +22,9 @@ constexpr KeyNameEntry kNames[] = {
     {"F12", Key::kF12},       {"1", Key::k1},
     {"2", Key::k2},           {"3", Key::k3},
     {"4", Key::k4},           {"Q", Key::kQ},
-    {"E", Key::kE},           {"LeftShift", Key::kShift},
+    {"E", Key::kE},           {"T", Key::kT},
+    {"M", Key::kM},           {"N", Key::kN},
+    {"LeftShift", Key::kShift},
 };
 
 bool EqualNoCase(std::string_view a, const char* b) {

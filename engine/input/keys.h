@@ -29,6 +29,9 @@ enum class Key : int {
   k4,
   kQ,
   kE,
+  kT,  // the teaching view and its slow-motion (M) and single-step (N) controls
+  kM,
+  kN,
   kCount
 };
 

@@ -1,0 +1,80 @@
+#pragma once
+// TeachingView: the in-game lesson overlay, toggled with T.
+//
+// While it is on it shows, next to the character:
+//   - a twin that plays the same clip at the same time through the chapter's snapped keyframe
+//     sampling (ReferenceSampler), beside the interpolated character, so the difference is seen;
+//   - the bone hierarchy, indented by depth, with each bone's current key index, that key's time
+//     and how far playback is towards the next key (u in [0, 1));
+//   - slow motion (M cycles x1, x1/2, x1/4, x1/10) and single step (N pauses and advances one
+//     update; P resumes).
+// Layout: per-bone depth, chosen track and key cursor arrays are sized at Load(); the twin is an
+// AnimatedModel owned here and updated by hand (it is not a game component). Update and Draw work
+// on those arrays and a fixed text buffer: no allocation per frame.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/animation/animated_model.h"
+#include "engine/content/model_data.h"
+#include "engine/graphics/camera.h"
+#include "engine/graphics/text_overlay.h"
+#include "engine/input/input_state.h"
+
+namespace walker {
+
+class TeachingView {
+ public:
+  TeachingView() : snapped_(nullptr) {}
+
+  void Load(std::shared_ptr<const engine::ModelData> model);
+
+  // T toggles the view; with it on, M cycles the time scale and N pauses (through `paused`) and
+  // queues one step.
+  void HandleKeys(const engine::InputState& input, bool* paused);
+
+  bool Active() const { return active_; }
+  // The factor on each update's elapsed time: 1 while the view is off.
+  float TimeScale() const { return active_ ? kTimeScales[timeScale_] : 1.0f; }
+  // True once for each queued single step.
+  bool TakeStep();
+
+  // After the character's animation update: the twin follows its clip and time, and each bone's
+  // key cursor moves to the current time.
+  void Update(const engine::AnimatedModel& character);
+
+  const engine::AnimatedModel& Snapped() const { return snapped_; }
+  // Where the twin stands: beside the character, in the character's own frame.
+  glm::mat4 SnappedWorld(const glm::mat4& characterWorld) const;
+
+  // The panel and the two labels, added to `text` (the caller draws it).
+  void AddText(engine::TextOverlay& text, int width, int height, const engine::Camera& camera,
+               const glm::mat4& characterWorld);
+
+  // Per bone of the current clip: the key index of the track shown for it (rotation when the bone
+  // has one), or -1 when the bone is not animated. For tests.
+  int KeyIndex(int bone) const { return bone >= 0 && bone < int(key_.size()) ? key_[bone] : -1; }
+  float KeyTime(int bone) const;
+
+  static constexpr float kTimeScales[4] = {1.0f, 0.5f, 0.25f, 0.1f};
+
+ private:
+  void ChooseTracks(int clip);
+
+  std::shared_ptr<const engine::ModelData> model_;
+  engine::AnimatedModel snapped_;
+  bool active_ = false;
+  int timeScale_ = 0;
+  int pendingSteps_ = 0;
+  int clip_ = -1;
+  float time_ = 0.0f;
+  std::vector<int> depth_;
+  std::vector<int32_t> track_;    // per bone: index into the clip's tracks, -1 for none
+  std::vector<int32_t> key_;      // per bone: current key of that track
+  std::vector<uint32_t> cursor_;  // per bone: search hint, the last key found
+  char line_[256] = {};
+};
+
+}  // namespace walker

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# walker's teaching view (T): slow motion (M) scales the simulated time, single step (N) pauses and
+# runs exactly one update per press, both do nothing while the view is off, and the view draws the
+# snapped twin beside the character and the bone panel on the right.
+set -u
+rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK"
+fail() { echo "FAIL: $*"; exit 1; }
+command -v python3 >/dev/null || { echo "skip: no python3"; exit 77; }
+
+run() {  # run NAME FRAMES INPUT [more walker args]
+  local name="$1" frames="$2" input="$3"; shift 3
+  "$BIN/walker" --headless --size 480x270 --frames "$frames" --input "$input" \
+    --stats "$name.json" "$@" >"$name.log" 2>&1 || fail "$name: walker failed: $(cat "$name.log")"
+}
+z() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["position"][2])' "$1.json"; }
+near() { python3 -c 'import sys; a,b,t=map(float,sys.argv[1:]); sys.exit(0 if abs(a-b)<=t else 1)' "$@"; }
+less() { python3 -c 'import sys; a,b=map(float,sys.argv[1:]); sys.exit(0 if a<b else 1)' "$@"; }
+
+run normal 120 "W:0-2"
+run slow 120 "T:0-0.05,M:0.1-0.15,W:0-2"
+run ignored 120 "M:0.1-0.15,N:0.5-0.55,W:0-2"
+# Half speed from 0.1 s on covers clearly less ground, but still moves.
+less "$(z slow)" "$(python3 -c "print(0.75 * $(z normal))")" || fail "slow motion: $(z slow) vs $(z normal)"
+less "$(python3 -c "print(0.4 * $(z normal))")" "$(z slow)" || fail "slow motion stopped: $(z slow)"
+near "$(z ignored)" "$(z normal)" 1e-6 || fail "M/N acted with the view off: $(z ignored) vs $(z normal)"
+
+# N at 1.0 s pauses and steps once: exactly the updates 0..60 run, like a 61-frame run; a second
+# press at 1.5 s adds one more.
+run step1 120 "T:0-0.05,N:1.0-1.05,W:0-2"
+run frames61 61 "W:0-2"
+near "$(z step1)" "$(z frames61)" 1e-6 || fail "one step: $(z step1) vs $(z frames61)"
+run step2 120 "T:0-0.05,N:1.0-1.05,N:1.5-1.55,W:0-2"
+run frames62 62 "W:0-2"
+near "$(z step2)" "$(z frames62)" 1e-6 || fail "two steps: $(z step2) vs $(z frames62)"
+less "$(z step1)" "$(z step2)" || fail "the second step did not move the character"
+
+# Pictures: with the view on, the twin appears left of the character and the panel on the right.
+run plain 60 "W:0-0.5" --screenshot plain.png
+run taught 60 "T:0-0.05,W:0-0.5" --screenshot taught.png
+python3 - plain.png taught.png <<'PY' || fail "teaching view pictures"
+import struct, sys, zlib
+def load(path):
+    data = open(path, "rb").read()
+    pos, idat, width, height = 8, b"", 0, 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and colour in (2, 6), (depth, colour)
+            channels = 4 if colour == 6 else 3
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - channels] if i >= channels else 0
+            b, c = prev[i], prev[i - channels] if i >= channels else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line); prev = line
+    return width, height, channels, rows
+w, h, ch, plain = load(sys.argv[1])
+_, _, _, taught = load(sys.argv[2])
+def changed(x0, x1, y0, y1):
+    n = 0
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            if sum(abs(plain[y][x * ch + k] - taught[y][x * ch + k]) for k in range(3)) > 40: n += 1
+    return n
+left, right = changed(0, w // 2 - 30, 0, h), changed(w - 150, w, 0, h // 2)
+assert left > 300, "no twin drawn left of the character: %d pixels changed" % left
+assert right > 2000, "no panel on the right: %d pixels changed" % right
+PY
+echo "ok"
