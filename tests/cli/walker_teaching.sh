@@ -7,9 +7,9 @@ rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK"
 fail() { echo "FAIL: $*"; exit 1; }
 command -v python3 >/dev/null || { echo "skip: no python3"; exit 77; }
 
-run() {  # run NAME FRAMES INPUT [more walker args]
+run() {  # run NAME FRAMES INPUT [more walker args]; a small frame where only the stats matter
   local name="$1" frames="$2" input="$3"; shift 3
-  "$BIN/walker" --headless --size 480x270 --frames "$frames" --input "$input" \
+  "$BIN/walker" --headless --size 160x90 --frames "$frames" --input "$input" \
     --stats "$name.json" "$@" >"$name.log" 2>&1 || fail "$name: walker failed: $(cat "$name.log")"
 }
 z() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["position"][2])' "$1.json"; }
@@ -35,8 +35,8 @@ near "$(z step2)" "$(z frames62)" 1e-6 || fail "two steps: $(z step2) vs $(z fra
 less "$(z step1)" "$(z step2)" || fail "the second step did not move the character"
 
 # Pictures: with the view on, the twin appears left of the character and the panel on the right.
-run plain 60 "W:0-0.5" --screenshot plain.png
-run taught 60 "T:0-0.05,W:0-0.5" --screenshot taught.png
+run plain 60 "W:0-0.5" --size 480x270 --screenshot plain.png
+run taught 60 "T:0-0.05,W:0-0.5" --size 480x270 --screenshot taught.png
 python3 - plain.png taught.png <<'PY' || fail "teaching view pictures"
 import struct, sys, zlib
 def load(path):
