@@ -43,6 +43,9 @@ class PosedModelRenderer {
   void Draw(int width, int height, const Bounds& framing, const PosePictureOptions& options);
 
   const AnimatedModel& Character() const { return character_; }
+  // The effect as the last Draw() left it (camera and lights set), for drawing more models, such
+  // as props attached to bones, into the same picture.
+  AnimatedModelEffect& Effect() { return effect_; }
   // The camera of the last Draw().
   const Camera& LastCamera() const { return camera_; }
 
