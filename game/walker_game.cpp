@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,6 +17,9 @@
 #include "engine/graphics/model_framing.h"
 #include "engine/graphics/palette_limit.h"
 #include "game/stats_report.h"
+#ifdef WALKER_HAS_IMGUI
+#include <imgui.h>
+#endif
 
 namespace walker {
 namespace {
@@ -24,6 +28,7 @@ constexpr float kPi = 3.14159265358979f;
 // The hero's clips are authored to these ground speeds (metres per second).
 constexpr float kHeroWalkSpeed = 1.4f;
 constexpr float kHeroRunSpeed = 3.5f;
+constexpr int kShadowMapSize = 1024;
 // The warm key light sits high, to the left of and behind the starting camera.
 const glm::vec3 kKeyLightOffset(7.0f, 10.0f, -6.0f);
 
@@ -44,6 +49,8 @@ constexpr HelpLine kHelp[] = {
     {"2", "skin-weight heatmap"},
     {"3", "bind pose"},
     {"4", "wireframe"},
+    {"C", "clip browser: play each clip in turn"},
+    {"- / =", "clip browser: slower / faster"},
     {"T", "teaching view: bone keys, snapped vs interpolated"},
     {"M / N", "teaching view: slow motion / single step"},
     {"P", "pause"},
@@ -76,6 +83,8 @@ WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), opt
   lights_.lights[0] = {kKeyLightOffset, glm::vec3(0.85f, 0.72f, 0.55f)};
   lights_.lights[1] = {glm::vec3(-6.0f, 3.5f, -2.0f), glm::vec3(0.3f, 0.4f, 0.62f)};
 }
+
+WalkerGame::~WalkerGame() = default;
 
 void WalkerGame::Initialize() {
   if (!options_.inputScript.empty()) script_ = engine::InputScript::Parse(options_.inputScript);
@@ -165,16 +174,42 @@ void WalkerGame::LoadContent() {
     crowdPositions_.push_back(glm::vec3((i % 10 - 4.5f) * 1.4f, 0.0f, -4.0f - (i / 10) * 1.8f));
   }
 
+  // The debug view and heatmap bone asked for on the command line, resolved once here.
+  if (options_.debugView == "skeleton") debugView_ = DebugView::kSkeleton;
+  if (options_.debugView == "weights") debugView_ = DebugView::kWeights;
+  if (options_.debugView == "bind") debugView_ = DebugView::kBindPose;
+  if (options_.debugView == "wireframe") debugView_ = DebugView::kWireframe;
+  if (!options_.debugBone.empty()) {
+    debugBone_ = animation_->BoneIndex(options_.debugBone);
+    if (debugBone_ < 0) {
+      throw std::runtime_error(model_.sourceName + ": no bone named '" + options_.debugBone + "'");
+    }
+  }
+
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
+  shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
   lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
   text_ = std::make_unique<engine::TextOverlay>();
+#ifdef WALKER_HAS_IMGUI
+  if (!Device().IsHeadless()) panel_ = std::make_unique<ImGuiLayer>();
+#endif
   bindPosePalette_.assign(skeleton.BoneCount(), glm::mat4(1.0f));
   world_.Load();
 
+  // The pelvis (or the first bone) carries the blob shadow; its bind-pose height is "standing".
+  pelvisBone_ = 0;
+  for (const char* name : {"hips", "pelvis", "hip"}) {
+    const int bone = animation_->BoneIndex(name);
+    if (bone >= 0 && pelvisBone_ == 0) pelvisBone_ = bone;
+  }
+  if (skeleton.BoneCount() > 0) {
+    const glm::mat4 bind = glm::inverse(skeleton.bonesInverseBindPose[pelvisBone_]);
+    pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
+  }
   controller_.Teleport(glm::vec3(0.0f), 0.0f);
   follow_.Snap(controller_.Position());
   UpdateCamera(0.0f);
@@ -184,8 +219,12 @@ void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
   world_.Unload();
   text_.reset();
+#ifdef WALKER_HAS_IMGUI
+  panel_.reset();
+#endif
   lines_.reset();
   shadow_.reset();
+  shadowMap_.reset();
   sky_.reset();
   gpuModel_.reset();
   animatedEffect_.reset();
@@ -207,6 +246,12 @@ void WalkerGame::HandleKeys() {
     const DebugView view = static_cast<DebugView>(i + 1);
     debugView_ = debugView_ == view ? DebugView::kNone : view;
   }
+  // The clip browser: C steps through every clip, then back to gameplay; -/= set its speed.
+  if (!posing_ && input_.Pressed(engine::Key::kC) && animation_->ClipCount() > 0) {
+    StartBrowsing(browsedClip_ + 1 < animation_->ClipCount() ? browsedClip_ + 1 : -1);
+  }
+  if (input_.Pressed(engine::Key::kMinus)) browseSpeed_ = std::max(0.125f, browseSpeed_ * 0.5f);
+  if (input_.Pressed(engine::Key::kEqual)) browseSpeed_ = std::min(4.0f, browseSpeed_ * 2.0f);
   const int bones = static_cast<int>(animation_->BoneCount());
   if (debugView_ == DebugView::kWeights && bones > 0) {
     if (input_.Pressed(engine::Key::kE)) debugBone_ = (debugBone_ + 1) % bones;
@@ -247,7 +292,11 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
   const float dt = static_cast<float>(time.elapsed);
 
   const engine::GamepadState& pad = input_.Gamepad();
-  if (input_.MouseDown(0) || input_.MouseDown(1)) {
+  bool panelHasMouse = false;
+#ifdef WALKER_HAS_IMGUI
+  panelHasMouse = panel_ && panel_->WantsMouse();
+#endif
+  if (!panelHasMouse && (input_.MouseDown(0) || input_.MouseDown(1))) {
     follow_.Orbit(-input_.MouseDelta().x * 0.006f, input_.MouseDelta().y * 0.005f);
   }
   follow_.Orbit(-pad.rightStick.x * 2.4f * dt, -pad.rightStick.y * 1.6f * dt);
@@ -256,7 +305,7 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
         (input_.Down(engine::Key::kE) ? 1.0f : 0.0f) - (input_.Down(engine::Key::kQ) ? 1.0f : 0.0f);
     follow_.Orbit(keyOrbit * 1.8f * dt, 0.0f);
   }
-  follow_.Zoom(input_.Wheel());
+  if (!panelHasMouse) follow_.Zoom(input_.Wheel());
 
   const bool singleStep = teaching_.TakeStep();
   if (!paused_ || singleStep) {
@@ -270,9 +319,15 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
       intent.move += pad.leftStick;
       intent.run = input_.Down(Key::kShift) || pad.run;
       intent.cameraYaw = follow_.yaw;
-      controller_.Update(intent, tuning_, dt);
-      const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
-      locomotion_.Update(controller_.Speed(), action);
+      if (browsedClip_ >= 0) {
+        // Browsing clips in place: the character stands still and plays the chosen clip.
+        controller_.Update(MoveIntent{glm::vec2(0.0f), false, follow_.yaw}, tuning_, dt);
+        animation_->SetSpeed(browseSpeed_);
+      } else {
+        controller_.Update(intent, tuning_, dt);
+        const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
+        locomotion_.Update(controller_.Speed(), action);
+      }
     }
     gamepadActionHeld_ = pad.action;
     // The cool light circles the scene once every 14 seconds of game time.
@@ -286,14 +341,37 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
   input_.EndStep();
 }
 
-void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world) {
+engine::Camera WalkerGame::LightCamera() const {
+  engine::Camera light;
+  light.position = lights_.lights[0].position;
+  light.target = controller_.Position();
+  light.fovY = glm::radians(80.0f);  // about 11 m around the character at the key light's distance
+  light.aspect = 1.0f;
+  light.nearPlane = 2.0f;
+  light.farPlane = 60.0f;
+  return light;
+}
+
+void WalkerGame::DrawCharacters(const engine::Camera& camera) {
+  DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
+  for (size_t i = 0; i < crowd_.size(); ++i) {
+    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f), camera);
+  }
+  if (teaching_.Active()) {
+    const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+    DrawCharacter(teaching_.Snapped(), teaching_.SnappedWorld(world), camera);
+  }
+}
+
+void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
+                               const engine::Camera& camera) {
   engine::AnimatedModelEffect& effect = *animatedEffect_;
-  effect.SetView(camera_.View());
-  effect.SetProjection(camera_.Projection());
+  effect.SetView(camera.View());
+  effect.SetProjection(camera.Projection());
   effect.SetWorld(world);
   effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
   effect.Apply();
-  effect.Lighting().SetLights(lights_, camera_.position);
+  effect.Lighting().SetLights(lights_, camera.position);
   const std::vector<glm::mat4>& palette =
       debugView_ == DebugView::kBindPose ? bindPosePalette_ : model.BonesAnimation();
   effect.SetBonePalette(palette.data(), palette.size());
@@ -311,27 +389,27 @@ void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat
   lines_->Flush(camera_.Projection() * camera_.View(), 7.0f);
 }
 
-void WalkerGame::DrawOverlay() {
-  auto& device = Device();
-  text_->Clear();
-  const glm::vec4 white(1.0f), dim(0.85f, 0.9f, 1.0f, 0.9f);
+void WalkerGame::DrawStatusText() {
   const engine::AnimatedModelData& skeleton = model_.data->skeleton;
-
-  // Status panel, top left.
+  const glm::vec4 white(1.0f);
   ClipWeight active[3];
   const int activeCount = ActiveClips(*animation_, active);
-  int written = std::snprintf(
-      textBuffer_, sizeof(textBuffer_),
-      "%s   %s   %.2f m/s   view: %s%s\n"
-      "frame %.2f ms   update %.3f ms\n",
-      model_.sourceName.c_str(), posing_ ? "pose" : GaitName(locomotion_.CurrentGait()),
-      controller_.Speed(), DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
-      FrameTimes().Last(), UpdateTimes().Last());
+  int written = std::snprintf(textBuffer_, sizeof(textBuffer_),
+                              "%s   %s   %.2f m/s   view: %s%s\n"
+                              "frame %.2f ms   update %.3f ms\n",
+                              model_.sourceName.c_str(), ModeName(), controller_.Speed(),
+                              DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
+                              FrameTimes().Last(), UpdateTimes().Last());
   for (int i = 0; i < activeCount && written > 0 && written < static_cast<int>(sizeof(textBuffer_));
        ++i) {
     written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
                              "clip %-16s weight %.2f\n",
                              skeleton.animations[active[i].clip].name.c_str(), active[i].weight);
+  }
+  if (browsedClip_ >= 0 && written > 0 && written < static_cast<int>(sizeof(textBuffer_))) {
+    written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
+                             "browsing clip %d/%d at x%.3g (C next, -/= speed)\n", browsedClip_ + 1,
+                             animation_->ClipCount(), browseSpeed_);
   }
   if (debugView_ == DebugView::kWeights && written > 0 &&
       written < static_cast<int>(sizeof(textBuffer_)) &&
@@ -340,15 +418,31 @@ void WalkerGame::DrawOverlay() {
                   "heatmap bone %d: %s (Q/E to change)\n", debugBone_,
                   skeleton.boneNames[debugBone_].c_str());
   }
-  text_->Panel(8, 8, 470, 16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights)),
-               glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
+  text_->Panel(
+      8, 8, 560,
+      16 + 24.0f * (2 + activeCount + (debugView_ == DebugView::kWeights) + (browsedClip_ >= 0)),
+      glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
   text_->Print(18, 16, textBuffer_, white);
+}
+
+void WalkerGame::DrawOverlay() {
+  auto& device = Device();
+  text_->Clear();
+  const glm::vec4 dim(0.85f, 0.9f, 1.0f, 0.9f);
+
+  // Status panel, top left, when there is no ImGui panel to show the same and more.
+  bool textStatus = true;
+#ifdef WALKER_HAS_IMGUI
+  textStatus = !panel_;
+#endif
+  if (textStatus) DrawStatusText();
 
   if (showHelp_) {
-    constexpr float kLine = 26.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
+    constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
     const int lines = static_cast<int>(sizeof(kHelp) / sizeof(kHelp[0]));
     const float height = lines * kLine + 70.0f;
-    const float x = 0.5f * (device.Width() - kWidth), y = 0.5f * (device.Height() - height);
+    // Top right, clear of the status panel on a 1280-pixel-wide window.
+    const float x = std::max(8.0f, device.Width() - kWidth - 16.0f), y = 16.0f;
     text_->Panel(x, y, kWidth, height, glm::vec4(0.04f, 0.05f, 0.08f, 0.78f));
     text_->Print(x + 24, y + 16, "walker - controls", glm::vec4(1.0f, 0.85f, 0.5f, 1.0f));
     for (int i = 0; i < lines; ++i) {
@@ -362,12 +456,29 @@ void WalkerGame::DrawOverlay() {
   text_->Draw(device.Width(), device.Height());
 }
 
+void WalkerGame::StartBrowsing(int clip) {
+  if (posing_ || clip == browsedClip_) return;
+  browsedClip_ = clip;
+  if (clip >= 0) {
+    animation_->ClearLayer();
+    animation_->CrossFade(clip, 0.2f, true);
+  } else {
+    locomotion_.Resume();
+  }
+}
+
+const char* WalkerGame::ModeName() const {
+  if (posing_) return "pose";
+  if (browsedClip_ >= 0) return "browse";
+  return GaitName(locomotion_.CurrentGait());
+}
+
 void WalkerGame::UpdateTitle() {
   GLFWwindow* window = Device().Window();
   if (!window) return;
   // A few times a second is plenty, and keeps the title readable.
-  if (++titleClock_ < 15) return;
-  titleClock_ = 0;
+  if (++framesSinceTitle_ < 15) return;
+  framesSinceTitle_ = 0;
   std::snprintf(titleBuffer_, sizeof(titleBuffer_), "walker - %s - frame %.2f ms, update %.3f ms%s",
                 model_.sourceName.c_str(), FrameTimes().Last(), UpdateTimes().Last(),
                 paused_ ? " - paused" : "");
@@ -381,6 +492,17 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const glm::mat4 view = camera_.View(), projection = camera_.Projection();
   const glm::mat4 viewProjection = projection * view;
 
+  // Shadow pass: props and characters seen from the key light, depth only. Both faces cast, so
+  // open meshes and thin props still block the light.
+  const engine::Camera lightCamera = LightCamera();
+  const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
+  shadowMap_->Begin();
+  glDisable(GL_CULL_FACE);
+  world_.DrawProps(*staticEffect_, lightCamera, lights_);
+  DrawCharacters(lightCamera);
+  shadowMap_->End();
+  device.BeginFrame();  // back to the frame's own target and viewport
+
   glClearColor(0.7f, 0.8f, 0.9f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -388,16 +510,23 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const bool wireframe = debugView_ == DebugView::kWireframe;
   sky_->Draw(view, projection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  world_.Draw(*staticEffect_, camera_, lights_);
+  world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
+  world_.DrawProps(*staticEffect_, camera_, lights_);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
+  // Soft contact shadows under everything, also beyond the shadow map's reach.
   for (const World::ShadowSpot& spot : world_.ShadowSpots()) {
-    shadow_->Draw(viewProjection, spot.center, glm::vec2(spot.radius), 0.35f);
+    shadow_->Draw(viewProjection, spot.center, glm::vec2(spot.radius), 0.2f);
   }
   const float footprint =
       0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
-  shadow_->Draw(viewProjection, controller_.Position(), glm::vec2(footprint, footprint * 1.1f),
-                0.6f);
+  const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+  // The shadow follows the pelvis: it sways with the body and shrinks and fades as a jump lifts it.
+  const glm::vec3 pelvis(world * animation_->BoneAbsolute(pelvisBone_)[3]);
+  const float lift = std::max(0.0f, pelvis.y - pelvisRestHeight_);
+  const float shrink = 1.0f / (1.0f + 1.5f * lift);
+  shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
+                0.4f * shrink);
   for (size_t i = 0; i < crowd_.size(); ++i) {
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
   }
@@ -405,12 +534,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
-  DrawCharacter(*animation_, world);
-  for (size_t i = 0; i < crowd_.size(); ++i) {
-    DrawCharacter(*crowd_[i], CharacterWorld(crowdPositions_[i], 0.0f));
-  }
-  if (teaching_.Active()) DrawCharacter(teaching_.Snapped(), teaching_.SnappedWorld(world));
+  DrawCharacters(camera_);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
@@ -426,12 +550,24 @@ void WalkerGame::Draw(const engine::GameTime& time) {
     teaching_.AddText(*text_, device.Width(), device.Height(), camera_, world);
     text_->Draw(device.Width(), device.Height());
   }
+#ifdef WALKER_HAS_IMGUI
+  if (panel_) {
+    panel_->BeginFrame(device.Width(), device.Height(),
+                       static_cast<float>(FrameTimes().Last() / 1000.0), input_);
+    BuildPanel();
+    panel_->Render();
+  }
+#endif
+  input_.EndFrame();
   engine::Game::Draw(time);
 
   if (screenshotRequested_) {
     screenshotRequested_ = false;
+    // Never overwrite an earlier screenshot, from this run or an earlier one.
     char name[64];
-    std::snprintf(name, sizeof(name), "walker_%03d.png", ++screenshotCount_);
+    do {
+      std::snprintf(name, sizeof(name), "walker_%03d.png", ++screenshotCount_);
+    } while (std::filesystem::exists(name));
     engine::SavePng(device.ReadPixels(), name);
     std::printf("wrote %s\n", name);
   }
@@ -446,7 +582,7 @@ void WalkerGame::WriteStatsFile() {
   report.speed = controller_.Speed();
   report.walkSpeed = tuning_.walkSpeed;
   report.runSpeed = tuning_.runSpeed;
-  report.gait = posing_ ? "pose" : GaitName(locomotion_.CurrentGait());
+  report.gait = ModeName();
   if (animation_) {
     ClipWeight active[3];
     const int count = ActiveClips(*animation_, active);
@@ -462,5 +598,73 @@ void WalkerGame::WriteStatsFile() {
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());
 }
+
+#ifdef WALKER_HAS_IMGUI
+void WalkerGame::BuildPanel() {
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+  ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(390.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("walker");
+  ImGui::Text("%s: %zu bones, %zu clips", model_.sourceName.c_str(), skeleton.BoneCount(),
+              skeleton.animations.size());
+  ImGui::Text("frame %.2f ms   update %.3f ms", FrameTimes().Last(), UpdateTimes().Last());
+  ImGui::Text("%s   %.2f m/s   heading %.0f deg", ModeName(), controller_.Speed(),
+              glm::degrees(controller_.Heading()));
+  ImGui::Checkbox("pause (P)", &paused_);
+
+  if (ImGui::CollapsingHeader("Clips", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::TextDisabled("click a clip to play it in place (C)");
+    for (int i = 0; i < static_cast<int>(skeleton.animations.size()); ++i) {
+      ImGui::PushID(i);
+      if (ImGui::Selectable(skeleton.animations[i].name.c_str(), browsedClip_ == i, 0,
+                            ImVec2(200.0f, 0.0f))) {
+        StartBrowsing(browsedClip_ == i ? -1 : i);
+      }
+      ImGui::SameLine(220.0f);
+      ImGui::Text("%.2f s", skeleton.animations[i].duration);
+      ImGui::PopID();
+    }
+    if (ImGui::Button("back to play")) StartBrowsing(-1);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(170.0f);
+    ImGui::SliderFloat("speed", &browseSpeed_, 0.125f, 4.0f, "%.2fx");
+    ImGui::Separator();
+    ClipWeight active[3];
+    const int count = ActiveClips(*animation_, active);
+    for (int i = 0; i < count; ++i) {
+      ImGui::ProgressBar(active[i].weight, ImVec2(200.0f, 0.0f),
+                         skeleton.animations[active[i].clip].name.c_str());
+      ImGui::SameLine();
+      ImGui::Text(i == 0 ? "current"
+                         : (animation_->LayerClip() == active[i].clip ? "layer" : "fading out"));
+    }
+  }
+
+  if (ImGui::CollapsingHeader("Debug views", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int view = static_cast<int>(debugView_);
+    const char* names[] = {"shaded", "1 skeleton", "2 weights", "3 bind pose", "4 wireframe"};
+    for (int i = 0; i < 5; ++i) {
+      if (i % 3 != 0) ImGui::SameLine();
+      ImGui::RadioButton(names[i], &view, i);
+    }
+    debugView_ = static_cast<DebugView>(view);
+    const char* current = debugBone_ < static_cast<int>(skeleton.BoneCount())
+                              ? skeleton.boneNames[debugBone_].c_str()
+                              : "";
+    if (ImGui::BeginCombo("heatmap bone", current)) {
+      for (int i = 0; i < static_cast<int>(skeleton.BoneCount()); ++i) {
+        if (ImGui::Selectable(skeleton.boneNames[i].c_str(), debugBone_ == i)) {
+          debugBone_ = i;
+          debugView_ = DebugView::kWeights;
+        }
+      }
+      ImGui::EndCombo();
+    }
+  }
+  ImGui::End();
+}
+#else
+void WalkerGame::BuildPanel() {}
+#endif
 
 }  // namespace walker
