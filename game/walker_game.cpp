@@ -52,6 +52,8 @@ constexpr HelpLine kHelp[] = {
     {"4", "wireframe"},
     {"C", "clip browser: play each clip in turn"},
     {"- / =", "clip browser: slower / faster"},
+    {"T", "teaching view: bone keys, snapped vs interpolated"},
+    {"M / N", "teaching view: slow motion / single step"},
     {"P", "pause"},
     {"F12", "screenshot"},
     {"F1", "this help"},
@@ -117,6 +119,7 @@ void WalkerGame::LoadContent() {
 
   animation_ = AddComponent<engine::AnimatedModel>();
   animation_->Load(model_.data);
+  teaching_.Load(model_.data);
   clips_ =
       ResolveLocomotionClips(skeleton, {options_.idleClip, options_.walkClip, options_.runClip});
 
@@ -241,6 +244,7 @@ void WalkerGame::HandleKeys() {
   if (input_.Pressed(engine::Key::kP)) paused_ = !paused_;
   if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
   if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
+  teaching_.HandleKeys(input_, &paused_);
   const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
                                    engine::Key::k4};
   for (int i = 0; i < 4; ++i) {
@@ -283,12 +287,15 @@ void WalkerGame::UpdateCamera(float dt) {
   follow_.Apply(camera_);
 }
 
-void WalkerGame::Update(const engine::GameTime& time) {
-  const float dt = static_cast<float>(time.elapsed);
+void WalkerGame::Update(const engine::GameTime& realTime) {
   // Scripted keys are applied at the step's start time: W:0-2 holds W for exactly 2 s of steps.
-  if (!script_.Empty()) script_.Apply(time.total - time.elapsed, input_);
+  if (!script_.Empty()) script_.Apply(realTime.total - realTime.elapsed, input_);
   if (glfwInput_) glfwInput_->PollGamepad();
   HandleKeys();
+  // The teaching view's slow motion scales the simulated step; the script keeps real game time.
+  engine::GameTime time = realTime;
+  time.elapsed *= teaching_.TimeScale();
+  const float dt = static_cast<float>(time.elapsed);
 
   const engine::GamepadState& pad = input_.Gamepad();
   bool panelHasMouse = false;
@@ -306,7 +313,8 @@ void WalkerGame::Update(const engine::GameTime& time) {
   }
   if (!panelHasMouse) follow_.Zoom(input_.Wheel());
 
-  if (!paused_) {
+  const bool singleStep = teaching_.TakeStep();
+  if (!paused_ || singleStep) {
     if (!posing_) {
       using engine::Key;
       MoveIntent intent;
@@ -341,6 +349,7 @@ void WalkerGame::Update(const engine::GameTime& time) {
               .count());
     }
   }
+  teaching_.Update(*animation_);
   UpdateCamera(dt);
   input_.EndStep();
 }
@@ -365,6 +374,10 @@ void WalkerGame::DrawCharacters(const engine::Camera& camera) {
     crowdEffect_->Apply();
     crowdEffect_->Lighting().SetLights(lights_, camera.position);
     crowdEffect_->Draw(*gpuModel_);
+  }
+  if (teaching_.Active()) {
+    const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
+    DrawCharacter(teaching_.Snapped(), teaching_.SnappedWorld(world), camera);
   }
 }
 
@@ -553,6 +566,12 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+  if (teaching_.Active()) {
+    // No timings in this panel, so it is drawn headless too and screenshots stay reproducible.
+    text_->Clear();
+    teaching_.AddText(*text_, device.Width(), device.Height(), camera_, world);
+    text_->Draw(device.Width(), device.Height());
+  }
 #ifdef WALKER_HAS_IMGUI
   if (panel_) {
     panel_->BeginFrame(device.Width(), device.Height(),

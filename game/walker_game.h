@@ -40,6 +40,7 @@
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
+#include "game/teaching_view.h"
 #include "game/world.h"
 
 namespace walker {
@@ -119,6 +120,7 @@ class WalkerGame : public engine::Game {
 #endif
   std::vector<glm::mat4> bindPosePalette_;
 
+  TeachingView teaching_;
   DebugView debugView_ = DebugView::kNone;
   int debugBone_ = 0;
   int browsedClip_ = -1;  // the clip browser's clip (C cycles), or -1 for gameplay

@@ -33,6 +33,9 @@ enum class Key : int {
   kC,
   kMinus,
   kEqual,
+  kT,  // the teaching view and its slow-motion (M) and single-step (N) controls
+  kM,
+  kN,
   kCount
 };
 
