@@ -64,7 +64,7 @@ void TeachingView::ChooseTracks(int clip) {
   if (!data) return;
   for (size_t t = 0; t < data->tracks.size(); ++t) {
     const engine::AnimationTrack& track = data->tracks[t];
-    if (track.bone >= track_.size() || track.times.empty()) continue;
+    if (track.bone >= track_.size() || track.KeyCount() == 0) continue;
     int32_t& chosen = track_[track.bone];
     // Rotation says the most about a bone's motion; otherwise the first animated channel.
     if (chosen < 0 || (track.target == engine::TrackTarget::kRotation &&
@@ -87,7 +87,7 @@ void TeachingView::Update(const engine::AnimatedModel& character) {
     for (size_t b = 0; b < track_.size(); ++b) {
       if (track_[b] < 0) continue;
       const engine::AnimationTrack& track = data.tracks[track_[b]];
-      cursor_[b] = engine::FindKey(track.times.data(), static_cast<uint32_t>(track.times.size()),
+      cursor_[b] = engine::FindKey(data.Times(track), static_cast<uint32_t>(track.KeyCount()),
                                    time_, cursor_[b]);
       key_[b] = static_cast<int32_t>(cursor_[b]);
     }
@@ -101,7 +101,8 @@ void TeachingView::Update(const engine::AnimatedModel& character) {
 float TeachingView::KeyTime(int bone) const {
   const int key = KeyIndex(bone);
   if (key < 0 || clip_ < 0) return 0.0f;
-  return model_->skeleton.animations[clip_].tracks[track_[bone]].times[key];
+  const engine::AnimationData& data = model_->skeleton.animations[clip_];
+  return data.Times(data.tracks[track_[bone]])[key];
 }
 
 glm::mat4 TeachingView::SnappedWorld(const glm::mat4& characterWorld) const {
@@ -171,14 +172,15 @@ void TeachingView::AddText(engine::TextOverlay& text, int width, int height,
                kTextScale);
     if (animated) {
       const engine::AnimationTrack& track = clip->tracks[track_[b]];
-      const float keyTime = track.times[key];
+      const float* times = clip->Times(track);
+      const float keyTime = times[key];
       float u = 0.0f;
-      if (static_cast<size_t>(key) + 1 < track.times.size()) {
-        const float span = track.times[key + 1] - keyTime;
+      if (static_cast<size_t>(key) + 1 < track.KeyCount()) {
+        const float span = times[key + 1] - keyTime;
         u = span > 0.0f ? (time_ - keyTime) / span : 0.0f;
         u = u < 0.0f ? 0.0f : (u > 1.0f ? 1.0f : u);
       }
-      std::snprintf(line_, sizeof(line_), "%d/%zu", key, track.times.size());
+      std::snprintf(line_, sizeof(line_), "%d/%zu", key, track.KeyCount());
       text.Print(x + kKeyColumn, y, line_, kText, kTextScale);
       std::snprintf(line_, sizeof(line_), "%.3f s", keyTime);
       text.Print(x + kTimeColumn, y, line_, kText, kTextScale);
