@@ -80,8 +80,8 @@ void Game::Draw(const GameTime& time) {
 
 void Game::Tick() {
   const double frameStart = WallSeconds();
-  const double realElapsed = settings_.lockstep ? settings_.timing.targetElapsed
-                                                : frameStart - lastClock_;
+  const double realElapsed =
+      settings_.lockstep ? settings_.timing.targetElapsed : frameStart - lastClock_;
   lastClock_ = frameStart;
   int steps = timer_.Advance(realElapsed);
   if (settings_.maxUpdates >= 0 && updateCount_ + steps > settings_.maxUpdates) {

@@ -24,8 +24,8 @@ namespace engine {
 struct GameSettings {
   DeviceSettings device;
   StepTimerSettings timing;
-  bool lockstep = false;      // one fixed step per frame, ignoring the wall clock
-  long long maxUpdates = -1;  // exit after this many updates (-1: run until Exit())
+  bool lockstep = false;       // one fixed step per frame, ignoring the wall clock
+  long long maxUpdates = -1;   // exit after this many updates (-1: run until Exit())
   std::string screenshotPath;  // if set, the last frame is written here as PNG
 };
 

@@ -38,7 +38,8 @@ class GameServices {
   template <typename T>
   T& Get() const {
     T* service = Find<T>();
-    if (!service) throw std::logic_error(std::string("service not registered: ") + typeid(T).name());
+    if (!service)
+      throw std::logic_error(std::string("service not registered: ") + typeid(T).name());
     return *service;
   }
 

@@ -16,7 +16,9 @@
 namespace engine {
 namespace {
 
-void* EglProc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+void* EglProc(const char* name) {
+  return reinterpret_cast<void*>(eglGetProcAddress(name));
+}
 
 bool HasExtension(const char* list, const char* name) {
   if (!list) return false;
@@ -29,29 +31,39 @@ bool HasExtension(const char* list, const char* name) {
 
 std::string EglErrorName(EGLint error) {
   switch (error) {
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
   }
   return "EGL error " + std::to_string(error);
 }
 
 EGLDisplay OpenDisplay() {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  auto getPlatformDisplay =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (getPlatformDisplay && HasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay display =
+        getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
   }
   auto queryDevices =
       reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  if (getPlatformDisplay && queryDevices && HasExtension(clientExtensions, "EGL_EXT_platform_device")) {
+  if (getPlatformDisplay && queryDevices &&
+      HasExtension(clientExtensions, "EGL_EXT_platform_device")) {
     EGLDeviceEXT devices[8];
     EGLint count = 0;
     if (queryDevices(8, devices, &count)) {
@@ -71,8 +83,10 @@ class EglDevice final : public OffscreenDevice {
   explicit EglDevice(const DeviceSettings& settings) : OffscreenDevice(Backend::kEgl) {
     display_ = OpenDisplay();
     if (display_ == EGL_NO_DISPLAY) {
-      throw std::runtime_error("egl: no display could be initialised for a headless OpenGL 3.3 core "
-                               "context (" + EglErrorName(eglGetError()) + ")");
+      throw std::runtime_error(
+          "egl: no display could be initialised for a headless OpenGL 3.3 core "
+          "context (" +
+          EglErrorName(eglGetError()) + ")");
     }
     const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
     if (!HasExtension(extensions, "EGL_KHR_surfaceless_context")) {
@@ -86,12 +100,15 @@ class EglDevice final : public OffscreenDevice {
       if (!HasExtension(extensions, "EGL_KHR_no_config_context")) Fail("no OpenGL config");
       config = EGL_NO_CONFIG_KHR;
     }
-    const EGLint contextAttributes[] = {
-        EGL_CONTEXT_MAJOR_VERSION, 3,
-        EGL_CONTEXT_MINOR_VERSION, 3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-        EGL_CONTEXT_OPENGL_DEBUG, settings.debugContext ? EGL_TRUE : EGL_FALSE,
-        EGL_NONE};
+    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                        EGL_CONTEXT_OPENGL_DEBUG,
+                                        settings.debugContext ? EGL_TRUE : EGL_FALSE,
+                                        EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttributes);
     if (context_ == EGL_NO_CONTEXT) Fail("cannot create an OpenGL 3.3 core context");
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {

@@ -12,8 +12,8 @@ namespace engine {
 
 void LoadGlFunctions(GlProcLoader loader) {
   std::string missing;
-#define ENGINE_GL_LOAD_REQUIRED(UPPER, Name)                                              \
-  engine_gl##Name = reinterpret_cast<PFNGL##UPPER##PROC>(loader("gl" #Name));             \
+#define ENGINE_GL_LOAD_REQUIRED(UPPER, Name)                                  \
+  engine_gl##Name = reinterpret_cast<PFNGL##UPPER##PROC>(loader("gl" #Name)); \
   if (!engine_gl##Name) missing += (missing.empty() ? "" : ", ") + std::string("gl" #Name);
 #define ENGINE_GL_LOAD_OPTIONAL(UPPER, Name) \
   engine_gl##Name = reinterpret_cast<PFNGL##UPPER##PROC>(loader("gl" #Name));
@@ -37,11 +37,21 @@ std::string GlErrorString() {
     if (error == GL_NO_ERROR) break;
     const char* name = "unknown GL error";
     switch (error) {
-      case GL_INVALID_ENUM: name = "GL_INVALID_ENUM"; break;
-      case GL_INVALID_VALUE: name = "GL_INVALID_VALUE"; break;
-      case GL_INVALID_OPERATION: name = "GL_INVALID_OPERATION"; break;
-      case GL_INVALID_FRAMEBUFFER_OPERATION: name = "GL_INVALID_FRAMEBUFFER_OPERATION"; break;
-      case GL_OUT_OF_MEMORY: name = "GL_OUT_OF_MEMORY"; break;
+      case GL_INVALID_ENUM:
+        name = "GL_INVALID_ENUM";
+        break;
+      case GL_INVALID_VALUE:
+        name = "GL_INVALID_VALUE";
+        break;
+      case GL_INVALID_OPERATION:
+        name = "GL_INVALID_OPERATION";
+        break;
+      case GL_INVALID_FRAMEBUFFER_OPERATION:
+        name = "GL_INVALID_FRAMEBUFFER_OPERATION";
+        break;
+      case GL_OUT_OF_MEMORY:
+        name = "GL_OUT_OF_MEMORY";
+        break;
     }
     errors += (errors.empty() ? "" : ", ") + std::string(name);
   }

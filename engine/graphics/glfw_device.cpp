@@ -15,9 +15,13 @@ namespace {
 
 std::string glfwLastError;
 
-void RecordGlfwError(int code, const char* description) { glfwLastError = description; }
+void RecordGlfwError(int code, const char* description) {
+  glfwLastError = description;
+}
 
-void* GlfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* GlfwProc(const char* name) {
+  return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
 
 class GlfwDevice final : public GraphicsDevice {
  public:
@@ -41,8 +45,8 @@ class GlfwDevice final : public GraphicsDevice {
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, settings.debugContext ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_RESIZABLE, settings.resizable ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_SAMPLES, 4);
-    window_ = glfwCreateWindow(settings.width, settings.height, settings.title.c_str(), nullptr,
-                               nullptr);
+    window_ =
+        glfwCreateWindow(settings.width, settings.height, settings.title.c_str(), nullptr, nullptr);
     if (!window_) {
       glfwTerminate();
       throw std::runtime_error("glfw: cannot create a window with an OpenGL 3.3 core context (" +

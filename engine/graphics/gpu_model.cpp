@@ -10,10 +10,12 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
   mesh_ = std::make_unique<MeshBuffer>(model.vertices, model.indices);
   std::unique_ptr<Texture2D> missing;
   for (const TextureData& texture : model.textures) {
-    const bool valid = texture.width > 0 && texture.height > 0 &&
-                       texture.rgba.size() == static_cast<size_t>(texture.width) * texture.height * 4;
+    const bool valid =
+        texture.width > 0 && texture.height > 0 &&
+        texture.rgba.size() == static_cast<size_t>(texture.width) * texture.height * 4;
     if (valid) {
-      textures_.push_back(std::make_unique<Texture2D>(texture.width, texture.height, texture.rgba.data()));
+      textures_.push_back(
+          std::make_unique<Texture2D>(texture.width, texture.height, texture.rgba.data()));
     } else {
       std::fprintf(stderr, "warning: %s: texture '%s' has no usable pixels; showing a checker\n",
                    sourceName.c_str(), texture.name.c_str());
@@ -30,7 +32,8 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
       if (static_cast<size_t>(source.texture) < textures_.size()) {
         material.texture = textures_[source.texture].get();
       } else {
-        std::fprintf(stderr, "warning: %s: material '%s' names missing texture %d; showing a checker\n",
+        std::fprintf(stderr,
+                     "warning: %s: material '%s' names missing texture %d; showing a checker\n",
                      sourceName.c_str(), source.name.c_str(), source.texture);
         if (!missing) missing = Texture2D::MissingTexture();
         material.texture = missing.get();
@@ -73,7 +76,8 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
 
 void GpuModel::DrawGeometry() const {
   mesh_->Bind();
-  for (const Part& part : parts_) mesh_->DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
+  for (const Part& part : parts_)
+    mesh_->DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
 }
 
 }  // namespace engine

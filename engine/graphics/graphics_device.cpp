@@ -12,7 +12,7 @@ namespace engine {
 namespace {
 
 void APIENTRY PrintDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
-                                  GLsizei length, const GLchar* message, const void* user) {
+                                GLsizei length, const GLchar* message, const void* user) {
   // `user` is non-null when debug output was asked for; otherwise only errors are reported.
   // Shader compile errors come back through the info log and ShaderProgram throws on them; they
   // are not API misuse, so they are not counted.
@@ -26,19 +26,27 @@ void APIENTRY PrintDebugMessage(GLenum source, GLenum type, GLuint id, GLenum se
 
 const char* BackendName(Backend backend) {
   switch (backend) {
-    case Backend::kAuto: return "auto";
-    case Backend::kGlfw: return "glfw";
-    case Backend::kEgl: return "egl";
-    case Backend::kOsmesa: return "osmesa";
+    case Backend::kAuto:
+      return "auto";
+    case Backend::kGlfw:
+      return "glfw";
+    case Backend::kEgl:
+      return "egl";
+    case Backend::kOsmesa:
+      return "osmesa";
   }
   return "?";
 }
 
 bool ParseBackend(const std::string& text, Backend* backend) {
-  if (text == "glfw") *backend = Backend::kGlfw;
-  else if (text == "egl") *backend = Backend::kEgl;
-  else if (text == "osmesa") *backend = Backend::kOsmesa;
-  else return false;
+  if (text == "glfw")
+    *backend = Backend::kGlfw;
+  else if (text == "egl")
+    *backend = Backend::kEgl;
+  else if (text == "osmesa")
+    *backend = Backend::kOsmesa;
+  else
+    return false;
   return true;
 }
 
@@ -47,9 +55,12 @@ std::unique_ptr<GraphicsDevice> GraphicsDevice::Create(const DeviceSettings& set
     case Backend::kGlfw:
       if (settings.headless) throw std::runtime_error("the glfw backend cannot run headless");
       return CreateGlfwDevice(settings);
-    case Backend::kEgl: return CreateEglDevice(settings);
-    case Backend::kOsmesa: return CreateOsmesaDevice(settings);
-    case Backend::kAuto: break;
+    case Backend::kEgl:
+      return CreateEglDevice(settings);
+    case Backend::kOsmesa:
+      return CreateOsmesaDevice(settings);
+    case Backend::kAuto:
+      break;
   }
   if (!settings.headless) return CreateGlfwDevice(settings);
   // The first headless backend that works: EGL first, OSMesa as the fallback.

@@ -17,7 +17,9 @@ struct Image {
   std::vector<uint8_t> rgba;
 
   bool Empty() const { return width <= 0 || height <= 0; }
-  const uint8_t* Pixel(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  const uint8_t* Pixel(int x, int y) const {
+    return &rgba[(static_cast<size_t>(y) * width + x) * 4];
+  }
 };
 
 // Throws std::runtime_error naming the file on failure.

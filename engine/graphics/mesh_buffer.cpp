@@ -45,7 +45,9 @@ MeshBuffer::~MeshBuffer() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-void MeshBuffer::Bind() const { glBindVertexArray(vao_); }
+void MeshBuffer::Bind() const {
+  glBindVertexArray(vao_);
+}
 
 void MeshBuffer::DrawRange(uint32_t firstIndex, uint32_t indexCount, uint32_t baseVertex) const {
   glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(indexCount), GL_UNSIGNED_INT,

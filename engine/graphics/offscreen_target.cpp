@@ -7,7 +7,9 @@
 
 namespace engine {
 
-OffscreenTarget::~OffscreenTarget() { Release(); }
+OffscreenTarget::~OffscreenTarget() {
+  Release();
+}
 
 void OffscreenTarget::Release() {
   if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
@@ -44,7 +46,9 @@ void OffscreenDevice::BeginFrame() {
   glViewport(0, 0, Width(), Height());
 }
 
-void OffscreenDevice::Present() { glFlush(); }
+void OffscreenDevice::Present() {
+  glFlush();
+}
 
 void OffscreenDevice::ResizeOffscreen(int width, int height) {
   if (!target_) target_ = std::make_unique<OffscreenTarget>();

@@ -34,7 +34,9 @@ using GetProcAddressFn = void* (*)(const char*);
 
 GetProcAddressFn osmesaGetProcAddress = nullptr;
 
-void* OsmesaProc(const char* name) { return osmesaGetProcAddress(name); }
+void* OsmesaProc(const char* name) {
+  return osmesaGetProcAddress(name);
+}
 
 class OsmesaDevice final : public OffscreenDevice {
  public:
@@ -44,24 +46,33 @@ class OsmesaDevice final : public OffscreenDevice {
       if (library_) break;
     }
     if (!library_) {
-      throw std::runtime_error("osmesa: libOSMesa is not installed (Debian: libosmesa6); cannot "
-                               "create an OpenGL 3.3 core context");
+      throw std::runtime_error(
+          "osmesa: libOSMesa is not installed (Debian: libosmesa6); cannot "
+          "create an OpenGL 3.3 core context");
     }
     auto createContext =
         reinterpret_cast<CreateContextAttribsFn>(dlsym(library_, "OSMesaCreateContextAttribs"));
     makeCurrent_ = reinterpret_cast<MakeCurrentFn>(dlsym(library_, "OSMesaMakeCurrent"));
     destroyContext_ = reinterpret_cast<DestroyContextFn>(dlsym(library_, "OSMesaDestroyContext"));
-    osmesaGetProcAddress = reinterpret_cast<GetProcAddressFn>(dlsym(library_, "OSMesaGetProcAddress"));
+    osmesaGetProcAddress =
+        reinterpret_cast<GetProcAddressFn>(dlsym(library_, "OSMesaGetProcAddress"));
     if (!createContext || !makeCurrent_ || !destroyContext_ || !osmesaGetProcAddress) {
       Fail("libOSMesa lacks OSMesaCreateContextAttribs (needs Mesa 12 or later)");
     }
-    const int attributes[] = {kOsmesaFormat, kOsmesaRgba,
-                              kOsmesaDepthBits, 24,
-                              kOsmesaStencilBits, 8,
-                              kOsmesaAccumBits, 0,
-                              kOsmesaProfile, kOsmesaCoreProfile,
-                              kOsmesaContextMajorVersion, 3,
-                              kOsmesaContextMinorVersion, 3,
+    const int attributes[] = {kOsmesaFormat,
+                              kOsmesaRgba,
+                              kOsmesaDepthBits,
+                              24,
+                              kOsmesaStencilBits,
+                              8,
+                              kOsmesaAccumBits,
+                              0,
+                              kOsmesaProfile,
+                              kOsmesaCoreProfile,
+                              kOsmesaContextMajorVersion,
+                              3,
+                              kOsmesaContextMinorVersion,
+                              3,
                               0};
     context_ = createContext(attributes, nullptr);
     if (!context_) Fail("cannot create an OpenGL 3.3 core context");

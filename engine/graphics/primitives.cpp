@@ -21,7 +21,8 @@ MeshGeometry MakeBox(const glm::vec3& center, const glm::vec3& size) {
   MeshGeometry mesh;
   const glm::vec3 half = size * 0.5f;
   // Each face: its normal and two in-plane axes chosen so (u, v, normal) is right-handed.
-  const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const glm::vec3 normals[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   const glm::vec3 us[6] = {{0, 0, -1}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}, {-1, 0, 0}};
   for (int face = 0; face < 6; ++face) {
     const glm::vec3 n = normals[face];
@@ -65,7 +66,8 @@ MeshGeometry MakeSphere(const glm::vec3& center, float radius, int slices, int s
     for (int slice = 0; slice <= slices; ++slice) {
       const float u = static_cast<float>(slice) / slices;
       const float theta = u * glm::two_pi<float>();
-      const glm::vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta));
+      const glm::vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi),
+                        std::sin(phi) * std::sin(theta));
       mesh.vertices.push_back(MakeVertex(center + radius * n, n, {u, v}));
     }
   }

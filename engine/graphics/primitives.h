@@ -18,8 +18,8 @@ struct MeshGeometry {
 
 // An axis-aligned box centred on `center`; UVs span 0..1 on each face.
 MeshGeometry MakeBox(const glm::vec3& center, const glm::vec3& size);
-// A square in the y = 0 plane facing +y, `size` metres across, split into `divisions` quads per side
-// (finer grids light better per vertex); UVs span 0..size (one unit per metre).
+// A square in the y = 0 plane facing +y, `size` metres across, split into `divisions` quads per
+// side (finer grids light better per vertex); UVs span 0..size (one unit per metre).
 MeshGeometry MakeGroundPlane(float size, int divisions);
 // A UV sphere.
 MeshGeometry MakeSphere(const glm::vec3& center, float radius, int slices, int stacks);

@@ -18,7 +18,8 @@ std::string InfoLog(GLuint object, GetIv getIv, GetLog getLog) {
   return log;
 }
 
-unsigned CompileStage(GLenum stage, const std::string& file, const std::vector<std::string>& defines) {
+unsigned CompileStage(GLenum stage, const std::string& file,
+                      const std::vector<std::string>& defines) {
   const std::string source = ComposeShader(file, defines);
   const char* text = source.c_str();
   const GLuint shader = glCreateShader(stage);
@@ -58,8 +59,8 @@ ShaderProgram::ShaderProgram(const std::string& vertexFile, const std::string& f
     const std::string log = InfoLog(program_, glGetProgramiv, glGetProgramInfoLog);
     glDeleteProgram(program_);
     program_ = 0;
-    throw std::runtime_error("program " + vertexFile + " + " + fragmentFile +
-                             " failed to link:\n" + AnnotateShaderLog(log));
+    throw std::runtime_error("program " + vertexFile + " + " + fragmentFile + " failed to link:\n" +
+                             AnnotateShaderLog(log));
   }
 }
 
@@ -67,7 +68,9 @@ ShaderProgram::~ShaderProgram() {
   if (program_) glDeleteProgram(program_);
 }
 
-void ShaderProgram::Use() const { glUseProgram(program_); }
+void ShaderProgram::Use() const {
+  glUseProgram(program_);
+}
 
 int ShaderProgram::Location(const char* uniform) const {
   return glGetUniformLocation(program_, uniform);

@@ -19,7 +19,8 @@ class Texture2D {
   // A loud magenta/black checkerboard: what a missing or broken texture shows, on purpose.
   static std::unique_ptr<Texture2D> MissingTexture();
   // A two-tone checkerboard with `cells` cells across; handy for grounds and tests.
-  static std::unique_ptr<Texture2D> Checker(int size, int cells, const uint8_t a[3], const uint8_t b[3]);
+  static std::unique_ptr<Texture2D> Checker(int size, int cells, const uint8_t a[3],
+                                            const uint8_t b[3]);
 
   void Bind(int unit) const;
   unsigned Handle() const { return texture_; }

@@ -83,7 +83,8 @@ engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData&
   effect.Lighting().SetMaterial(material);
   effect.Lighting().SetTexture(nullptr, glm::vec2(1.0f));
   mesh.Bind();
-  for (const auto& part : model.parts) mesh.DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
+  for (const auto& part : model.parts)
+    mesh.DrawRange(part.firstIndex, part.indexCount, part.firstVertex);
   EXPECT_EQ(engine::GlErrorString(), "");
   return device.ReadPixels();
 }
@@ -91,7 +92,8 @@ engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData&
 // Fraction of pixels that are not the clear colour.
 double CoveredFraction(const engine::Image& image) {
   size_t covered = 0;
-  for (size_t i = 0; i < image.rgba.size(); i += 4) covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
   return static_cast<double>(covered) / (image.rgba.size() / 4);
 }
 
@@ -110,7 +112,8 @@ class AnimatedEffect : public ::testing::TestWithParam<engine::Backend> {
 TEST_P(AnimatedEffect, ChainOf240BonesMatchesCpuSkinning) {
   constexpr int kBones = 240;
   static_assert(kBones <= engine::kMaxPaletteBones);
-  const auto model = testing_support::MakeChainTube(kBones, 0.02f, 0.15f, glm::vec4(0.3f, 0.7f, 0.9f, 1.0f));
+  const auto model =
+      testing_support::MakeChainTube(kBones, 0.02f, 0.15f, glm::vec4(0.3f, 0.7f, 0.9f, 1.0f));
   const auto pose = testing_support::CurlPose(model, 6.2831853f * 0.85f / kBones, 0.006f);
   const auto palette = testing_support::PaletteFor(model, pose);
   const Scene scene = MakeScene(model);
@@ -145,7 +148,9 @@ TEST_P(AnimatedEffect, PaletteOverTheLimitIsRefused) {
 
 INSTANTIATE_TEST_SUITE_P(Headless, AnimatedEffect,
                          ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) { return std::string(engine::BackendName(info.param)); });
+                         [](const auto& info) {
+                           return std::string(engine::BackendName(info.param));
+                         });
 
 }  // namespace
 
@@ -159,7 +164,8 @@ TEST(ShaderProgram, CompileErrorNamesFileAndLine) {
   settings.width = settings.height = 8;
   auto device = engine::GraphicsDevice::Create(settings);
   try {
-    engine::ShaderProgram program("static_model.vert", "static_model.frag", {"ambientLightColor 1.0 +"});
+    engine::ShaderProgram program("static_model.vert", "static_model.frag",
+                                  {"ambientLightColor 1.0 +"});
     FAIL() << "expected a compile error";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("lighting.glsl:"), std::string::npos) << error.what();

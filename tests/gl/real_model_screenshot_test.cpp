@@ -7,9 +7,9 @@
 #include <filesystem>
 
 #include "engine/content/content_manager.h"
-#include "tools/pipeline/pipeline.h"
 #include "support/image_compare.h"
 #include "support/posed_model_renderer.h"
+#include "tools/pipeline/pipeline.h"
 
 namespace {
 
@@ -52,20 +52,21 @@ TEST_P(HeroScreenshot, MatchesGolden) {
   request.time = 0.3f;
   const engine::Image image = testing_support::RenderPosedModel(*device, request);
   const std::string name = std::string("hero_") + request.clip;
-  engine::SavePng(image, testing_support::TestOutputPath(name + "_" + engine::BackendName(settings.backend) + ".png"));
+  engine::SavePng(image, testing_support::TestOutputPath(
+                             name + "_" + engine::BackendName(settings.backend) + ".png"));
   EXPECT_EQ(testing_support::CheckGolden(image, name), "");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Content, HeroScreenshot,
-    ::testing::Combine(::testing::Values("walk", "wave"),
-                       ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param)) + "_" + engine::BackendName(std::get<1>(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(Content, HeroScreenshot,
+                         ::testing::Combine(::testing::Values("walk", "wave"),
+                                            ::testing::Values(engine::Backend::kEgl,
+                                                              engine::Backend::kOsmesa)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param)) + "_" +
+                                  engine::BackendName(std::get<1>(info.param));
+                         });
 
-class RealModelScreenshot
-    : public ::testing::TestWithParam<std::tuple<Case, engine::Backend>> {};
+class RealModelScreenshot : public ::testing::TestWithParam<std::tuple<Case, engine::Backend>> {};
 
 TEST_P(RealModelScreenshot, MatchesGolden) {
   const Case& c = std::get<0>(GetParam());
@@ -85,18 +86,19 @@ TEST_P(RealModelScreenshot, MatchesGolden) {
   request.time = c.time;
   if (c.propFile) request.props.push_back({Compile(c.propFile), c.propBone});
   const engine::Image image = testing_support::RenderPosedModel(*device, request);
-  engine::SavePng(image, testing_support::TestOutputPath(std::string(c.name) + "_" +
-                                                         engine::BackendName(settings.backend) + ".png"));
+  engine::SavePng(image,
+                  testing_support::TestOutputPath(std::string(c.name) + "_" +
+                                                  engine::BackendName(settings.backend) + ".png"));
   EXPECT_EQ(testing_support::CheckGolden(image, c.name), "");
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Assets, RealModelScreenshot,
-    ::testing::Combine(::testing::ValuesIn(kCases),
-                       ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa)),
-    [](const auto& info) {
-      return std::string(std::get<0>(info.param).name) + "_" +
-             engine::BackendName(std::get<1>(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(Assets, RealModelScreenshot,
+                         ::testing::Combine(::testing::ValuesIn(kCases),
+                                            ::testing::Values(engine::Backend::kEgl,
+                                                              engine::Backend::kOsmesa)),
+                         [](const auto& info) {
+                           return std::string(std::get<0>(info.param).name) + "_" +
+                                  engine::BackendName(std::get<1>(info.param));
+                         });
 
 }  // namespace

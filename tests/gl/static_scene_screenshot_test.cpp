@@ -71,15 +71,17 @@ class StaticSceneScreenshot : public ::testing::TestWithParam<engine::Backend> {
 
 TEST_P(StaticSceneScreenshot, MatchesGolden) {
   const engine::Image image = RenderStaticScene(GetParam());
-  engine::SavePng(image, testing_support::TestOutputPath(
-                             std::string("static_scene_") + engine::BackendName(GetParam()) + ".png"));
+  engine::SavePng(image, testing_support::TestOutputPath(std::string("static_scene_") +
+                                                         engine::BackendName(GetParam()) + ".png"));
   const std::string failure = testing_support::CheckGolden(image, "static_scene");
   EXPECT_EQ(failure, "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Headless, StaticSceneScreenshot,
                          ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) { return std::string(engine::BackendName(info.param)); });
+                         [](const auto& info) {
+                           return std::string(engine::BackendName(info.param));
+                         });
 
 TEST(StaticSceneScreenshot, EglAndOsmesaAgree) {
   const engine::Image egl = RenderStaticScene(engine::Backend::kEgl);

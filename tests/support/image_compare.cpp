@@ -20,8 +20,8 @@ ComparisonResult CompareImages(const engine::Image& actual, const engine::Image&
   for (size_t i = 0; i < pixels; ++i) {
     int pixelDifference = 0;
     for (int c = 0; c < 3; ++c) {
-      pixelDifference = std::max(pixelDifference, std::abs(int(actual.rgba[i * 4 + c]) -
-                                                           int(expected.rgba[i * 4 + c])));
+      pixelDifference = std::max(
+          pixelDifference, std::abs(int(actual.rgba[i * 4 + c]) - int(expected.rgba[i * 4 + c])));
     }
     maxDifference = std::max(maxDifference, pixelDifference);
     const bool differs = pixelDifference > tolerance.channelThreshold;

@@ -6,7 +6,8 @@
 
 namespace testing_support {
 
-engine::ModelData MakeChainTube(int boneCount, float segment, float radius, const glm::vec4& color) {
+engine::ModelData MakeChainTube(int boneCount, float segment, float radius,
+                                const glm::vec4& color) {
   engine::ModelData model;
   auto& skeleton = model.skeleton;
   glm::mat4 absolute(1.0f);

@@ -173,7 +173,8 @@ TEST(PipelineLimits, ZeroLengthClipsBecomeStillPosesWithAWarning) {
     ASSERT_EQ(model.skeleton.animations.size(), 1u);
     EXPECT_EQ(model.skeleton.animations[0].duration, 0.0f);
     bool warned = false;
-    for (const std::string& w : warnings) warned |= w.find("clip 'Move' has zero length") != std::string::npos;
+    for (const std::string& w : warnings)
+      warned |= w.find("clip 'Move' has zero length") != std::string::npos;
     EXPECT_TRUE(warned) << keyTimes.size() << " keys at time 0 gave no warning";
   }
 }

@@ -45,8 +45,8 @@ TEST(ShaderValidation, EveryStageCompilesWithGlslang) {
     const std::string path = testing_support::TestOutputPath("composed_" + name);
     std::ofstream(path) << engine::ComposeShader(name);
     int code = 0;
-    const std::string output =
-        RunCapture("glslangValidator -S " + std::string(vertex ? "vert" : "frag") + " " + path, &code);
+    const std::string output = RunCapture(
+        "glslangValidator -S " + std::string(vertex ? "vert" : "frag") + " " + path, &code);
     EXPECT_EQ(code, 0) << name << ":\n" << engine::AnnotateShaderLog(output);
   }
   EXPECT_GE(stages, 4);
