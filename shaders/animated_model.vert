@@ -4,8 +4,11 @@
 // Each vertex names four bones and their weights; the fourth weight is recomputed as one minus the
 // other three so the blend always sums to one. The four palette matrices are blended into one
 // matrix, which transforms both the position and the normal. The palette lives in a texture buffer
-// (four RGBA32F texels per bone, the matrix columns), so its size is bounded by MAX_BONES from the
-// engine, not by the uniform space that limited shader model 2.0 to 58 matrices.
+// as affine rows (three RGBA32F texels per bone, the top three rows of its matrix; the last row of
+// a bone transform is always 0, 0, 0, 1), so its size is bounded by MAX_BONES from the engine, not
+// by the uniform space that limited shader model 2.0 to 58 matrices. Blending three rows instead of
+// four columns saves a quarter of the fetches and of the blend arithmetic, and influences after
+// the last non-zero weight are not fetched at all.
 
 uniform mat4 matW;    // world
 uniform mat4 matV;    // view
@@ -29,19 +32,26 @@ flat out vec3 eyePosition;
 
 uniform int debugBone;  // the bone whose influence the weight heatmap shows; -1 when off
 
-mat4 PaletteMatrix(int bone) {
-  int texel = (paletteBase + clamp(bone, 0, MAX_BONES - 1)) * 4;
-  return mat4(texelFetch(bonePalette, texel), texelFetch(bonePalette, texel + 1),
-              texelFetch(bonePalette, texel + 2), texelFetch(bonePalette, texel + 3));
-}
+int FirstRow(int bone) { return (paletteBase + clamp(bone, 0, MAX_BONES - 1)) * 3; }
 
 void main() {
   vec4 weights = inBoneWeights;
   weights.w = 1.0 - weights.x - weights.y - weights.z;
-  mat4 skin = weights.x * PaletteMatrix(inBoneIndices.x) + weights.y * PaletteMatrix(inBoneIndices.y) +
-              weights.z * PaletteMatrix(inBoneIndices.z) + weights.w * PaletteMatrix(inBoneIndices.w);
-  vec4 skinnedPosition = skin * vec4(inPosition, 1.0);
-  vec3 skinnedNormal = mat3(skin) * inNormal;
+  // Influences after the last non-zero weight are skipped, as the CPU reference skips zero
+  // weights; a loop rather than branches so that llvmpipe, which runs both sides of a branch,
+  // still leaves early once every lane is done.
+  int influences = weights.w != 0.0 ? 4 : weights.z != 0.0 ? 3 : weights.y != 0.0 ? 2 : 1;
+  vec4 row0 = vec4(0.0), row1 = vec4(0.0), row2 = vec4(0.0);
+  for (int i = 0; i < influences; ++i) {
+    int first = FirstRow(inBoneIndices[i]);
+    row0 += weights[i] * texelFetch(bonePalette, first);
+    row1 += weights[i] * texelFetch(bonePalette, first + 1);
+    row2 += weights[i] * texelFetch(bonePalette, first + 2);
+  }
+  vec4 position = vec4(inPosition, 1.0);
+  vec4 skinnedPosition = vec4(dot(row0, position), dot(row1, position), dot(row2, position), 1.0);
+  vec3 skinnedNormal =
+      vec3(dot(row0.xyz, inNormal), dot(row1.xyz, inNormal), dot(row2.xyz, inNormal));
 
   worldPosition = (matW * skinnedPosition).xyz;
   worldNormal = mat3(matW) * skinnedNormal;

@@ -3,11 +3,12 @@
 //
 // gl_InstanceID picks the character. Its palette is bonesPerInstance matrices starting at matrix
 // gl_InstanceID * bonesPerInstance of the bonePalette texture buffer, and its world matrix is
-// matrix gl_InstanceID of the instanceWorlds texture buffer; each matrix is four RGBA32F texels,
-// its columns. The blend itself is the single-character shader's (four bones, the fourth weight
-// recomputed so the weights sum to one). Compiled with PASS_THROUGH defined it skips the palette
-// and uses the bind pose, the baseline the skinning cost is measured against. Its outputs are those
-// animated_model.frag reads.
+// matrix gl_InstanceID of the instanceWorlds texture buffer; each matrix is three RGBA32F texels,
+// its top three rows (the last row of an affine transform is 0, 0, 0, 1). The blend itself is the
+// single-character shader's (four bones' rows, the fourth weight recomputed so the weights sum to
+// one), stopping after the last non-zero weight. Compiled with PASS_THROUGH defined it skips the
+// palette and uses the bind pose, the baseline the skinning cost is measured against: same vertex
+// format, same world-matrix fetch and transform, same outputs (those animated_model.frag reads).
 
 uniform mat4 matVP;  // view * projection
 uniform mat4 matVI;  // view inverse: its last column is the eye position
@@ -27,14 +28,11 @@ out vec2 uv0;
 out float debugWeight;
 flat out vec3 eyePosition;
 
-mat4 FetchMatrix(samplerBuffer buffer, int matrix) {
-  int texel = matrix * 4;
-  return mat4(texelFetch(buffer, texel), texelFetch(buffer, texel + 1),
-              texelFetch(buffer, texel + 2), texelFetch(buffer, texel + 3));
-}
-
 void main() {
-  mat4 world = FetchMatrix(instanceWorlds, gl_InstanceID);
+  int worldRow = gl_InstanceID * 3;
+  vec4 world0 = texelFetch(instanceWorlds, worldRow);
+  vec4 world1 = texelFetch(instanceWorlds, worldRow + 1);
+  vec4 world2 = texelFetch(instanceWorlds, worldRow + 2);
 #ifdef PASS_THROUGH
   vec4 skinnedPosition = vec4(inPosition, 1.0);
   vec3 skinnedNormal = inNormal;
@@ -43,16 +41,29 @@ void main() {
   int last = bonesPerInstance - 1;
   vec4 weights = inBoneWeights;
   weights.w = 1.0 - weights.x - weights.y - weights.z;
-  mat4 skin = weights.x * FetchMatrix(bonePalette, base + clamp(inBoneIndices.x, 0, last)) +
-              weights.y * FetchMatrix(bonePalette, base + clamp(inBoneIndices.y, 0, last)) +
-              weights.z * FetchMatrix(bonePalette, base + clamp(inBoneIndices.z, 0, last)) +
-              weights.w * FetchMatrix(bonePalette, base + clamp(inBoneIndices.w, 0, last));
-  vec4 skinnedPosition = skin * vec4(inPosition, 1.0);
-  vec3 skinnedNormal = mat3(skin) * inNormal;
+  ivec4 firstRows = (ivec4(base) + clamp(inBoneIndices, ivec4(0), ivec4(last))) * 3;
+  // Influences after the last non-zero weight are skipped (the CPU reference skips zero weights
+  // too). A loop, not branches: llvmpipe runs both sides of a branch, but leaves a loop once every
+  // lane is done, and on a GPU a rigid part's vertices all stop after one bone.
+  int influences = weights.w != 0.0 ? 4 : weights.z != 0.0 ? 3 : weights.y != 0.0 ? 2 : 1;
+  vec4 row0 = vec4(0.0), row1 = vec4(0.0), row2 = vec4(0.0);
+  for (int i = 0; i < influences; ++i) {
+    int first = firstRows[i];
+    row0 += weights[i] * texelFetch(bonePalette, first);
+    row1 += weights[i] * texelFetch(bonePalette, first + 1);
+    row2 += weights[i] * texelFetch(bonePalette, first + 2);
+  }
+  vec4 bindPosition = vec4(inPosition, 1.0);
+  vec4 skinnedPosition = vec4(dot(row0, bindPosition), dot(row1, bindPosition),
+                              dot(row2, bindPosition), 1.0);
+  vec3 skinnedNormal =
+      vec3(dot(row0.xyz, inNormal), dot(row1.xyz, inNormal), dot(row2.xyz, inNormal));
 #endif
-  vec4 position = world * skinnedPosition;
+  vec4 position = vec4(dot(world0, skinnedPosition), dot(world1, skinnedPosition),
+                       dot(world2, skinnedPosition), 1.0);
   worldPosition = position.xyz;
-  worldNormal = mat3(world) * skinnedNormal;
+  worldNormal = vec3(dot(world0.xyz, skinnedNormal), dot(world1.xyz, skinnedNormal),
+                     dot(world2.xyz, skinnedNormal));
   uv0 = inUv0;
   eyePosition = matVI[3].xyz;
   debugWeight = 0.0;

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/graphics/affine_rows.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/palette_limit.h"
 
@@ -27,12 +28,14 @@ AnimatedModelEffect::AnimatedModelEffect()
       worldViewProjection_(program_.Location("matWVP")),
       paletteSampler_(program_.Location("bonePalette")),
       paletteBase_(program_.Location("paletteBase")),
-      debugBone_(program_.Location("debugBone")) {
+      debugBone_(program_.Location("debugBone")),
+      paletteRows_(kAffineRowsPerMatrix * kMaxPaletteBones) {
   // An identity palette until the first upload, so a stray draw shows the bind pose.
   const std::vector<glm::mat4> identity(kMaxPaletteBones, glm::mat4(1.0f));
+  ToAffineRows(identity.data(), identity.size(), paletteRows_.data());
   glGenBuffers(1, &paletteBuffer_);
   glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer_);
-  glBufferData(GL_TEXTURE_BUFFER, sizeof(glm::mat4) * identity.size(), identity.data(),
+  glBufferData(GL_TEXTURE_BUFFER, sizeof(glm::vec4) * paletteRows_.size(), paletteRows_.data(),
                GL_DYNAMIC_DRAW);
   glGenTextures(1, &paletteTexture_);
   glBindTexture(GL_TEXTURE_BUFFER, paletteTexture_);
@@ -73,8 +76,10 @@ void AnimatedModelEffect::SetBonePalette(const glm::mat4* palette, size_t count)
     throw std::length_error("bone palette of " + std::to_string(count) + " matrices exceeds the " +
                             std::to_string(kMaxPaletteBones) + "-bone limit");
   }
+  ToAffineRows(palette, count, paletteRows_.data());
   glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer_);
-  glBufferSubData(GL_TEXTURE_BUFFER, 0, sizeof(glm::mat4) * count, palette);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, sizeof(glm::vec4) * kAffineRowsPerMatrix * count,
+                  paletteRows_.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
   ++paletteUploads_;
 }

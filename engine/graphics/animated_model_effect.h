@@ -5,11 +5,13 @@
 //
 // Uniform locations are cached once. Matrices are set individually and marked dirty; Apply()
 // derives matWV, matWVP and matVI and uploads only what changed since the last Apply(). The bone
-// palette goes into a texture buffer (four RGBA32F texels per bone) with one upload per draw of a
-// model, however many parts the model has. Its capacity is kMaxPaletteBones (palette_limit.h), the
-// same number the GLSL is compiled with.
+// palette goes into a texture buffer as affine rows (affine_rows.h: three RGBA32F texels per bone,
+// converted into a staging array allocated once) with one upload per draw of a model, however many
+// parts the model has. Its capacity is kMaxPaletteBones (palette_limit.h), the same number the GLSL
+// is compiled with.
 
 #include <cstddef>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -29,7 +31,7 @@ class AnimatedModelEffect {
   void SetView(const glm::mat4& view);
   void SetProjection(const glm::mat4& projection);
   // Uploads `count` palette matrices (count <= kMaxPaletteBones; more is a programming error and
-  // throws). Call once per model draw.
+  // throws). They must be affine: the last row is not uploaded. Call once per model draw.
   void SetBonePalette(const glm::mat4* palette, size_t count);
   // -1 turns the weight heatmap off; otherwise pixels show how much `bone` moves them.
   void SetDebugBone(int bone);
@@ -47,6 +49,7 @@ class AnimatedModelEffect {
   int paletteSampler_, paletteBase_, debugBone_;
   unsigned paletteBuffer_ = 0;
   unsigned paletteTexture_ = 0;
+  std::vector<glm::vec4> paletteRows_;  // kMaxPaletteBones matrices of affine rows, reused
   glm::mat4 worldMatrix_{1.0f}, viewMatrix_{1.0f}, projectionMatrix_{1.0f};
   bool worldDirty_ = true, viewDirty_ = true, projectionDirty_ = true;
   int debugBoneValue_ = -1;

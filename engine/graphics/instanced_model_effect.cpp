@@ -6,6 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/graphics/affine_rows.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/palette_limit.h"
@@ -25,8 +26,11 @@ std::vector<std::string> Defines(InstancedSkinning skinning) {
 void MakeTextureBuffer(unsigned* buffer, unsigned* texture) {
   glGenBuffers(1, buffer);
   glBindBuffer(GL_TEXTURE_BUFFER, *buffer);
-  const glm::mat4 identity(1.0f);  // so a draw before the first upload reads something defined
-  glBufferData(GL_TEXTURE_BUFFER, sizeof(identity), &identity, GL_STREAM_DRAW);
+  // One identity matrix, so a draw before the first upload reads something defined.
+  glm::vec4 identity[kAffineRowsPerMatrix];
+  const glm::mat4 matrix(1.0f);
+  ToAffineRows(&matrix, 1, identity);
+  glBufferData(GL_TEXTURE_BUFFER, sizeof(identity), identity, GL_STREAM_DRAW);
   glGenTextures(1, texture);
   glBindTexture(GL_TEXTURE_BUFFER, *texture);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, *buffer);
@@ -44,7 +48,7 @@ InstancedModelEffect::InstancedModelEffect(InstancedSkinning skinning)
       debugBone_(program_.Location("debugBone")) {
   MakeTextureBuffer(&paletteBuffer_, &paletteTexture_);
   MakeTextureBuffer(&worldBuffer_, &worldTexture_);
-  paletteCapacity_ = worldCapacity_ = sizeof(glm::mat4);
+  paletteCapacity_ = worldCapacity_ = sizeof(glm::vec4) * kAffineRowsPerMatrix;
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
   maxTexels_ = maxTexels > 0 ? static_cast<size_t>(maxTexels) : 65536;  // GL 3.3's minimum
@@ -83,7 +87,9 @@ void InstancedModelEffect::Apply() {
 }
 
 size_t InstancedModelEffect::MaxInstancesPerBatch(size_t bonesPerInstance) const {
-  const size_t texelsPerInstance = 4 * (bonesPerInstance > 0 ? bonesPerInstance : 1);
+  // The palette needs more texels than the one world matrix whenever there is at least one bone.
+  const size_t texelsPerInstance =
+      kAffineRowsPerMatrix * (bonesPerInstance > 0 ? bonesPerInstance : 1);
   const size_t perBatch = maxTexels_ / texelsPerInstance;
   return perBatch > 0 ? perBatch : 1;
 }
@@ -99,9 +105,20 @@ void InstancedModelEffect::Upload(unsigned buffer, size_t* capacity, const void*
 }
 
 void InstancedModelEffect::UploadBatch(size_t first, size_t batch) {
-  Upload(paletteBuffer_, &paletteCapacity_, palettes_ + first * bonesPerInstanceValue_,
-         sizeof(glm::mat4) * batch * bonesPerInstanceValue_);
-  Upload(worldBuffer_, &worldCapacity_, worlds_ + first, sizeof(glm::mat4) * batch);
+  const size_t matrices = batch * bonesPerInstanceValue_;
+  // Grows only for a batch larger than any before; resize keeps the old storage otherwise.
+  if (paletteRows_.size() < kAffineRowsPerMatrix * matrices) {
+    paletteRows_.resize(kAffineRowsPerMatrix * matrices);
+  }
+  if (worldRows_.size() < kAffineRowsPerMatrix * batch) {
+    worldRows_.resize(kAffineRowsPerMatrix * batch);
+  }
+  ToAffineRows(palettes_ + first * bonesPerInstanceValue_, matrices, paletteRows_.data());
+  ToAffineRows(worlds_ + first, batch, worldRows_.data());
+  Upload(paletteBuffer_, &paletteCapacity_, paletteRows_.data(),
+         sizeof(glm::vec4) * kAffineRowsPerMatrix * matrices);
+  Upload(worldBuffer_, &worldCapacity_, worldRows_.data(),
+         sizeof(glm::vec4) * kAffineRowsPerMatrix * batch);
   ++uploads_;
 }
 

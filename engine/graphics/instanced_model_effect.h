@@ -5,6 +5,9 @@
 // Per frame, SetInstances() uploads the crowd's palettes (instance i's bonesPerInstance matrices
 // follow instance i - 1's) into one texture buffer and the world matrices into a second, each
 // once, by orphaning the buffer and writing it whole, so the GPU never waits on last frame's data.
+// Both go up as affine rows (affine_rows.h, three RGBA32F texels per matrix), converted into
+// staging arrays that only grow when a batch is larger than any before, so a steady crowd
+// allocates nothing per frame.
 // The vertex stage (shaders/animated_model_instanced.vert) finds its character's palette and world
 // matrix through gl_InstanceID; the pixel stage is the single-character effect's
 // animated_model.frag, so both paths light alike. When a crowd's palettes exceed the GPU's texture
@@ -12,6 +15,7 @@
 // batch by batch. The single-character AnimatedModelEffect is unchanged; this is a second path.
 
 #include <cstddef>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -40,7 +44,8 @@ class InstancedModelEffect {
   void Apply();
 
   // Takes this frame's instances: palettes holds count * bonesPerInstance matrices, worlds count
-  // matrices; both must stay valid until the frame's last Draw(). Uploads them once, now, when they
+  // matrices, all affine (their last rows are not uploaded); both must stay valid until the frame's
+  // last Draw(). Uploads them once, now, when they
   // fit one batch (otherwise each Draw() uploads batch by batch). Throws std::length_error when
   // bonesPerInstance exceeds kMaxPaletteBones.
   void SetInstances(const glm::mat4* palettes, size_t bonesPerInstance, const glm::mat4* worlds,
@@ -70,6 +75,7 @@ class InstancedModelEffect {
   unsigned worldBuffer_ = 0, worldTexture_ = 0;
   size_t paletteCapacity_ = 0, worldCapacity_ = 0;  // bytes
   size_t maxTexels_ = 0;
+  std::vector<glm::vec4> paletteRows_, worldRows_;  // staging for the affine-row uploads
   glm::mat4 viewMatrix_{1.0f}, projectionMatrix_{1.0f};
   bool cameraDirty_ = true;
   const glm::mat4* palettes_ = nullptr;
