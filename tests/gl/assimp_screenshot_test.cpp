@@ -37,21 +37,12 @@ TEST_P(AssimpScreenshot, MatchesGolden) {
     GTEST_SKIP() << "Assimp test model " << path
                  << " not found (install assimp-testmodels, see tools/setup.sh)";
   }
-  engine::DeviceSettings settings;
-  settings.backend = std::get<1>(GetParam());
-  settings.headless = true;
-  settings.width = 256;
-  settings.height = 256;
-  auto device = engine::GraphicsDevice::Create(settings);
   testing_support::PoseRequest request;
   request.model = std::make_shared<const engine::ModelData>(pipeline::CompileModel(path));
   request.clip = c.clip;
   request.time = c.time;
-  const engine::Image image = testing_support::RenderPosedModel(*device, request);
-  engine::SavePng(image,
-                  testing_support::TestOutputPath(std::string(c.name) + "_" +
-                                                  engine::BackendName(settings.backend) + ".png"));
-  EXPECT_EQ(testing_support::CheckGolden(image, c.name), "");
+  EXPECT_EQ(testing_support::RenderPosedAndCheckGolden(request, std::get<1>(GetParam()), c.name),
+            "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Assimp, AssimpScreenshot,

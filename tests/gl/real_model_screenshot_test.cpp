@@ -40,21 +40,13 @@ class HeroScreenshot : public ::testing::TestWithParam<std::tuple<const char*, e
 
 TEST_P(HeroScreenshot, MatchesGolden) {
   engine::ContentManager content(WALKER_CONTENT_DIR);
-  engine::DeviceSettings settings;
-  settings.backend = std::get<1>(GetParam());
-  settings.headless = true;
-  settings.width = 256;
-  settings.height = 256;
-  auto device = engine::GraphicsDevice::Create(settings);
   testing_support::PoseRequest request;
   request.model = content.Load<engine::ModelData>("hero");
   request.clip = std::get<0>(GetParam());
   request.time = 0.3f;
-  const engine::Image image = testing_support::RenderPosedModel(*device, request);
-  const std::string name = std::string("hero_") + request.clip;
-  engine::SavePng(image, testing_support::TestOutputPath(
-                             name + "_" + engine::BackendName(settings.backend) + ".png"));
-  EXPECT_EQ(testing_support::CheckGolden(image, name), "");
+  EXPECT_EQ(testing_support::RenderPosedAndCheckGolden(request, std::get<1>(GetParam()),
+                                                       std::string("hero_") + request.clip),
+            "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Content, HeroScreenshot,
@@ -74,22 +66,13 @@ TEST_P(RealModelScreenshot, MatchesGolden) {
     GTEST_SKIP() << "test model " << c.file << " not found in " << WALKER_SHARED_ASSETS
                  << " (the shared assets folder is absent)";
   }
-  engine::DeviceSettings settings;
-  settings.backend = std::get<1>(GetParam());
-  settings.headless = true;
-  settings.width = 256;
-  settings.height = 256;
-  auto device = engine::GraphicsDevice::Create(settings);
   testing_support::PoseRequest request;
   request.model = Compile(c.file);
   request.clip = c.clip;
   request.time = c.time;
   if (c.propFile) request.props.push_back({Compile(c.propFile), c.propBone});
-  const engine::Image image = testing_support::RenderPosedModel(*device, request);
-  engine::SavePng(image,
-                  testing_support::TestOutputPath(std::string(c.name) + "_" +
-                                                  engine::BackendName(settings.backend) + ".png"));
-  EXPECT_EQ(testing_support::CheckGolden(image, c.name), "");
+  EXPECT_EQ(testing_support::RenderPosedAndCheckGolden(request, std::get<1>(GetParam()), c.name),
+            "");
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, RealModelScreenshot,

@@ -27,4 +27,10 @@ struct PoseRequest {
 // Draws into the device's current target and returns the pixels.
 engine::Image RenderPosedModel(engine::GraphicsDevice& device, const PoseRequest& request);
 
+// The screenshot tests' common step: renders `request` at 256x256 on a headless `backend`, saves
+// it as build/test-output/NAME_BACKEND.png, and compares it with the golden NAME. Returns "" on a
+// match, else CheckGolden()'s description of the failure.
+std::string RenderPosedAndCheckGolden(const PoseRequest& request, engine::Backend backend,
+                                      const std::string& name);
+
 }  // namespace testing_support
