@@ -13,6 +13,7 @@
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/palette_limit.h"
 #include "engine/graphics/static_model_effect.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/synthetic_models.h"
 
@@ -89,23 +90,10 @@ engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData&
   return device.ReadPixels();
 }
 
-// Fraction of pixels that are not the clear colour.
-double CoveredFraction(const engine::Image& image) {
-  size_t covered = 0;
-  for (size_t i = 0; i < image.rgba.size(); i += 4)
-    covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
-  return static_cast<double>(covered) / (image.rgba.size() / 4);
-}
-
 class AnimatedEffect : public ::testing::TestWithParam<engine::Backend> {
  protected:
   std::unique_ptr<engine::GraphicsDevice> MakeDevice() {
-    engine::DeviceSettings settings;
-    settings.backend = GetParam();
-    settings.headless = true;
-    settings.width = kWidth;
-    settings.height = kHeight;
-    return engine::GraphicsDevice::Create(settings);
+    return testing_support::MakeHeadlessDevice(GetParam(), kWidth, kHeight);
   }
 };
 
@@ -126,7 +114,7 @@ TEST_P(AnimatedEffect, ChainOf240BonesMatchesCpuSkinning) {
 
   // The curled tube covers a good part of the frame, and the last bones moved: the top of the
   // straight bind-pose tube (x = 0, y = 4.8 m) is far from the curled one.
-  EXPECT_GT(CoveredFraction(gpu), 0.05);
+  EXPECT_GT(testing_support::CoveredFraction(gpu), 0.05);
   const testing_support::Tolerance tolerance{24, 0.005};
   const auto result = testing_support::CompareImages(gpu, cpu, tolerance);
   EXPECT_TRUE(result.Passed(tolerance))

@@ -18,6 +18,7 @@
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/instanced_model_effect.h"
 #include "engine/graphics/palette_limit.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/synthetic_models.h"
 #if __has_include("tools/pipeline/pipeline.h")
@@ -79,22 +80,10 @@ engine::Image DrawInstanced(engine::GraphicsDevice& device, const CrowdFrame& fr
   return device.ReadPixels();
 }
 
-double CoveredFraction(const engine::Image& image) {
-  size_t covered = 0;
-  for (size_t i = 0; i < image.rgba.size(); i += 4)
-    covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
-  return static_cast<double>(covered) / (image.rgba.size() / 4);
-}
-
 class CrowdInstanced : public ::testing::TestWithParam<engine::Backend> {
  protected:
   std::unique_ptr<engine::GraphicsDevice> MakeDevice() {
-    engine::DeviceSettings settings;
-    settings.backend = GetParam();
-    settings.headless = true;
-    settings.width = kWidth;
-    settings.height = kHeight;
-    return engine::GraphicsDevice::Create(settings);
+    return testing_support::MakeHeadlessDevice(GetParam(), kWidth, kHeight);
   }
 
   // Draws both ways, saves both, and checks they agree and that the instances differ.
@@ -110,7 +99,7 @@ class CrowdInstanced : public ::testing::TestWithParam<engine::Backend> {
                     testing_support::TestOutputPath(name + "_instanced_" + backend + ".png"));
 
     EXPECT_EQ(drawCalls, frame.model->parts.size()) << "one draw call per part for the crowd";
-    EXPECT_GT(CoveredFraction(instanced), 0.03);
+    EXPECT_GT(testing_support::CoveredFraction(instanced), 0.03);
     const testing_support::Tolerance tolerance{24, 0.003};
     const auto result = testing_support::CompareImages(instanced, reference, tolerance);
     EXPECT_TRUE(result.Passed(tolerance))

@@ -13,17 +13,13 @@
 #include "engine/graphics/primitives.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/texture2d.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 
 namespace {
 
 engine::Image RenderStaticScene(engine::Backend backend) {
-  engine::DeviceSettings settings;
-  settings.backend = backend;
-  settings.headless = true;
-  settings.width = 320;
-  settings.height = 240;
-  auto device = engine::GraphicsDevice::Create(settings);
+  auto device = testing_support::MakeHeadlessDevice(backend, 320, 240);
   engine::Image image;
   {
     engine::StaticModelEffect effect;
@@ -92,11 +88,7 @@ TEST(StaticSceneScreenshot, EglAndOsmesaAgree) {
 }
 
 TEST(GraphicsDevice, ReadPixelsIsTopRowFirst) {
-  engine::DeviceSettings settings;
-  settings.headless = true;
-  settings.width = 16;
-  settings.height = 8;
-  auto device = engine::GraphicsDevice::Create(settings);
+  auto device = testing_support::MakeHeadlessDevice(engine::Backend::kAuto, 16, 8);
   device->BeginFrame();
   glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);

@@ -41,6 +41,13 @@ ComparisonResult CompareImages(const engine::Image& actual, const engine::Image&
   return result;
 }
 
+double CoveredFraction(const engine::Image& image) {
+  size_t covered = 0;
+  for (size_t i = 0; i < image.rgba.size(); i += 4)
+    covered += image.rgba[i] > 30 || image.rgba[i + 1] > 30;
+  return static_cast<double>(covered) / (image.rgba.size() / 4);
+}
+
 std::string TestOutputPath(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(WALKER_BINARY_DIR) / "test-output";
   std::filesystem::create_directories(dir);

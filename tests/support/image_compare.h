@@ -34,6 +34,10 @@ ComparisonResult CompareImages(const engine::Image& actual, const engine::Image&
 std::string CheckGolden(const engine::Image& actual, const std::string& name,
                         const Tolerance& tolerance = {});
 
+// Fraction of pixels brighter than a dark clear colour in red or green: how much of the frame a
+// model covers.
+double CoveredFraction(const engine::Image& image);
+
 // Where tests write their images: build/test-output/<name>.
 std::string TestOutputPath(const std::string& name);
 

@@ -7,6 +7,7 @@
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/posed_model_renderer.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 
 namespace testing_support {
@@ -48,12 +49,7 @@ engine::Image RenderPosedModel(engine::GraphicsDevice& device, const PoseRequest
 
 std::string RenderPosedAndCheckGolden(const PoseRequest& request, engine::Backend backend,
                                       const std::string& name) {
-  engine::DeviceSettings settings;
-  settings.backend = backend;
-  settings.headless = true;
-  settings.width = 256;
-  settings.height = 256;
-  auto device = engine::GraphicsDevice::Create(settings);
+  auto device = MakeHeadlessDevice(backend, 256, 256);
   const engine::Image image = RenderPosedModel(*device, request);
   engine::SavePng(image, TestOutputPath(name + "_" + engine::BackendName(backend) + ".png"));
   return CheckGolden(image, name);
