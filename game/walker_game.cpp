@@ -372,7 +372,7 @@ void WalkerGame::DrawCharacters(const engine::Camera& camera) {
     crowdEffect_->SetView(camera.View());
     crowdEffect_->SetProjection(camera.Projection());
     crowdEffect_->Apply();
-    crowdEffect_->Lighting().SetLights(lights_, camera.position);
+    crowdEffect_->SetLights(lights_, camera.position);
     crowdEffect_->Draw(*gpuModel_);
   }
   if (teaching_.Active()) {

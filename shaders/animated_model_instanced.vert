@@ -4,11 +4,21 @@
 // gl_InstanceID picks the character. Its palette is bonesPerInstance matrices starting at matrix
 // gl_InstanceID * bonesPerInstance of the bonePalette texture buffer, and its world matrix is
 // matrix gl_InstanceID of the instanceWorlds texture buffer; each matrix is three RGBA32F texels,
-// its top three rows (the last row of an affine transform is 0, 0, 0, 1). The blend itself is the
-// single-character shader's (four bones' rows, the fourth weight recomputed so the weights sum to
-// one), stopping after the last non-zero weight. Compiled with PASS_THROUGH defined it skips the
-// palette and uses the bind pose, the baseline the skinning cost is measured against: same vertex
-// format, same world-matrix fetch and transform, same outputs (those animated_model.frag reads).
+// its top three rows (the last row of an affine transform is 0, 0, 0, 1).
+//
+// SKIN_INFLUENCES (1, 2 or 4) is the blend width of the variant, chosen per mesh part by the effect
+// (engine/graphics/skin_influences.h): 4 is the single-character shader's blend (four bones' rows,
+// the fourth weight recomputed so the weights sum to one); 2 and 1 serve parts whose further
+// weights are all exactly zero, so they give the four-bone result while fetching fewer rows. The
+// width is a compile-time constant because a software rasterizer runs every unrolled influence
+// for every vertex, and a data-dependent loop costs more still (both measured, docs/crowds.md).
+// Compiled with PASS_THROUGH defined it skips the palette and uses the bind pose, the baseline
+// the skinning cost is measured against: same vertex format, same world-matrix fetch and
+// transform, same outputs (those animated_model.frag reads).
+
+#ifndef SKIN_INFLUENCES
+#define SKIN_INFLUENCES 4
+#endif
 
 uniform mat4 matVP;  // view * projection
 uniform mat4 matVI;  // view inverse: its last column is the eye position
@@ -39,20 +49,25 @@ void main() {
 #else
   int base = gl_InstanceID * bonesPerInstance;
   int last = bonesPerInstance - 1;
-  vec4 weights = inBoneWeights;
-  weights.w = 1.0 - weights.x - weights.y - weights.z;
   ivec4 firstRows = (ivec4(base) + clamp(inBoneIndices, ivec4(0), ivec4(last))) * 3;
-  // Influences after the last non-zero weight are skipped (the CPU reference skips zero weights
-  // too). A loop, not branches: llvmpipe runs both sides of a branch, but leaves a loop once every
-  // lane is done, and on a GPU a rigid part's vertices all stop after one bone.
-  int influences = weights.w != 0.0 ? 4 : weights.z != 0.0 ? 3 : weights.y != 0.0 ? 2 : 1;
+#if SKIN_INFLUENCES == 1
+  // Every vertex of the part hangs on one bone with weight exactly 1.
+  vec4 row0 = texelFetch(bonePalette, firstRows.x);
+  vec4 row1 = texelFetch(bonePalette, firstRows.x + 1);
+  vec4 row2 = texelFetch(bonePalette, firstRows.x + 2);
+#else
+  vec4 weights = inBoneWeights;
+#if SKIN_INFLUENCES == 4
+  weights.w = 1.0 - weights.x - weights.y - weights.z;
+#endif
   vec4 row0 = vec4(0.0), row1 = vec4(0.0), row2 = vec4(0.0);
-  for (int i = 0; i < influences; ++i) {
+  for (int i = 0; i < SKIN_INFLUENCES; ++i) {
     int first = firstRows[i];
     row0 += weights[i] * texelFetch(bonePalette, first);
     row1 += weights[i] * texelFetch(bonePalette, first + 1);
     row2 += weights[i] * texelFetch(bonePalette, first + 2);
   }
+#endif
   vec4 bindPosition = vec4(inPosition, 1.0);
   vec4 skinnedPosition = vec4(dot(row0, bindPosition), dot(row1, bindPosition),
                               dot(row2, bindPosition), 1.0);

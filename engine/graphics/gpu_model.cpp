@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "engine/graphics/gl.h"
+#include "engine/graphics/skin_influences.h"
 
 namespace engine {
 
@@ -45,7 +46,8 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
   if (materials_.empty()) materials_.push_back(Material{});
   for (const MeshPart& part : model.parts) {
     const uint32_t material = part.material < materials_.size() ? part.material : 0;
-    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material});
+    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material,
+                      PartSkinVariant(model, part)});
   }
 }
 
@@ -60,9 +62,12 @@ void GpuModel::Draw(AnimatedModelEffect& effect) const {
   }
 }
 
-size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instances) const {
+size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instances,
+                               int skinVariant) const {
   mesh_->Bind();
+  size_t draws = 0;
   for (const Part& part : parts_) {
+    if (skinVariant != 0 && part.skinVariant != skinVariant) continue;
     const Material& material = materials_[part.material];
     lighting.SetMaterial(material.light);
     lighting.SetTexture(material.texture, material.uvTile);
@@ -70,8 +75,15 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
         GL_TRIANGLES, static_cast<GLsizei>(part.indexCount), GL_UNSIGNED_INT,
         reinterpret_cast<const void*>(static_cast<size_t>(part.firstIndex) * sizeof(uint32_t)),
         static_cast<GLsizei>(instances), static_cast<GLint>(part.firstVertex));
+    ++draws;
   }
-  return parts_.size();
+  return draws;
+}
+
+size_t GpuModel::PartsWithSkinVariant(int skinVariant) const {
+  size_t count = 0;
+  for (const Part& part : parts_) count += part.skinVariant == skinVariant ? 1 : 0;
+  return count;
 }
 
 void GpuModel::DrawGeometry() const {

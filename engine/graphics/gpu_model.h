@@ -4,7 +4,9 @@
 // One MeshBuffer holds every vertex and index of the model; each MeshPart is drawn with its
 // material's LightMaterial values and texture. A material whose texture is missing or undecodable
 // gets the engine's magenta checker and a warning naming it, so the problem shows instead of
-// hiding. The bone palette is the caller's business: set it on the effect before Draw().
+// hiding. Each part also records its skin variant (skin_influences.h), the blend width the
+// instanced effect draws it with. The bone palette is the caller's business: set it on the effect
+// before Draw().
 
 #include <memory>
 #include <string>
@@ -26,9 +28,13 @@ class GpuModel {
 
   // Draws every part with `effect`, whose camera, lights and palette are already set.
   void Draw(AnimatedModelEffect& effect) const;
-  // Draws every part `instances` times, one instanced draw per part, setting each part's material
-  // through `lighting` (the instanced crowd effect, whose program is current). Returns the draws.
-  size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances) const;
+  // Draws every part whose skin variant is `skinVariant` (0: every part) `instances` times, one
+  // instanced draw per part, setting each part's material through `lighting` (the instanced crowd
+  // effect's, whose program is current). Returns the draws.
+  size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances,
+                       int skinVariant = 0) const;
+  // How many parts use each skin variant: PartsWithSkinVariant(1) are the rigid ones.
+  size_t PartsWithSkinVariant(int skinVariant) const;
   // Draws the parts with whatever program and material are current (debug passes).
   void DrawGeometry() const;
 
@@ -42,6 +48,7 @@ class GpuModel {
   };
   struct Part {
     uint32_t firstIndex, indexCount, firstVertex, material;
+    int skinVariant;  // 1, 2 or 4 bones blended per vertex
   };
   std::unique_ptr<MeshBuffer> mesh_;
   std::vector<std::unique_ptr<Texture2D>> textures_;

@@ -10,6 +10,7 @@
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/palette_limit.h"
+#include "engine/graphics/skin_influences.h"
 
 namespace engine {
 namespace {
@@ -18,9 +19,9 @@ namespace {
 constexpr int kPaletteTextureUnit = 1;
 constexpr int kWorldTextureUnit = 2;
 
-std::vector<std::string> Defines(InstancedSkinning skinning) {
+std::vector<std::string> Defines(InstancedSkinning skinning, int skinVariant) {
   if (skinning == InstancedSkinning::kPassThrough) return {"PASS_THROUGH 1"};
-  return {};
+  return {"SKIN_INFLUENCES " + std::to_string(skinVariant == 0 ? 4 : skinVariant)};
 }
 
 void MakeTextureBuffer(unsigned* buffer, unsigned* texture) {
@@ -39,23 +40,32 @@ void MakeTextureBuffer(unsigned* buffer, unsigned* texture) {
 
 }  // namespace
 
-InstancedModelEffect::InstancedModelEffect(InstancedSkinning skinning)
-    : program_("animated_model_instanced.vert", "animated_model.frag", Defines(skinning)),
-      lighting_(program_),
-      viewProjection_(program_.Location("matVP")),
-      viewInverse_(program_.Location("matVI")),
-      bonesPerInstance_(program_.Location("bonesPerInstance")),
-      debugBone_(program_.Location("debugBone")) {
+InstancedModelEffect::Variant::Variant(InstancedSkinning skinning, int variant)
+    : skinVariant(variant),
+      program("animated_model_instanced.vert", "animated_model.frag", Defines(skinning, variant)),
+      lighting(program),
+      viewProjection(program.Location("matVP")),
+      viewInverse(program.Location("matVI")),
+      bonesPerInstance(program.Location("bonesPerInstance")) {
+  program.Use();
+  glUniform1i(program.Location("bonePalette"), kPaletteTextureUnit);
+  glUniform1i(program.Location("instanceWorlds"), kWorldTextureUnit);
+  glUniform1i(program.Location("debugBone"), -1);  // animated_model.frag's heatmap stays off
+}
+
+InstancedModelEffect::InstancedModelEffect(InstancedSkinning skinning) {
+  if (skinning == InstancedSkinning::kSkinned) {
+    for (int variant : kSkinVariants)
+      variants_.push_back(std::make_unique<Variant>(skinning, variant));
+  } else {
+    variants_.push_back(std::make_unique<Variant>(skinning, 0));
+  }
   MakeTextureBuffer(&paletteBuffer_, &paletteTexture_);
   MakeTextureBuffer(&worldBuffer_, &worldTexture_);
   paletteCapacity_ = worldCapacity_ = sizeof(glm::vec4) * kAffineRowsPerMatrix;
   GLint maxTexels = 0;
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
   maxTexels_ = maxTexels > 0 ? static_cast<size_t>(maxTexels) : 65536;  // GL 3.3's minimum
-  program_.Use();
-  glUniform1i(program_.Location("bonePalette"), kPaletteTextureUnit);
-  glUniform1i(program_.Location("instanceWorlds"), kWorldTextureUnit);
-  glUniform1i(debugBone_, -1);  // animated_model.frag's heatmap stays off
 }
 
 InstancedModelEffect::~InstancedModelEffect() {
@@ -76,13 +86,22 @@ void InstancedModelEffect::SetProjection(const glm::mat4& projection) {
 }
 
 void InstancedModelEffect::Apply() {
-  program_.Use();
   if (cameraDirty_) {
     const glm::mat4 viewProjection = projectionMatrix_ * viewMatrix_;
     const glm::mat4 viewInverse = glm::inverse(viewMatrix_);
-    glUniformMatrix4fv(viewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniformMatrix4fv(viewInverse_, 1, GL_FALSE, glm::value_ptr(viewInverse));
+    for (const auto& variant : variants_) {
+      variant->program.Use();
+      glUniformMatrix4fv(variant->viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+      glUniformMatrix4fv(variant->viewInverse, 1, GL_FALSE, glm::value_ptr(viewInverse));
+    }
     cameraDirty_ = false;
+  }
+}
+
+void InstancedModelEffect::SetLights(const SceneLights& lights, const glm::vec3& eyePosition) {
+  for (const auto& variant : variants_) {
+    variant->program.Use();
+    variant->lighting.SetLights(lights, eyePosition);
   }
 }
 
@@ -145,13 +164,22 @@ void InstancedModelEffect::SetInstances(const glm::mat4* palettes, size_t bonesP
   if (uploaded_) UploadBatch(0, count);
 }
 
+void InstancedModelEffect::DrawParts(const GpuModel& model, size_t instances) {
+  for (const auto& variant : variants_) {
+    if (variant->skinVariant != 0 && model.PartsWithSkinVariant(variant->skinVariant) == 0)
+      continue;
+    variant->program.Use();
+    glUniform1i(variant->bonesPerInstance, static_cast<GLint>(bonesPerInstanceValue_));
+    drawCalls_ += model.DrawInstanced(variant->lighting, static_cast<uint32_t>(instances),
+                                      variant->skinVariant);
+  }
+}
+
 void InstancedModelEffect::Draw(const GpuModel& model) {
   if (count_ == 0) return;
-  program_.Use();
-  glUniform1i(bonesPerInstance_, static_cast<GLint>(bonesPerInstanceValue_));
   BindBuffers();
   if (uploaded_) {
-    drawCalls_ += model.DrawInstanced(lighting_, static_cast<uint32_t>(count_));
+    DrawParts(model, count_);
     return;
   }
   const size_t perBatch = MaxInstancesPerBatch(bonesPerInstanceValue_);
@@ -159,7 +187,7 @@ void InstancedModelEffect::Draw(const GpuModel& model) {
     const size_t batch = count_ - first < perBatch ? count_ - first : perBatch;
     UploadBatch(first, batch);
     BindBuffers();
-    drawCalls_ += model.DrawInstanced(lighting_, static_cast<uint32_t>(batch));
+    DrawParts(model, batch);
   }
 }
 

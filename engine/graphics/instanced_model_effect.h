@@ -10,11 +10,16 @@
 // allocates nothing per frame.
 // The vertex stage (shaders/animated_model_instanced.vert) finds its character's palette and world
 // matrix through gl_InstanceID; the pixel stage is the single-character effect's
-// animated_model.frag, so both paths light alike. When a crowd's palettes exceed the GPU's texture
-// buffer size, the instances are drawn in as many batches as needed, each Draw() then uploading
-// batch by batch. The single-character AnimatedModelEffect is unchanged; this is a second path.
+// animated_model.frag, so both paths light alike. The vertex stage is compiled once per skin
+// variant (1, 2 and 4 bones blended, skin_influences.h) and each part is drawn with the narrowest
+// one that gives its full result, so a rigid part skips the weights it does not have; parts are
+// drawn grouped by variant, each group with its own program. When a crowd's palettes exceed the
+// GPU's texture buffer size, the instances are drawn in as many batches as needed, each Draw()
+// then uploading batch by batch. The single-character AnimatedModelEffect is unchanged; this is a
+// second path.
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -26,7 +31,9 @@ namespace engine {
 
 class GpuModel;
 
-enum class InstancedSkinning { kSkinned, kPassThrough };
+// kSkinned: each part with its own skin variant. kFourBones: every part with the four-bone blend
+// (the general shader, for comparison). kPassThrough: no palette blend at all.
+enum class InstancedSkinning { kSkinned, kFourBones, kPassThrough };
 
 class InstancedModelEffect {
  public:
@@ -40,8 +47,10 @@ class InstancedModelEffect {
   void SetView(const glm::mat4& view);
   void SetProjection(const glm::mat4& projection);
 
-  // Makes the program current and uploads the camera when it changed. Set lights after this.
+  // Uploads the camera, when it changed, to every variant's program.
   void Apply();
+  // Sets the lights and the eye on every variant's program.
+  void SetLights(const SceneLights& lights, const glm::vec3& eyePosition);
 
   // Takes this frame's instances: palettes holds count * bonesPerInstance matrices, worlds count
   // matrices, all affine (their last rows are not uploaded); both must stay valid until the frame's
@@ -57,8 +66,6 @@ class InstancedModelEffect {
   void DrawInstances(const GpuModel& model, const glm::mat4* palettes, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
 
-  const LightingUniforms& Lighting() const { return lighting_; }
-  const ShaderProgram& Program() const { return program_; }
   size_t DrawCalls() const { return drawCalls_; }  // instanced draws issued so far, for tests
   size_t Uploads() const { return uploads_; }      // palette uploads so far, for tests
   size_t MaxInstancesPerBatch(size_t bonesPerInstance) const;
@@ -68,9 +75,18 @@ class InstancedModelEffect {
   void UploadBatch(size_t first, size_t batch);
   void BindBuffers();
 
-  ShaderProgram program_;
-  LightingUniforms lighting_;
-  int viewProjection_, viewInverse_, bonesPerInstance_, debugBone_;
+  // One compiled vertex stage and its uniform locations. skinVariant is the blend width of the
+  // parts it draws, 0 for every part.
+  struct Variant {
+    Variant(InstancedSkinning skinning, int skinVariant);
+    int skinVariant;
+    ShaderProgram program;
+    LightingUniforms lighting;
+    int viewProjection, viewInverse, bonesPerInstance;
+  };
+  void DrawParts(const GpuModel& model, size_t instances);
+
+  std::vector<std::unique_ptr<Variant>> variants_;
   unsigned paletteBuffer_ = 0, paletteTexture_ = 0;
   unsigned worldBuffer_ = 0, worldTexture_ = 0;
   size_t paletteCapacity_ = 0, worldCapacity_ = 0;  // bytes

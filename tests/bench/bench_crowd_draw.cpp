@@ -2,10 +2,12 @@
 // llvmpipe on a machine without a GPU), in one run:
 //   BM_CrowdDraw/instanced   one InstancedModelEffect draw per mesh part for the whole crowd;
 //   BM_CrowdDraw/each        one AnimatedModelEffect palette upload and draw per character;
-//   BM_VertexStage           the instanced skinning vertex shader against the same shader compiled
-//                            PASS_THROUGH (no palette blend), on the same instances and vertices,
-//                            with the rasterizer discarding everything so only vertex work counts;
-//   BM_FullFrame             the same pair with pixels drawn.
+//   BM_VertexStage           the instanced skinning vertex shader ("skinned": each part with its
+//                            skin variant; "four_bones": every part with the four-bone blend)
+//                            against the same shader compiled PASS_THROUGH (no palette blend), on
+//                            the same instances and vertices, with the rasterizer discarding
+//                            everything so only vertex work counts;
+//   BM_FullFrame             the same three with pixels drawn.
 // Each iteration clears, uploads the crowd's palettes and worlds, draws and waits (glFinish), so
 // the time is the frame's. Palettes are posed once (mixed clips and phases); posing is measured
 // by bench_crowd_update. Crowd sizes are 10, 50, 100, 200; --crowd_sizes=A,B,... replaces them
@@ -47,6 +49,7 @@ struct Bench {
   std::unique_ptr<engine::GpuModel> gpu;
   std::unique_ptr<engine::AnimatedModelEffect> single;
   std::unique_ptr<engine::InstancedModelEffect> skinned;
+  std::unique_ptr<engine::InstancedModelEffect> fourBones;
   std::unique_ptr<engine::InstancedModelEffect> passThrough;
   std::string error;
 };
@@ -75,6 +78,8 @@ Bench& Shared() {
     bench.gpu = std::make_unique<engine::GpuModel>(*bench.model, "robot.glb");
     bench.single = std::make_unique<engine::AnimatedModelEffect>();
     bench.skinned = std::make_unique<engine::InstancedModelEffect>();
+    bench.fourBones =
+        std::make_unique<engine::InstancedModelEffect>(engine::InstancedSkinning::kFourBones);
     bench.passThrough =
         std::make_unique<engine::InstancedModelEffect>(engine::InstancedSkinning::kPassThrough);
   } catch (const std::exception& failure) {
@@ -125,7 +130,7 @@ void DrawInstanced(engine::InstancedModelEffect& effect, const Bench& bench, con
   effect.SetView(scene.camera.View());
   effect.SetProjection(scene.camera.Projection());
   effect.Apply();
-  effect.Lighting().SetLights(scene.lights, scene.camera.position);
+  effect.SetLights(scene.lights, scene.camera.position);
   const engine::Crowd& crowd = *scene.crowd;
   effect.DrawInstances(*bench.gpu, crowd.Palettes(), crowd.BoneCount(), crowd.Worlds(),
                        crowd.Count());
@@ -144,7 +149,7 @@ void DrawEach(engine::AnimatedModelEffect& effect, const Bench& bench, const Sce
   }
 }
 
-enum Mode : int { kInstanced = 0, kEach = 1, kSkinned = 2, kPassThrough = 3 };
+enum Mode : int { kInstanced = 0, kEach = 1, kSkinned = 2, kFourBones = 3, kPassThrough = 4 };
 
 void Run(benchmark::State& state, Mode mode, bool discard) {
   Bench& bench = Shared();
@@ -163,6 +168,9 @@ void Run(benchmark::State& state, Mode mode, bool discard) {
       case kInstanced:
       case kSkinned:
         DrawInstanced(*bench.skinned, bench, scene);
+        break;
+      case kFourBones:
+        DrawInstanced(*bench.fourBones, bench, scene);
         break;
       case kPassThrough:
         DrawInstanced(*bench.passThrough, bench, scene);
@@ -221,13 +229,16 @@ int main(int argc, char** argv) {
   const Entry entries[] = {{"BM_CrowdDraw/instanced", kInstanced, false},
                            {"BM_CrowdDraw/each", kEach, false},
                            {"BM_VertexStage/skinned", kSkinned, true},
+                           {"BM_VertexStage/four_bones", kFourBones, true},
                            {"BM_VertexStage/pass_through", kPassThrough, true},
                            {"BM_FullFrame/skinned", kSkinned, false},
+                           {"BM_FullFrame/four_bones", kFourBones, false},
                            {"BM_FullFrame/pass_through", kPassThrough, false}};
   // Sizes outermost, so each instanced figure sits next to its baseline.
   for (int64_t size : sizes) {
     for (const Entry& entry : entries) {
-      const bool shaderPair = entry.mode == kSkinned || entry.mode == kPassThrough;
+      const bool shaderPair =
+          entry.mode == kSkinned || entry.mode == kFourBones || entry.mode == kPassThrough;
       if (shaderPair && size != sizes.back()) continue;  // the shader pair runs at the largest N
       benchmark::RegisterBenchmark(
           entry.name, [entry](benchmark::State& state) { Run(state, entry.mode, entry.discard); })

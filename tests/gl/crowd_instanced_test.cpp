@@ -64,14 +64,15 @@ engine::Image DrawPerCharacter(engine::GraphicsDevice& device, const CrowdFrame&
   return device.ReadPixels();
 }
 
-engine::Image DrawInstanced(engine::GraphicsDevice& device, const CrowdFrame& frame,
-                            const engine::GpuModel& gpu, size_t* drawCalls) {
-  engine::InstancedModelEffect effect;
+engine::Image DrawInstanced(
+    engine::GraphicsDevice& device, const CrowdFrame& frame, const engine::GpuModel& gpu,
+    size_t* drawCalls, engine::InstancedSkinning skinning = engine::InstancedSkinning::kSkinned) {
+  engine::InstancedModelEffect effect(skinning);
   ClearFrame(device);
   effect.SetView(frame.camera.View());
   effect.SetProjection(frame.camera.Projection());
   effect.Apply();
-  effect.Lighting().SetLights(frame.lights, frame.camera.position);
+  effect.SetLights(frame.lights, frame.camera.position);
   effect.DrawInstances(gpu, frame.palettes.data(), frame.bones, frame.worlds.data(),
                        frame.worlds.size());
   *drawCalls = effect.DrawCalls();
@@ -105,6 +106,16 @@ class CrowdInstanced : public ::testing::TestWithParam<engine::Backend> {
     EXPECT_TRUE(result.Passed(tolerance))
         << result.differentFraction * 100.0 << "% of pixels differ between the two paths";
 
+    // Each part's narrow skin variant gives the general four-bone blend's image: the weights it
+    // leaves out are exactly zero, so only rounding inside the GPU may differ.
+    const engine::Image fourBones =
+        DrawInstanced(*device, frame, gpu, &drawCalls, engine::InstancedSkinning::kFourBones);
+    EXPECT_EQ(drawCalls, frame.model->parts.size());
+    const testing_support::Tolerance rounding{2, 0.0005};
+    const auto variants = testing_support::CompareImages(instanced, fourBones, rounding);
+    EXPECT_TRUE(variants.Passed(rounding))
+        << variants.differentFraction * 100.0 << "% of pixels differ from the four-bone blend";
+
     // The instances' own palettes matter: every instance given instance 0's palette looks
     // different.
     CrowdFrame uniform = frame;
@@ -132,6 +143,11 @@ TEST_P(CrowdInstanced, ChainCrowdMatchesOneDrawPerCharacter) {
     frame.palettes.insert(frame.palettes.end(), palette.begin(), palette.end());
     frame.worlds.push_back(
         glm::translate(glm::mat4(1.0f), glm::vec3((i % 3 - 1) * 1.1f, 0, -(i / 3) * 1.2f)));
+  }
+  {
+    auto device = MakeDevice();
+    const engine::GpuModel gpu(model, "chain");
+    EXPECT_EQ(gpu.PartsWithSkinVariant(2), 1u) << "every ring is shared by two bones";
   }
   frame.camera.position = glm::vec3(0.0f, 1.2f, 4.5f);
   frame.camera.target = glm::vec3(0.0f, 0.8f, -0.6f);
@@ -161,6 +177,12 @@ TEST_P(CrowdInstanced, RobotCrowdMatchesOneDrawPerCharacter) {
   frame.bones = crowd.BoneCount();
   frame.palettes.assign(crowd.Palettes(), crowd.Palettes() + crowd.Count() * crowd.BoneCount());
   frame.worlds.assign(crowd.Worlds(), crowd.Worlds() + crowd.Count());
+  {
+    auto device = MakeDevice();
+    const engine::GpuModel gpu(*model, "robot.glb");
+    EXPECT_EQ(gpu.PartsWithSkinVariant(1), 15u) << "rigid parts take the one-bone variant";
+    EXPECT_EQ(gpu.PartsWithSkinVariant(4), 4u);
+  }
   frame.camera.position = glm::vec3(0.0f, 6.0f, 14.0f);
   frame.camera.target = glm::vec3(0.0f, 2.0f, -2.0f);
   frame.camera.aspect = static_cast<float>(kWidth) / kHeight;

@@ -52,6 +52,23 @@ TEST(ShaderValidation, EveryStageCompilesWithGlslang) {
   EXPECT_GE(stages, 4);
 }
 
+// The instanced crowd stage is compiled once per skin variant and once as the pass-through
+// baseline; each of those sources must compile too, not only the default one.
+TEST(ShaderValidation, EveryInstancedSkinVariantCompilesWithGlslang) {
+  if (!HasValidator()) GTEST_SKIP() << "glslangValidator not installed (Debian: glslang-tools)";
+  for (const char* define :
+       {"SKIN_INFLUENCES 1", "SKIN_INFLUENCES 2", "SKIN_INFLUENCES 4", "PASS_THROUGH 1"}) {
+    std::string label = define;
+    for (char& c : label) c = c == ' ' ? '_' : c;
+    const std::string path =
+        testing_support::TestOutputPath("composed_instanced_" + label + ".vert");
+    std::ofstream(path) << engine::ComposeShader("animated_model_instanced.vert", {define});
+    int code = 0;
+    const std::string output = RunCapture("glslangValidator -S vert " + path, &code);
+    EXPECT_EQ(code, 0) << define << ":\n" << engine::AnnotateShaderLog(output);
+  }
+}
+
 TEST(ShaderValidation, ComposedSourceCarriesTheEnginePaletteLimit) {
   const std::string source = engine::ComposeShader("animated_model.vert");
   EXPECT_EQ(source.rfind("#version 330 core\n", 0), 0u);
