@@ -3,7 +3,9 @@
 # usual sizes plus 1,000 and 10,000 robots (goal: 10,000 at 60 fps), and the CPU update benchmark.
 #
 # Usage: tools/gpu/crowd_check.sh [BUILD_DIR]
-#   BUILD_DIR  an existing build to use (default: build-gpu, configured and built here).
+#   BUILD_DIR    an existing build to use (default: build-gpu, configured and built here).
+#   CROWD_SIZES  the draw benchmark's crowd sizes (default 10,50,100,200,1000,10000); a small
+#                list such as CROWD_SIZES=10 makes a quick run of the whole script on any machine.
 # It needs the shared test assets (robot.glb) next to the repository, as the tests do. The NVIDIA
 # EGL vendor library is preferred when installed, so Mesa's software renderer is not picked by
 # mistake; the renderer actually used is printed in each benchmark's context ("renderer").
@@ -25,11 +27,24 @@ done
 command -v nvidia-smi >/dev/null && nvidia-smi --query-gpu=name,driver_version --format=csv,noheader
 
 echo "== draw: instanced vs one draw per character, skinning vs pass-through (EGL, 1280x720)"
-"$build/bin/bench_crowd_draw" --crowd_sizes=10,50,100,200,1000,10000 \
-  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_min_time=0.5
+draw_log="$(mktemp)"
+trap 'rm -f "$draw_log"' EXIT
+"$build/bin/bench_crowd_draw" --crowd_sizes="${CROWD_SIZES:-10,50,100,200,1000,10000}" \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_min_time=0.5 2>&1 |
+  tee "$draw_log"
 
 echo "== CPU update: 1,000 and 10,000 robots on 1 and 2 threads"
 "$build/bin/bench_crowd_update" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
-renderer_note="check the 'renderer' line above: it must name the NVIDIA GPU, not llvmpipe"
-echo "$renderer_note"
+# The goal, read from the instanced draw's median frame rate at the largest crowd size.
+largest="$(grep -o 'BM_CrowdDraw/instanced/N:[0-9]*/real_time_median' "$draw_log" | tail -n 1)"
+if [[ -n "$largest" ]]; then
+  fps="$(grep -F "$largest" "$draw_log" | grep -o 'fps=[0-9.]*' | cut -d= -f2)"
+  characters="$(echo "$largest" | sed 's/.*N:\([0-9]*\).*/\1/')"
+  verdict="$(awk -v f="$fps" -v n="$characters" 'BEGIN {
+    if (n < 10000) print "the goal is for 10,000 characters";
+    else print (f >= 60 ? "meets" : "misses") " the goal of 10,000 at 60 fps" }')"
+  echo "== $characters characters drawn instanced: $fps fps; $verdict"
+fi
+grep -m1 '^renderer' "$draw_log" || true
+echo "check the 'renderer' line: it must name the NVIDIA GPU, not llvmpipe"
