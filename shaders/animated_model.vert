@@ -38,8 +38,8 @@ void main() {
   vec4 weights = inBoneWeights;
   weights.w = 1.0 - weights.x - weights.y - weights.z;
   // Influences after the last non-zero weight are skipped, as the CPU reference skips zero
-  // weights; a loop rather than branches so that llvmpipe, which runs both sides of a branch,
-  // still leaves early once every lane is done.
+  // weights. A GPU leaves the loop early when a whole group of vertices is done; llvmpipe unrolls
+  // it and runs all four (docs/crowds.md), which is why the crowd's stage has fixed-width variants.
   int influences = weights.w != 0.0 ? 4 : weights.z != 0.0 ? 3 : weights.y != 0.0 ? 2 : 1;
   vec4 row0 = vec4(0.0), row1 = vec4(0.0), row2 = vec4(0.0);
   for (int i = 0; i < influences; ++i) {
