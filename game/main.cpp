@@ -2,10 +2,12 @@
 
 #include <cstdio>
 
+#include "engine/core/steady_heap.h"
 #include "game/options.h"
 #include "game/walker_game.h"
 
 int main(int argc, char** argv) {
+  engine::KeepFreedMemoryInProcess();  // steady frame times under drivers that allocate per draw
   std::string error;
   auto options = walker::ParseOptions(argc, argv, &error);
   if (!options) {

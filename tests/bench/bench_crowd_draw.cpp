@@ -14,7 +14,6 @@
 // (tools/gpu/crowd_check.sh asks for 10000 on a GPU). The renderer string is printed in the
 // context. Without robot.glb every benchmark is skipped with a message.
 
-#include <malloc.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +26,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/animation/crowd.h"
+#include "engine/core/steady_heap.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gl.h"
@@ -221,14 +221,8 @@ std::vector<int64_t> Sizes(int* argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // llvmpipe allocates and frees its vertex buffers on every draw. Under glibc's default dynamic
-  // thresholds, whether a frame's freed memory goes back to the system (and is faulted in afresh,
-  // page by page, next frame) depends on the largest block freed so far, so a figure depended on
-  // which benchmarks ran before it: 38 ms against 6 ms of CPU for the same 30-robot frame, a third
-  // of it in page faults. A fixed trim threshold keeps the heap's freed memory in the process, as
-  // a game's steady state does, and setting it also pins the mmap threshold at glibc's default
-  // (128 KiB), so the state no longer drifts from one benchmark to the next.
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // llvmpipe allocates per draw; without this, figures depended on the benchmarks run before.
+  engine::KeepFreedMemoryInProcess();
   const std::vector<int64_t> sizes = Sizes(&argc, argv);
   struct Entry {
     const char* name;
