@@ -52,8 +52,8 @@ constexpr HelpLine kHelp[] = {
     {"4", "wireframe"},
     {"C", "clip browser: play each clip in turn"},
     {"- / =", "clip browser: slower / faster"},
-    {"T", "teaching view: bone keys, snapped vs interpolated"},
-    {"M / N", "teaching view: slow motion / single step"},
+    {"T", "teaching view: keys, snapped twin"},
+    {"M / N", "teaching: slow motion / one step"},
     {"P", "pause"},
     {"F12", "screenshot"},
     {"F1", "this help"},
@@ -448,15 +448,16 @@ void WalkerGame::DrawOverlay() {
   text_->Clear();
   const glm::vec4 dim(0.85f, 0.9f, 1.0f, 0.9f);
 
-  // Status panel, top left, when there is no ImGui panel to show the same and more.
-  bool textStatus = true;
+  // Status panel, top left, when there is no ImGui panel to show the same and more. It carries
+  // timings, so headless frames (reproducible screenshots) leave it out even with the help open.
+  bool textStatus = !device.IsHeadless();
 #ifdef WALKER_HAS_IMGUI
-  textStatus = !panel_;
+  textStatus = textStatus && !panel_;
 #endif
   if (textStatus) DrawStatusText();
 
   if (showHelp_) {
-    constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 640.0f;
+    constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 660.0f;
     const int lines = static_cast<int>(sizeof(kHelp) / sizeof(kHelp[0]));
     const float height = lines * kLine + 70.0f;
     // Top right, clear of the status panel on a 1280-pixel-wide window.
@@ -566,8 +567,9 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
-  if (teaching_.Active()) {
+  if (teaching_.Active() && !showHelp_) {
     // No timings in this panel, so it is drawn headless too and screenshots stay reproducible.
+    // Both it and the help want the top right; the help, asked for last, wins until F1 closes it.
     text_->Clear();
     teaching_.AddText(*text_, device.Width(), device.Height(), camera_, world);
     text_->Draw(device.Width(), device.Height());

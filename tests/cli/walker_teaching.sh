@@ -37,7 +37,10 @@ less "$(z step1)" "$(z step2)" || fail "the second step did not move the charact
 # Pictures: with the view on, the twin appears left of the character and the panel on the right.
 run plain 60 "W:0-0.5" --size 480x270 --screenshot plain.png
 run taught 60 "T:0-0.05,W:0-0.5" --size 480x270 --screenshot taught.png
-python3 - plain.png taught.png <<'PY' || fail "teaching view pictures"
+# With the help open (F1) the teaching panel steps aside, so the two never overlap.
+run helped 60 "F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped.png
+run helped_taught 60 "T:0-0.05,F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped_taught.png
+python3 - plain.png taught.png helped.png helped_taught.png <<'PY' || fail "teaching view pictures"
 import struct, sys, zlib
 def load(path):
     data = open(path, "rb").read()
@@ -68,14 +71,20 @@ def load(path):
     return width, height, channels, rows
 w, h, ch, plain = load(sys.argv[1])
 _, _, _, taught = load(sys.argv[2])
-def changed(x0, x1, y0, y1):
+_, _, _, helped = load(sys.argv[3])
+_, _, _, helped_taught = load(sys.argv[4])
+def changed(x0, x1, y0, y1, a=plain, b=taught):
     n = 0
     for y in range(y0, y1):
         for x in range(x0, x1):
-            if sum(abs(plain[y][x * ch + k] - taught[y][x * ch + k]) for k in range(3)) > 40: n += 1
+            if sum(abs(a[y][x * ch + k] - b[y][x * ch + k]) for k in range(3)) > 40: n += 1
     return n
 left, right = changed(0, w // 2 - 30, 0, h), changed(w - 150, w, 0, h // 2)
 assert left > 300, "no twin drawn left of the character: %d pixels changed" % left
 assert right > 2000, "no panel on the right: %d pixels changed" % right
+help_shown = changed(w - 150, w, 0, h // 2, plain, helped)
+assert help_shown > 2000, "no help panel on the right: %d pixels changed" % help_shown
+overlap = changed(w - 150, w, 0, h // 2, helped, helped_taught)
+assert overlap < 50, "the teaching panel is drawn over the help: %d pixels changed" % overlap
 PY
 echo "ok"
