@@ -1,5 +1,7 @@
 #include "engine/animation/crowd_workers.h"
 
+#include <chrono>
+
 namespace engine {
 
 CrowdWorkers::CrowdWorkers(int threads) {
@@ -45,9 +47,19 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
   }
   wake_.notify_all();
   Drain(0);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = false;  // every chunk is taken; only the workers that joined can still be busy
+  }
+  // A worker still busy is at most one chunk from done: wait for it briefly without sleeping,
+  // since waking from a condition variable can take longer than the chunk itself.
+  const auto spinUntil = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+  while (running_.load(std::memory_order_acquire) != 0 &&
+         std::chrono::steady_clock::now() < spinUntil) {
+    std::this_thread::yield();
+  }
   std::unique_lock<std::mutex> lock(mutex_);
-  open_ = false;  // every chunk is taken; only the workers that joined can still be busy
-  finished_.wait(lock, [this] { return running_ == 0; });
+  finished_.wait(lock, [this] { return running_.load(std::memory_order_acquire) == 0; });
 }
 
 void CrowdWorkers::WorkerLoop(int thread) {
@@ -59,7 +71,7 @@ void CrowdWorkers::WorkerLoop(int thread) {
       if (stopping_) return;
       seen = generation_;
       if (!open_) continue;  // woke too late: the caller has finished this job alone
-      ++running_;
+      running_.fetch_add(1, std::memory_order_relaxed);
     }
     // The job fields were written under the mutex before generation_ changed, and the next job
     // cannot rewrite them until this worker has left (running_ > 0), so reading them is safe.
@@ -67,7 +79,7 @@ void CrowdWorkers::WorkerLoop(int thread) {
     bool last = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      last = --running_ == 0;
+      last = running_.fetch_sub(1, std::memory_order_acq_rel) == 1;
     }
     if (last) finished_.notify_one();
   }

@@ -8,6 +8,8 @@
 // none are left. A worker joins a job only while it is open: once the caller has found no chunk
 // left it closes the job and waits only for the workers that joined, so a worker that the system
 // schedules late (a busy machine) never delays the frame; the caller simply does more chunks.
+// A worker that joined is at most one chunk from done, so the caller waits for it spinning (at
+// most 200 us) before it sleeps: waking from a condition variable can take longer than a chunk.
 // Taking chunks rather than fixed halves keeps both cores busy when one of them is also serving
 // other processes. A participant
 // index in [0, T) is passed to the job so it can use per-thread scratch. A job of one chunk runs
@@ -48,9 +50,9 @@ class CrowdWorkers {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable finished_;
-  uint64_t generation_ = 0;  // bumped once per Run(); workers start when it changes
-  int running_ = 0;          // workers that joined the current job and have not finished
-  bool open_ = false;        // whether a worker may still join the current job
+  uint64_t generation_ = 0;      // bumped once per Run(); workers start when it changes
+  std::atomic<int> running_{0};  // workers that joined the current job and have not finished
+  bool open_ = false;            // whether a worker may still join the current job
   bool stopping_ = false;
 
   Job job_ = nullptr;

@@ -4,9 +4,12 @@
 // column is the whole process's CPU time, so CPU time close to the 1-thread figure on 2 threads
 // means the split costs little, while the wall time shows the speed-up the machine allowed.
 //
+// BM_CrowdSpeedup reports the 2-thread speed-up from interleaved 1- and 2-thread updates.
+//
 // robot.glb is compiled through the content pipeline from the shared test assets; without them
 // every benchmark is skipped with a message.
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -77,6 +80,57 @@ void BM_CrowdUpdate(benchmark::State& state) {
   state.counters["ns_per_joint"] = benchmark::Counter(
       1e-9 * joints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+
+// The 2-thread speed-up in one measurement: every iteration runs the same frame once on one
+// thread and once on two, interleaved, so both see the same machine and the same cache state.
+// Two identical crowds advance in step, so each update does the same work.
+void BM_CrowdSpeedup(benchmark::State& state) {
+  std::string error;
+  auto robot = Robot(&error);
+  if (!robot) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  const size_t count = static_cast<size_t>(state.range(0));
+  engine::Crowd single(robot, count), dual(robot, count);
+  for (engine::Crowd* crowd : {&single, &dual}) {
+    const int clips = crowd->ClipCount();
+    for (size_t i = 0; i < count; ++i) {
+      const glm::mat4 world = glm::translate(
+          glm::mat4(1.0f), glm::vec3(float(i % 100) * 2.0f, 0, float(i / 100) * 2.0f));
+      crowd->Add(static_cast<int>(i % clips), 0.0137f * i, 0.8f + 0.4f * ((i * 37) % 101) / 100.0f,
+                 world);
+    }
+  }
+  engine::CrowdWorkers one(1), two(2);
+  single.Update(1.0f / 60.0f, &one);
+  dual.Update(1.0f / 60.0f, &two);
+  using Clock = std::chrono::steady_clock;
+  double oneSeconds = 0.0, twoSeconds = 0.0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    single.Update(1.0f / 60.0f, &one);
+    const auto middle = Clock::now();
+    dual.Update(1.0f / 60.0f, &two);
+    const auto end = Clock::now();
+    benchmark::DoNotOptimize(single.Palettes());
+    benchmark::DoNotOptimize(dual.Palettes());
+    benchmark::ClobberMemory();
+    oneSeconds += std::chrono::duration<double>(middle - start).count();
+    twoSeconds += std::chrono::duration<double>(end - middle).count();
+  }
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["ms_1_thread"] = 1e3 * oneSeconds / frames;
+  state.counters["ms_2_threads"] = 1e3 * twoSeconds / frames;
+  state.counters["speedup"] = twoSeconds > 0.0 ? oneSeconds / twoSeconds : 0.0;
+}
+
+BENCHMARK(BM_CrowdSpeedup)
+    ->ArgName("N")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 BENCHMARK(BM_CrowdUpdate)
     ->ArgNames({"N", "threads"})
