@@ -4,15 +4,19 @@
 // column is the whole process's CPU time, so CPU time close to the 1-thread figure on 2 threads
 // means the split costs little, while the wall time shows the speed-up the machine allowed.
 //
-// BM_CrowdSpeedup reports the 2-thread speed-up from interleaved 1- and 2-thread updates.
+// BM_CrowdSpeedup reports the 2-thread speed-up from interleaved 1- and 2-thread updates, and
+// BM_WorkerWake how late a parked worker joins a job.
 //
 // robot.glb is compiled through the content pipeline from the shared test assets; without them
 // every benchmark is skipped with a message.
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -46,24 +50,33 @@ std::shared_ptr<const engine::ModelData> Robot(std::string* error) {
 #endif
 }
 
-void BM_CrowdUpdate(benchmark::State& state) {
+// robot.glb, or nullptr with the benchmark marked skipped and the reason given.
+std::shared_ptr<const engine::ModelData> RobotOrSkip(benchmark::State& state) {
   std::string error;
   auto robot = Robot(&error);
-  if (!robot) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  const size_t count = static_cast<size_t>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
-  engine::Crowd crowd(robot, count);
+  if (!robot) state.SkipWithError(error.c_str());
+  return robot;
+}
+
+// `count` robots on every clip in turn, each at its own phase and a speed between 0.8 and 1.2,
+// in rows of 100.
+void FillCrowd(engine::Crowd& crowd, size_t count) {
   const int clips = crowd.ClipCount();
   for (size_t i = 0; i < count; ++i) {
-    // Every clip in turn, each instance at its own phase and a speed between 0.8 and 1.2.
     const glm::mat4 world =
         glm::translate(glm::mat4(1.0f), glm::vec3(float(i % 100) * 2.0f, 0, float(i / 100) * 2.0f));
     crowd.Add(static_cast<int>(i % clips), 0.0137f * i, 0.8f + 0.4f * ((i * 37) % 101) / 100.0f,
               world);
   }
+}
+
+void BM_CrowdUpdate(benchmark::State& state) {
+  auto robot = RobotOrSkip(state);
+  if (!robot) return;
+  const size_t count = static_cast<size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  engine::Crowd crowd(robot, count);
+  FillCrowd(crowd, count);
   engine::CrowdWorkers workers(threads);
   crowd.Update(1.0f / 60.0f, &workers);  // sizes the per-thread scratch
   for (auto _ : state) {
@@ -85,23 +98,12 @@ void BM_CrowdUpdate(benchmark::State& state) {
 // thread and once on two, interleaved, so both see the same machine and the same cache state.
 // Two identical crowds advance in step, so each update does the same work.
 void BM_CrowdSpeedup(benchmark::State& state) {
-  std::string error;
-  auto robot = Robot(&error);
-  if (!robot) {
-    state.SkipWithError(error.c_str());
-    return;
-  }
+  auto robot = RobotOrSkip(state);
+  if (!robot) return;
   const size_t count = static_cast<size_t>(state.range(0));
   engine::Crowd single(robot, count), dual(robot, count);
-  for (engine::Crowd* crowd : {&single, &dual}) {
-    const int clips = crowd->ClipCount();
-    for (size_t i = 0; i < count; ++i) {
-      const glm::mat4 world = glm::translate(
-          glm::mat4(1.0f), glm::vec3(float(i % 100) * 2.0f, 0, float(i / 100) * 2.0f));
-      crowd->Add(static_cast<int>(i % clips), 0.0137f * i, 0.8f + 0.4f * ((i * 37) % 101) / 100.0f,
-                 world);
-    }
-  }
+  FillCrowd(single, count);
+  FillCrowd(dual, count);
   engine::CrowdWorkers one(1), two(2);
   single.Update(1.0f / 60.0f, &one);
   dual.Update(1.0f / 60.0f, &two);
@@ -131,6 +133,52 @@ BENCHMARK(BM_CrowdSpeedup)
     ->Arg(10000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// How long a parked worker takes to start on a job, after the pool sat idle for gap_us: the part
+// of a frame's 2-thread time that the second core cannot help with. Each job is 50 chunks of
+// 20 us of spinning; the counters are the median and 90th percentile of the worker's start delay.
+struct WakeProbe {
+  std::chrono::steady_clock::time_point start;
+  double workerStartUs = -1.0;
+};
+
+void SpinChunk(void* context, size_t, size_t, int thread) {
+  auto* probe = static_cast<WakeProbe*>(context);
+  const auto now = std::chrono::steady_clock::now();
+  if (thread == 1 && probe->workerStartUs < 0.0) {
+    probe->workerStartUs = std::chrono::duration<double, std::micro>(now - probe->start).count();
+  }
+  while (std::chrono::steady_clock::now() - now < std::chrono::microseconds(20)) {
+  }
+}
+
+void BM_WorkerWake(benchmark::State& state) {
+  const auto gap = std::chrono::microseconds(state.range(0));
+  engine::CrowdWorkers workers(2);
+  std::vector<double> delays;
+  delays.reserve(1024);
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (gap.count() > 0) std::this_thread::sleep_for(gap);
+    state.ResumeTiming();
+    WakeProbe probe;
+    probe.start = std::chrono::steady_clock::now();
+    workers.Run(&SpinChunk, &probe, 50, 1);
+    if (probe.workerStartUs >= 0.0) delays.push_back(probe.workerStartUs);
+  }
+  if (delays.empty()) return;
+  std::sort(delays.begin(), delays.end());
+  state.counters["start_us_median"] = delays[delays.size() / 2];
+  state.counters["start_us_p90"] = delays[delays.size() * 9 / 10];
+}
+
+BENCHMARK(BM_WorkerWake)
+    ->ArgName("gap_us")
+    ->Arg(0)
+    ->Arg(1400)
+    ->Arg(16000)
+    ->Iterations(200)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_CrowdUpdate)
     ->ArgNames({"N", "threads"})
