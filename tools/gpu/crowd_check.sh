@@ -3,7 +3,8 @@
 # usual sizes plus 1,000 and 10,000 robots (goal: 10,000 at 60 fps), and the CPU update benchmark.
 #
 # Usage: tools/gpu/crowd_check.sh [BUILD_DIR]
-#   BUILD_DIR    an existing build to use (default: build-gpu, configured and built here).
+#   BUILD_DIR    an existing build to use (default: build-gpu, configured and built here, after
+#                tools/setup.sh installs whatever Debian packages are missing).
 #   CROWD_SIZES  the draw benchmark's crowd sizes (default 10,50,100,200,1000,10000); a small
 #                list such as CROWD_SIZES=10 makes a quick run of the whole script on any machine.
 # It needs the shared test assets (robot.glb) next to the repository, as the tests do. The NVIDIA
@@ -15,6 +16,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build-gpu}"
 
 if [[ ! -x "$build/bin/bench_crowd_draw" || ! -x "$build/bin/bench_crowd_update" ]]; then
+  bash "$root/tools/setup.sh"  # the project's Debian packages, as for every build
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
   cmake --build "$build" -j"$(nproc)" --target bench_crowd_draw bench_crowd_update
 fi
