@@ -569,7 +569,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
   if (teaching_.Active() && !showHelp_) {
     // No timings in this panel, so it is drawn headless too and screenshots stay reproducible.
-    // Both it and the help want the top right; the help, asked for last, wins until F1 closes it.
+    // Both it and the help want the top right; the help wins until F1 closes it.
     text_->Clear();
     teaching_.AddText(*text_, device.Width(), device.Height(), camera_, world);
     text_->Draw(device.Width(), device.Height());

@@ -11,7 +11,8 @@
 // the fourth weight recomputed so the weights sum to one); 2 and 1 serve parts whose further
 // weights are all exactly zero, so they give the four-bone result while fetching fewer rows. The
 // width is a compile-time constant because a software rasterizer runs every unrolled influence
-// for every vertex, and a data-dependent loop costs more still (both measured, docs/crowds.md).
+// for every vertex: a loop that stops early costs as much as four bones, and one it cannot unroll
+// costs more (measured, docs/crowds.md).
 // Compiled with PASS_THROUGH defined it skips the palette and uses the bind pose, the baseline
 // the skinning cost is measured against: same vertex format, same world-matrix fetch and
 // transform, same outputs (those animated_model.frag reads).

@@ -13,11 +13,14 @@ int VertexInfluences(const SkinnedVertex& vertex) {
 }
 
 int PartSkinVariant(const ModelData& model, const MeshPart& part) {
-  const uint64_t end = uint64_t(part.firstVertex) + part.vertexCount;
-  if (end > model.vertices.size()) return 4;
+  // The vertices a draw of the part reads are the ones its indices name, relative to firstVertex.
+  const uint64_t indexEnd = uint64_t(part.firstIndex) + part.indexCount;
+  if (indexEnd > model.indices.size()) return 4;
   int widest = 1;
-  for (uint64_t v = part.firstVertex; v < end && widest < 4; ++v) {
-    const int influences = VertexInfluences(model.vertices[v]);
+  for (uint64_t i = part.firstIndex; i < indexEnd && widest < 4; ++i) {
+    const uint64_t vertex = uint64_t(part.firstVertex) + model.indices[i];
+    if (vertex >= model.vertices.size()) return 4;
+    const int influences = VertexInfluences(model.vertices[vertex]);
     if (influences > widest) widest = influences;
   }
   for (int variant : kSkinVariants) {

@@ -25,9 +25,10 @@ constexpr int kSkinVariants[] = {1, 2, 4};
 // 1 to 4: influences up to and including the last non-zero weight, fourth weight recomputed.
 int VertexInfluences(const SkinnedVertex& vertex);
 
-// The narrowest variant in kSkinVariants that blends every influence of the part's vertices
-// (vertices firstVertex .. firstVertex + vertexCount - 1); 4 when the range leaves the model's
-// vertices, so a malformed part is drawn with the full blend rather than read out of bounds.
+// The narrowest variant in kSkinVariants that blends every influence of the vertices the part's
+// indices name (firstVertex + index, as the draw reads them); 4 when an index or the index range
+// leaves the model, so a malformed part is drawn with the full blend and nothing is read out of
+// bounds here.
 int PartSkinVariant(const ModelData& model, const MeshPart& part);
 
 }  // namespace engine

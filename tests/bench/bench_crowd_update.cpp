@@ -136,7 +136,8 @@ BENCHMARK(BM_CrowdSpeedup)
 
 // How long a parked worker takes to start on a job, after the pool sat idle for gap_us: the part
 // of a frame's 2-thread time that the second core cannot help with. Each job is 50 chunks of
-// 20 us of spinning; the counters are the median and 90th percentile of the worker's start delay.
+// 20 us of spinning; the counters are the median and 90th percentile of the worker's start delay
+// (a worker that never joined counts as late as the whole job) and the share of jobs it joined.
 struct WakeProbe {
   std::chrono::steady_clock::time_point start;
   double workerStartUs = -1.0;
@@ -157,6 +158,7 @@ void BM_WorkerWake(benchmark::State& state) {
   engine::CrowdWorkers workers(2);
   std::vector<double> delays;
   delays.reserve(1024);
+  size_t joined = 0;
   for (auto _ : state) {
     state.PauseTiming();
     if (gap.count() > 0) std::this_thread::sleep_for(gap);
@@ -164,12 +166,22 @@ void BM_WorkerWake(benchmark::State& state) {
     WakeProbe probe;
     probe.start = std::chrono::steady_clock::now();
     workers.Run(&SpinChunk, &probe, 50, 1);
-    if (probe.workerStartUs >= 0.0) delays.push_back(probe.workerStartUs);
+    const double jobUs =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - probe.start)
+            .count();
+    // A worker that never joined was at least as late as the whole job.
+    if (probe.workerStartUs >= 0.0) {
+      delays.push_back(probe.workerStartUs);
+      ++joined;
+    } else {
+      delays.push_back(jobUs);
+    }
   }
   if (delays.empty()) return;
   std::sort(delays.begin(), delays.end());
   state.counters["start_us_median"] = delays[delays.size() / 2];
   state.counters["start_us_p90"] = delays[delays.size() * 9 / 10];
+  state.counters["joined_fraction"] = static_cast<double>(joined) / delays.size();
 }
 
 BENCHMARK(BM_WorkerWake)

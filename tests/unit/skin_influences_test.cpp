@@ -49,19 +49,26 @@ TEST(SkinInfluences, PartTakesTheNarrowestVariantThatFitsEveryVertex) {
                     Weighted(0.5f, 0.5f, 0, 0),  // part 1: two bones
                     Weighted(0.5f, 0.25f, 0.25f, 0),
                     Weighted(1, 0, 0, 0)};  // part 2: three
-  auto part = [](uint32_t first, uint32_t count) {
+  model.indices = {0, 1, 0, 1, 2, 0, 3};
+  auto part = [](uint32_t firstVertex, uint32_t firstIndex, uint32_t indexCount) {
     engine::MeshPart p;
-    p.firstVertex = first;
-    p.vertexCount = count;
+    p.firstVertex = firstVertex;
+    p.firstIndex = firstIndex;
+    p.indexCount = indexCount;
+    p.vertexCount = 2;  // deliberately not what the indices reach: the indices decide
     return p;
   };
-  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 2)), 1);
-  EXPECT_EQ(engine::PartSkinVariant(model, part(2, 2)), 2);
-  EXPECT_EQ(engine::PartSkinVariant(model, part(4, 2)), 4) << "three bones round up to four";
-  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 0)), 1) << "an empty part fetches nothing";
-  // A part that runs past the vertices gets the full blend, and nothing past the end is read.
-  EXPECT_EQ(engine::PartSkinVariant(model, part(4, 3)), 4);
-  EXPECT_EQ(engine::PartSkinVariant(model, part(0xFFFFFFF0u, 0x20u)), 4);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 0, 2)), 1);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(2, 0, 2)), 2);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(4, 0, 2)), 4) << "three bones round up to four";
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 0, 0)), 1) << "an empty part fetches nothing";
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 5, 2)), 2) << "index 3 names the 2-bone vertex";
+  // A part whose indices leave the vertices, or whose index range leaves the indices, gets the
+  // full blend, and nothing past either end is read.
+  EXPECT_EQ(engine::PartSkinVariant(model, part(4, 2, 3)), 4);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0xFFFFFFF0u, 0, 2)), 4);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 5, 3)), 4);
+  EXPECT_EQ(engine::PartSkinVariant(model, part(0, 0xFFFFFFFFu, 2)), 4);
 }
 
 TEST(SkinInfluences, RobotIsMostlyRigidParts) {

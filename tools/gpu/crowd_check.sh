@@ -16,7 +16,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$root/build-gpu}"
 
 if [[ ! -x "$build/bin/bench_crowd_draw" || ! -x "$build/bin/bench_crowd_update" ]]; then
-  bash "$root/tools/setup.sh"  # the project's Debian packages, as for every build
+  # The project's Debian packages, as for every build; a machine without a package mirror may
+  # still have what the two benchmarks need, so a failed install does not stop the build.
+  bash "$root/tools/setup.sh" || echo "crowd_check: tools/setup.sh failed; building anyway" >&2
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
   cmake --build "$build" -j"$(nproc)" --target bench_crowd_draw bench_crowd_update
 fi
@@ -38,15 +40,22 @@ trap 'rm -f "$draw_log"' EXIT
 echo "== CPU update: 1,000 and 10,000 robots on 1 and 2 threads"
 "$build/bin/bench_crowd_update" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
-# The goal, read from the instanced draw's median frame rate at the largest crowd size.
-largest="$(grep -o 'BM_CrowdDraw/instanced/N:[0-9]*/real_time_median' "$draw_log" | tail -n 1)"
+# The goal, read from the instanced draw's median frame time at the largest crowd size. The time
+# column is plain milliseconds (the benchmark's unit), unlike counters, which carry SI prefixes.
+largest="$( { grep -o 'BM_CrowdDraw/instanced/N:[0-9]*/real_time_median' "$draw_log" || true; } |
+  sed 's/.*N:\([0-9]*\).*/\1/' | sort -n | tail -n 1)"
 if [[ -n "$largest" ]]; then
-  fps="$(grep -F "$largest" "$draw_log" | grep -o 'fps=[0-9.]*' | cut -d= -f2)"
-  characters="$(echo "$largest" | sed 's/.*N:\([0-9]*\).*/\1/')"
-  verdict="$(awk -v f="$fps" -v n="$characters" 'BEGIN {
+  ms="$(grep -F "BM_CrowdDraw/instanced/N:$largest/real_time_median" "$draw_log" |
+    awk '$3 == "ms" { print $2 }' | head -n 1 || true)"
+  verdict="$(awk -v ms="$ms" -v n="$largest" 'BEGIN {
+    if (ms == "" || ms <= 0) { print "no frame time found"; exit }
+    fps = 1000 / ms
+    printf "%.1f fps; ", fps
     if (n < 10000) print "the goal is for 10,000 characters";
-    else print (f >= 60 ? "meets" : "misses") " the goal of 10,000 at 60 fps" }')"
-  echo "== $characters characters drawn instanced: $fps fps; $verdict"
+    else print (fps >= 60 ? "meets" : "misses") " the goal of 10,000 at 60 fps" }')"
+  echo "== $largest characters drawn instanced: ${ms:-?} ms per frame, $verdict"
+else
+  echo "== no instanced draw figure in the output (skipped? see above)"
 fi
 grep -m1 '^renderer' "$draw_log" || true
 echo "check the 'renderer' line: it must name the NVIDIA GPU, not llvmpipe"
