@@ -3,6 +3,22 @@
 #include <chrono>
 
 namespace engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// How early a worker wakes for an expected job, and how long past its time it waits awake.
+constexpr int64_t kLeadNs = 2'000'000, kLingerNs = 2'000'000;
+// Intervals outside this range are not predicted: shorter ones keep workers busy anyway, longer
+// ones are not a frame loop.
+constexpr int64_t kMinPeriodNs = 3'000'000, kMaxPeriodNs = 100'000'000;
+
+int64_t NowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
 
 CrowdWorkers::CrowdWorkers(int threads) {
   const int extra = threads > 1 ? threads - 1 : 0;
@@ -34,6 +50,14 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
     job(context, 0, count, 0);  // one chunk: waking a worker would cost more than it saves
     return;
   }
+  const int64_t now = NowNs();
+  if (lastRunNs_ != 0) {
+    const int64_t interval = now - lastRunNs_;
+    periodNs_ = periodNs_ == 0 ? interval : (3 * periodNs_ + interval) / 4;
+  }
+  lastRunNs_ = now;
+  const bool steady = periodNs_ >= kMinPeriodNs && periodNs_ <= kMaxPeriodNs;
+  expectedRunNs_.store(steady ? now + periodNs_ : 0, std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = job;
@@ -43,7 +67,7 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
     next_.store(0, std::memory_order_relaxed);
     running_ = 0;
     open_ = true;
-    ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   wake_.notify_all();
   Drain(0);
@@ -67,9 +91,30 @@ void CrowdWorkers::WorkerLoop(int thread) {
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-      if (stopping_) return;
-      seen = generation_;
+      for (;;) {
+        if (stopping_) return;
+        if (generation_.load(std::memory_order_relaxed) != seen) break;
+        const int64_t expected = expectedRunNs_.load(std::memory_order_relaxed);
+        const int64_t now = NowNs();
+        if (expected == 0 || now > expected + kLingerNs) {
+          wake_.wait(lock);  // no job expected soon: sleep until Run() or the next prediction
+        } else if (now < expected - kLeadNs) {
+          wake_.wait_until(lock, Clock::time_point(std::chrono::nanoseconds(expected - kLeadNs)));
+        } else {
+          // The job is due: wait for it awake, without the lock, for a bounded time.
+          lock.unlock();
+          while (generation_.load(std::memory_order_acquire) == seen && !stopping_ &&
+                 NowNs() <= expected + kLingerNs) {
+            std::this_thread::yield();
+          }
+          lock.lock();
+          if (!stopping_ && generation_.load(std::memory_order_relaxed) == seen &&
+              expectedRunNs_.load(std::memory_order_relaxed) == expected) {
+            wake_.wait(lock);  // the prediction missed: sleep until the job really comes
+          }
+        }
+      }
+      seen = generation_.load(std::memory_order_relaxed);
       if (!open_) continue;  // woke too late: the caller has finished this job alone
       running_.fetch_add(1, std::memory_order_relaxed);
     }

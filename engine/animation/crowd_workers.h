@@ -10,6 +10,11 @@
 // schedules late (a busy machine) never delays the frame; the caller simply does more chunks.
 // A worker that joined is at most one chunk from done, so the caller waits for it spinning (at
 // most 200 us) before it sleeps: waking from a condition variable can take longer than a chunk.
+// A sleeping worker can be slow to start, too: on a virtual machine whose second core went idle
+// it measured up to a millisecond, most of a small crowd's frame. Jobs of a game loop come at a
+// steady rate, so the pool predicts the next one from the last intervals; workers sleep until
+// 2 ms before it and then wait awake, yielding, until it comes or 2 ms after it is due. That
+// costs the second core about 2 ms of waiting per frame, and nothing when jobs are irregular.
 // Taking chunks rather than fixed halves keeps both cores busy when one of them is also serving
 // other processes. A participant
 // index in [0, T) is passed to the job so it can use per-thread scratch. A job of one chunk runs
@@ -50,10 +55,16 @@ class CrowdWorkers {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable finished_;
-  uint64_t generation_ = 0;      // bumped once per Run(); workers start when it changes
-  std::atomic<int> running_{0};  // workers that joined the current job and have not finished
-  bool open_ = false;            // whether a worker may still join the current job
-  bool stopping_ = false;
+  // Bumped once per Run() (under the mutex); workers start when it changes. Atomic so that a
+  // worker waiting awake for an expected job can watch it without the lock.
+  std::atomic<uint64_t> generation_{0};
+  // When the next Run() is expected (steady_clock nanoseconds, 0: not known), from the interval
+  // between the last ones. A worker sleeps until shortly before it and then waits awake.
+  std::atomic<int64_t> expectedRunNs_{0};
+  int64_t lastRunNs_ = 0, periodNs_ = 0;  // the caller's own bookkeeping for expectedRunNs_
+  std::atomic<int> running_{0};        // workers that joined the current job and have not finished
+  bool open_ = false;                  // whether a worker may still join the current job
+  std::atomic<bool> stopping_{false};  // atomic so a worker waiting awake sees it at once
 
   Job job_ = nullptr;
   void* context_ = nullptr;

@@ -96,11 +96,20 @@ void BM_CrowdUpdate(benchmark::State& state) {
 
 // The 2-thread speed-up in one measurement: every iteration runs the same frame once on one
 // thread and once on two, interleaved, so both see the same machine and the same cache state.
-// Two identical crowds advance in step, so each update does the same work.
+// Two identical crowds advance in step, so each update does the same work. With gap_us > 0 the
+// process sits idle that long before each update, as a game waits for the display between
+// frames; the counters then give the speed-up a game would see (times exclude the gaps).
 void BM_CrowdSpeedup(benchmark::State& state) {
   auto robot = RobotOrSkip(state);
   if (!robot) return;
   const size_t count = static_cast<size_t>(state.range(0));
+  const auto gap = std::chrono::microseconds(state.range(1));
+  auto idle = [&] {
+    if (gap.count() == 0) return;
+    state.PauseTiming();
+    std::this_thread::sleep_for(gap);
+    state.ResumeTiming();
+  };
   engine::Crowd single(robot, count), dual(robot, count);
   FillCrowd(single, count);
   FillCrowd(dual, count);
@@ -110,16 +119,19 @@ void BM_CrowdSpeedup(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
   double oneSeconds = 0.0, twoSeconds = 0.0;
   for (auto _ : state) {
+    idle();
     const auto start = Clock::now();
     single.Update(1.0f / 60.0f, &one);
     const auto middle = Clock::now();
+    idle();
+    const auto resumed = Clock::now();
     dual.Update(1.0f / 60.0f, &two);
     const auto end = Clock::now();
     benchmark::DoNotOptimize(single.Palettes());
     benchmark::DoNotOptimize(dual.Palettes());
     benchmark::ClobberMemory();
     oneSeconds += std::chrono::duration<double>(middle - start).count();
-    twoSeconds += std::chrono::duration<double>(end - middle).count();
+    twoSeconds += std::chrono::duration<double>(end - resumed).count();
   }
   const double frames = static_cast<double>(state.iterations());
   state.counters["ms_1_thread"] = 1e3 * oneSeconds / frames;
@@ -128,9 +140,11 @@ void BM_CrowdSpeedup(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CrowdSpeedup)
-    ->ArgName("N")
-    ->Arg(1000)
-    ->Arg(10000)
+    ->ArgNames({"N", "gap_us"})
+    ->Args({1000, 0})
+    ->Args({10000, 0})
+    ->Args({1000, 16000})
+    ->Args({10000, 16000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

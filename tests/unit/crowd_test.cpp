@@ -3,9 +3,11 @@
 // worker pool covers every item once.
 
 #include <atomic>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -181,6 +183,32 @@ TEST(CrowdWorkers, EveryItemRunsExactlyOnce) {
       EXPECT_EQ(context.badThread.load(), 0);
     }
   }
+}
+
+// Jobs at a steady frame-like rate make the workers sleep until shortly before the next one and
+// then wait awake for it; irregular gaps make the prediction miss. Either way every item runs
+// exactly once, and a pool destroyed while its worker waits awake for a job still shuts down.
+TEST(CrowdWorkers, PredictedAndMissedJobsRunEveryItemOnce) {
+  constexpr size_t kCount = 500;
+  std::vector<std::atomic<int>> hits(kCount);
+  auto job = [](void* raw, size_t begin, size_t end, int) {
+    auto& counts = *static_cast<std::vector<std::atomic<int>>*>(raw);
+    for (size_t i = begin; i < end; ++i) counts[i].fetch_add(1);
+  };
+  int runs = 0;
+  {
+    engine::CrowdWorkers workers(2);
+    for (int round = 0; round < 40; ++round) {
+      // 20 rounds 4 ms apart (predicted), then gaps of 0 to 8 ms (often mispredicted).
+      const int gapUs = round < 20 ? 4000 : (round * 2713) % 8000;
+      std::this_thread::sleep_for(std::chrono::microseconds(gapUs));
+      workers.Run(job, &hits, kCount, 7);
+      ++runs;
+    }
+    // Destroyed 3 ms after the last job: inside the window where the worker waits awake.
+    std::this_thread::sleep_for(std::chrono::microseconds(3000));
+  }
+  for (size_t i = 0; i < kCount; ++i) ASSERT_EQ(hits[i].load(), runs) << i;
 }
 
 }  // namespace
