@@ -77,13 +77,40 @@ void CrowdWorkers::Run(Job job, void* context, size_t count, size_t chunk) {
   }
   // A worker still busy is at most one chunk from done: wait for it briefly without sleeping,
   // since waking from a condition variable can take longer than the chunk itself.
-  const auto spinUntil = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
-  while (running_.load(std::memory_order_acquire) != 0 &&
-         std::chrono::steady_clock::now() < spinUntil) {
+  const auto spinUntil = Clock::now() + std::chrono::microseconds(200);
+  while (running_.load(std::memory_order_acquire) != 0 && Clock::now() < spinUntil) {
     std::this_thread::yield();
   }
   std::unique_lock<std::mutex> lock(mutex_);
   finished_.wait(lock, [this] { return running_.load(std::memory_order_acquire) == 0; });
+}
+
+bool CrowdWorkers::WaitForJob(std::unique_lock<std::mutex>& lock, uint64_t seen) {
+  for (;;) {
+    if (stopping_) return false;
+    if (generation_.load(std::memory_order_relaxed) != seen) return true;
+    const int64_t expected = expectedRunNs_.load(std::memory_order_relaxed);
+    const int64_t now = NowNs();
+    if (expected == 0 || now > expected + kLingerNs) {
+      wake_.wait(lock);  // no job expected soon: sleep until Run() or the next prediction
+      continue;
+    }
+    if (now < expected - kLeadNs) {
+      wake_.wait_until(lock, Clock::time_point(std::chrono::nanoseconds(expected - kLeadNs)));
+      continue;
+    }
+    // The job is due: wait for it awake, without the lock, for a bounded time.
+    lock.unlock();
+    while (generation_.load(std::memory_order_acquire) == seen && !stopping_ &&
+           NowNs() <= expected + kLingerNs) {
+      std::this_thread::yield();
+    }
+    lock.lock();
+    if (!stopping_ && generation_.load(std::memory_order_relaxed) == seen &&
+        expectedRunNs_.load(std::memory_order_relaxed) == expected) {
+      wake_.wait(lock);  // the prediction missed: sleep until the job really comes
+    }
+  }
 }
 
 void CrowdWorkers::WorkerLoop(int thread) {
@@ -91,29 +118,7 @@ void CrowdWorkers::WorkerLoop(int thread) {
   for (;;) {
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      for (;;) {
-        if (stopping_) return;
-        if (generation_.load(std::memory_order_relaxed) != seen) break;
-        const int64_t expected = expectedRunNs_.load(std::memory_order_relaxed);
-        const int64_t now = NowNs();
-        if (expected == 0 || now > expected + kLingerNs) {
-          wake_.wait(lock);  // no job expected soon: sleep until Run() or the next prediction
-        } else if (now < expected - kLeadNs) {
-          wake_.wait_until(lock, Clock::time_point(std::chrono::nanoseconds(expected - kLeadNs)));
-        } else {
-          // The job is due: wait for it awake, without the lock, for a bounded time.
-          lock.unlock();
-          while (generation_.load(std::memory_order_acquire) == seen && !stopping_ &&
-                 NowNs() <= expected + kLingerNs) {
-            std::this_thread::yield();
-          }
-          lock.lock();
-          if (!stopping_ && generation_.load(std::memory_order_relaxed) == seen &&
-              expectedRunNs_.load(std::memory_order_relaxed) == expected) {
-            wake_.wait(lock);  // the prediction missed: sleep until the job really comes
-          }
-        }
-      }
+      if (!WaitForJob(lock, seen)) return;
       seen = generation_.load(std::memory_order_relaxed);
       if (!open_) continue;  // woke too late: the caller has finished this job alone
       running_.fetch_add(1, std::memory_order_relaxed);

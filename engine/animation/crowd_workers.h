@@ -49,6 +49,9 @@ class CrowdWorkers {
 
  private:
   void WorkerLoop(int thread);
+  // With the mutex held: waits (sleeping, or awake when a job is due) until a job newer than
+  // `seen` is published (true) or the pool stops (false).
+  bool WaitForJob(std::unique_lock<std::mutex>& lock, uint64_t seen);
   void Drain(int thread);
 
   std::vector<std::thread> workers_;

@@ -46,8 +46,9 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
   if (materials_.empty()) materials_.push_back(Material{});
   for (const MeshPart& part : model.parts) {
     const uint32_t material = part.material < materials_.size() ? part.material : 0;
-    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material,
-                      PartSkinVariant(model, part)});
+    const int skinVariant = PartSkinVariant(model, part);
+    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material, skinVariant});
+    ++partsPerSkinVariant_[skinVariant];
   }
 }
 
@@ -81,9 +82,7 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
 }
 
 size_t GpuModel::PartsWithSkinVariant(int skinVariant) const {
-  size_t count = 0;
-  for (const Part& part : parts_) count += part.skinVariant == skinVariant ? 1 : 0;
-  return count;
+  return skinVariant > 0 && skinVariant < 5 ? partsPerSkinVariant_[skinVariant] : 0;
 }
 
 void GpuModel::DrawGeometry() const {

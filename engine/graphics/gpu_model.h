@@ -54,6 +54,7 @@ class GpuModel {
   std::vector<std::unique_ptr<Texture2D>> textures_;
   std::vector<Material> materials_;
   std::vector<Part> parts_;
+  size_t partsPerSkinVariant_[5] = {0, 0, 0, 0, 0};  // indexed by 1, 2 or 4; counted at load
 };
 
 }  // namespace engine

@@ -58,6 +58,15 @@ std::shared_ptr<const engine::ModelData> RobotOrSkip(benchmark::State& state) {
   return robot;
 }
 
+// Sleeps for `gap` (nothing for 0) outside the benchmark's timing: the process sits idle, as a
+// game does between frames.
+void IdleFor(benchmark::State& state, std::chrono::microseconds gap) {
+  if (gap.count() == 0) return;
+  state.PauseTiming();
+  std::this_thread::sleep_for(gap);
+  state.ResumeTiming();
+}
+
 // `count` robots on every clip in turn, each at its own phase and a speed between 0.8 and 1.2,
 // in rows of 100.
 void FillCrowd(engine::Crowd& crowd, size_t count) {
@@ -104,12 +113,6 @@ void BM_CrowdSpeedup(benchmark::State& state) {
   if (!robot) return;
   const size_t count = static_cast<size_t>(state.range(0));
   const auto gap = std::chrono::microseconds(state.range(1));
-  auto idle = [&] {
-    if (gap.count() == 0) return;
-    state.PauseTiming();
-    std::this_thread::sleep_for(gap);
-    state.ResumeTiming();
-  };
   engine::Crowd single(robot, count), dual(robot, count);
   FillCrowd(single, count);
   FillCrowd(dual, count);
@@ -119,11 +122,11 @@ void BM_CrowdSpeedup(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
   double oneSeconds = 0.0, twoSeconds = 0.0;
   for (auto _ : state) {
-    idle();
+    IdleFor(state, gap);
     const auto start = Clock::now();
     single.Update(1.0f / 60.0f, &one);
     const auto middle = Clock::now();
-    idle();
+    IdleFor(state, gap);
     const auto resumed = Clock::now();
     dual.Update(1.0f / 60.0f, &two);
     const auto end = Clock::now();
@@ -174,9 +177,7 @@ void BM_WorkerWake(benchmark::State& state) {
   delays.reserve(1024);
   size_t joined = 0;
   for (auto _ : state) {
-    state.PauseTiming();
-    if (gap.count() > 0) std::this_thread::sleep_for(gap);
-    state.ResumeTiming();
+    IdleFor(state, gap);
     WakeProbe probe;
     probe.start = std::chrono::steady_clock::now();
     workers.Run(&SpinChunk, &probe, 50, 1);

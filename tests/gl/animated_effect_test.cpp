@@ -134,11 +134,8 @@ TEST_P(AnimatedEffect, PaletteOverTheLimitIsRefused) {
   EXPECT_THROW(effect.SetBonePalette(tooMany.data(), tooMany.size()), std::length_error);
 }
 
-INSTANTIATE_TEST_SUITE_P(Headless, AnimatedEffect,
-                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) {
-                           return std::string(engine::BackendName(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Headless, AnimatedEffect, testing_support::HeadlessBackends(),
+                         testing_support::BackendParamName);
 
 }  // namespace
 

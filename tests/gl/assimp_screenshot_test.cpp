@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/posed_model_renderer.h"
 #include "tools/pipeline/pipeline.h"
@@ -47,8 +48,7 @@ TEST_P(AssimpScreenshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Assimp, AssimpScreenshot,
                          ::testing::Combine(::testing::ValuesIn(kCases),
-                                            ::testing::Values(engine::Backend::kEgl,
-                                                              engine::Backend::kOsmesa)),
+                                            testing_support::HeadlessBackends()),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param).name) + "_" +
                                   engine::BackendName(std::get<1>(info.param));

@@ -222,10 +222,7 @@ TEST_P(CrowdInstanced, TwoPassesShareOneUpload) {
   EXPECT_EQ(engine::GlErrorString(), "");
 }
 
-INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced,
-                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) {
-                           return std::string(engine::BackendName(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced, testing_support::HeadlessBackends(),
+                         testing_support::BackendParamName);
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/image.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 
 namespace {
@@ -45,8 +46,7 @@ TEST_P(GameScreenshot, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Headless, GameScreenshot,
-                         ::testing::Combine(::testing::Values(engine::Backend::kEgl,
-                                                              engine::Backend::kOsmesa),
+                         ::testing::Combine(testing_support::HeadlessBackends(),
                                             ::testing::ValuesIn(kShots)),
                          [](const auto& info) {
                            return std::string(engine::BackendName(std::get<0>(info.param))) + "_" +

@@ -9,6 +9,7 @@
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gl_error_check.h"
 #include "engine/graphics/graphics_device.h"
+#include "support/headless_device.h"
 
 namespace {
 
@@ -55,10 +56,7 @@ TEST_P(GlErrorChecks, AnErrorFailsTheCheckNamingThePass) {
   engine::ResetGlDebugErrors();  // the provoked error must not fail the run
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, GlErrorChecks,
-                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) {
-                           return std::string(engine::BackendName(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Backends, GlErrorChecks, testing_support::HeadlessBackends(),
+                         testing_support::BackendParamName);
 
 }  // namespace

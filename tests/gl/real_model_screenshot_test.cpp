@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "engine/content/content_manager.h"
+#include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/posed_model_renderer.h"
 #include "tools/pipeline/pipeline.h"
@@ -51,8 +52,7 @@ TEST_P(HeroScreenshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Content, HeroScreenshot,
                          ::testing::Combine(::testing::Values("walk", "wave"),
-                                            ::testing::Values(engine::Backend::kEgl,
-                                                              engine::Backend::kOsmesa)),
+                                            testing_support::HeadlessBackends()),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param)) + "_" +
                                   engine::BackendName(std::get<1>(info.param));
@@ -77,8 +77,7 @@ TEST_P(RealModelScreenshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Assets, RealModelScreenshot,
                          ::testing::Combine(::testing::ValuesIn(kCases),
-                                            ::testing::Values(engine::Backend::kEgl,
-                                                              engine::Backend::kOsmesa)),
+                                            testing_support::HeadlessBackends()),
                          [](const auto& info) {
                            return std::string(std::get<0>(info.param).name) + "_" +
                                   engine::BackendName(std::get<1>(info.param));

@@ -73,11 +73,8 @@ TEST_P(StaticSceneScreenshot, MatchesGolden) {
   EXPECT_EQ(failure, "");
 }
 
-INSTANTIATE_TEST_SUITE_P(Headless, StaticSceneScreenshot,
-                         ::testing::Values(engine::Backend::kEgl, engine::Backend::kOsmesa),
-                         [](const auto& info) {
-                           return std::string(engine::BackendName(info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(Headless, StaticSceneScreenshot, testing_support::HeadlessBackends(),
+                         testing_support::BackendParamName);
 
 TEST(StaticSceneScreenshot, EglAndOsmesaAgree) {
   const engine::Image egl = RenderStaticScene(engine::Backend::kEgl);

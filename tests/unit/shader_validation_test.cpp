@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "engine/graphics/shader_library.h"
 #include "support/image_compare.h"
@@ -33,6 +34,19 @@ bool HasValidator() {
   return code == 0;
 }
 
+// Writes the composed source of `stageFile` (with `defines`) under the test output as `outputName`
+// and runs glslangValidator on it; returns its log, empty when it compiled.
+std::string ValidateComposed(const std::string& stageFile, const std::vector<std::string>& defines,
+                             const std::string& outputName, bool vertex) {
+  const std::string path = testing_support::TestOutputPath(outputName);
+  std::ofstream(path) << engine::ComposeShader(stageFile, defines);
+  int code = 0;
+  const std::string output = RunCapture(
+      "glslangValidator -S " + std::string(vertex ? "vert" : "frag") + " " + path, &code);
+  if (code == 0) return "";
+  return output.empty() ? "glslangValidator failed" : engine::AnnotateShaderLog(output);
+}
+
 TEST(ShaderValidation, EveryStageCompilesWithGlslang) {
   if (!HasValidator()) GTEST_SKIP() << "glslangValidator not installed (Debian: glslang-tools)";
   int stages = 0;
@@ -42,12 +56,7 @@ TEST(ShaderValidation, EveryStageCompilesWithGlslang) {
     const bool fragment = name.size() > 5 && name.substr(name.size() - 5) == ".frag";
     if (!vertex && !fragment) continue;
     ++stages;
-    const std::string path = testing_support::TestOutputPath("composed_" + name);
-    std::ofstream(path) << engine::ComposeShader(name);
-    int code = 0;
-    const std::string output = RunCapture(
-        "glslangValidator -S " + std::string(vertex ? "vert" : "frag") + " " + path, &code);
-    EXPECT_EQ(code, 0) << name << ":\n" << engine::AnnotateShaderLog(output);
+    EXPECT_EQ(ValidateComposed(name, {}, "composed_" + name, vertex), "") << name;
   }
   EXPECT_GE(stages, 4);
 }
@@ -60,12 +69,10 @@ TEST(ShaderValidation, EveryInstancedSkinVariantCompilesWithGlslang) {
        {"SKIN_INFLUENCES 1", "SKIN_INFLUENCES 2", "SKIN_INFLUENCES 4", "PASS_THROUGH 1"}) {
     std::string label = define;
     for (char& c : label) c = c == ' ' ? '_' : c;
-    const std::string path =
-        testing_support::TestOutputPath("composed_instanced_" + label + ".vert");
-    std::ofstream(path) << engine::ComposeShader("animated_model_instanced.vert", {define});
-    int code = 0;
-    const std::string output = RunCapture("glslangValidator -S vert " + path, &code);
-    EXPECT_EQ(code, 0) << define << ":\n" << engine::AnnotateShaderLog(output);
+    EXPECT_EQ(ValidateComposed("animated_model_instanced.vert", {define},
+                               "composed_instanced_" + label + ".vert", true),
+              "")
+        << define;
   }
 }
 
