@@ -1,19 +1,25 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project builds and tests with. Idempotent: when everything is
 # present it prints nothing and exits 0. Works as root (CI) or as a normal user through sudo.
+# The list is what the README's two commands need on a minimal Debian 12 (debootstrap minbase);
+# .ci/fresh-debian.sh checks that in a fresh root on every CI run.
 set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libtinygltf-dev
-  libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
+  libegl-dev libgl-dev libopengl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
   libstb-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth clang-format
   clang-14 libclang-rt-14-dev
   libassimp-dev assimp-testmodels
   libimgui-dev
+  python3
 )
+# The glTF validator test needs npm; a machine that already has one (for example Node.js from
+# another source) keeps it, since Debian's npm would conflict with it.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
