@@ -140,16 +140,12 @@ done
 run_step test "$test_command"
 tail -n 15 "$logs/test.log"
 
-# No test may be skipped on a fresh machine: ctest's own skips (exit code 77), and GoogleTest
-# cases that called GTEST_SKIP, whose output ctest keeps in LastTest.log.
+# No test may be skipped on a fresh machine (see .ci/skipped-tests.sh for what counts).
 test_log="$root/work/walker/build/Testing/Temporary/LastTest.log"
-[[ -f "$test_log" ]] || fail "ctest left no log ($test_log); did the tests run?"
-skipped=$(grep -E '\(Skipped\)|\*\*\*Skipped|\*\*\*Not Run|\(Disabled\)' "$logs/test.log" || true)
-gtest_skips=$(grep -F '[  SKIPPED ]' "$test_log" | grep -v 'test[s]*, listed below' | sort -u || true)
-if [[ -n "$skipped$gtest_skips" ]]; then
-  printf '%s\n' "$skipped" "$gtest_skips" | sed '/^$/d' >&2
-  grep -iE -B2 'skip' "$test_log" | head -n 40 >&2 || true
-  fail "tests were skipped in the fresh root; every test must run on a fresh machine"
+if ! skipped=$(bash "$repo/.ci/skipped-tests.sh" "$logs/test.log" "$test_log"); then
+  [[ -n "$skipped" ]] || fail "could not read the test run's logs"
+  printf '%s\n' "$skipped" >&2
+  fail "$(wc -l <<<"$skipped") tests were skipped in the fresh root; every test must run on a fresh machine"
 fi
 total=$(grep -oE 'tests passed, [0-9]+ tests failed out of [0-9]+' "$logs/test.log" | grep -oE '[0-9]+$' || true)
 say "passed: play wrote $pictures pictures, and all ${total:-?} tests ran and passed, none skipped"
