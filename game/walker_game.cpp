@@ -288,8 +288,9 @@ void WalkerGame::UpdateCamera(float dt) {
 }
 
 void WalkerGame::Update(const engine::GameTime& realTime) {
-  // Scripted keys are applied at the step's start time: W:0-2 holds W for exactly 2 s of steps.
-  if (!script_.Empty()) script_.Apply(realTime.total - realTime.elapsed, input_);
+  // Scripted keys are applied at the step's start time: W:0-2 holds W for exactly 2 s of steps;
+  // a range inside the step is a tap.
+  if (!script_.Empty()) script_.Apply(realTime.total - realTime.elapsed, realTime.total, input_);
   if (glfwInput_) glfwInput_->PollGamepad();
   HandleKeys();
   // The teaching view's slow motion scales the simulated step; the script keeps real game time.

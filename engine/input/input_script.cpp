@@ -56,12 +56,16 @@ InputScript InputScript::Parse(const std::string& text) {
   return script;
 }
 
-void InputScript::Apply(double time, InputState& input) const {
+void InputScript::Apply(double stepStart, double stepEnd, InputState& input) const {
   for (Key key : keys_) {
     bool down = false;
+    bool tapped = false;
     for (const KeyRange& range : ranges_) {
-      if (range.key == key && time >= range.start && time < range.end) down = true;
+      if (range.key != key) continue;
+      if (stepStart >= range.start && stepStart < range.end) down = true;
+      if (range.start > stepStart && range.end <= stepEnd && range.end > range.start) tapped = true;
     }
+    if (tapped) input.SetKey(key, true);  // down and up again before the step: one press
     input.SetKey(key, down);
   }
 }

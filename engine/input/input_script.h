@@ -2,9 +2,11 @@
 // InputScript: keys held over ranges of game time, for headless play and tests.
 //
 // Text form: "KEY:START-END[,KEY:START-END...]", times in seconds of game time, e.g.
-// "W:0-2.0,Shift:1.0-2.0". A key is down while START <= t < END. Apply() writes every scripted
-// key's state into an InputState through the same SetKey() the keyboard uses, so scripted and
-// real play take one path. Layout: a flat vector of ranges, parsed once; Apply() never allocates.
+// "W:0-2.0,Shift:1.0-2.0". A key is down in the steps whose start time t has START <= t < END. A
+// range that begins and ends inside one step (a tap shorter than a step) holds no step start, so
+// it is queued as one press instead, as a real key tapped between two polls is. Apply() writes
+// every scripted key through the same SetKey() the keyboard uses, so scripted and real play take
+// one path. Layout: a flat vector of ranges, parsed once; Apply() never allocates.
 
 #include <string>
 #include <vector>
@@ -24,9 +26,12 @@ class InputScript {
   // Throws std::invalid_argument naming the bad entry and what is wrong with it.
   static InputScript Parse(const std::string& text);
 
-  // Sets each scripted key to whether any of its ranges holds `time`. Keys the script never names
-  // are left alone, so a real keyboard can still drive them.
-  void Apply(double time, InputState& input) const;
+  // For the step [stepStart, stepEnd): sets each scripted key to whether any of its ranges holds
+  // stepStart, and queues a press for each range that lies inside the step without holding its
+  // start. Keys the script never names are left alone, so a real keyboard can still drive them.
+  void Apply(double stepStart, double stepEnd, InputState& input) const;
+  // The state at one instant, with no taps: Apply(time, time, input).
+  void Apply(double time, InputState& input) const { Apply(time, time, input); }
 
   const std::vector<KeyRange>& Ranges() const { return ranges_; }
   bool Empty() const { return ranges_.empty(); }

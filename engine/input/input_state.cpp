@@ -10,19 +10,21 @@ void InputState::SetMousePosition(const glm::vec2& position) {
 }
 
 void InputState::SetMouseButton(int button, bool down) {
-  if (button >= 0 && button < 3) mouseButtons_[button] = down;
+  if (button >= 0 && button < 3) Change(mouseButtons_[button], mousePresses_[button], down);
 }
 
 void InputState::EndStep() {
-  previous_ = down_;
+  for (uint8_t& presses : keyPresses_) presses -= presses > 0 ? 1 : 0;
+  for (uint8_t& presses : mousePresses_) presses -= presses > 0 ? 1 : 0;
   mouseDelta_ = glm::vec2(0.0f);
   wheel_ = 0.0f;
 }
 
 void InputState::Clear() {
   down_.fill(false);
-  previous_.fill(false);
+  keyPresses_.fill(0);
   mouseButtons_.fill(false);
+  mousePresses_.fill(0);
   mouseDelta_ = glm::vec2(0.0f);
   wheel_ = 0.0f;
   frameWheel_ = 0.0f;

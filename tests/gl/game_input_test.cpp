@@ -1,5 +1,5 @@
-// The game's input path: key names, the --input script format, and InputState's edges. These need
-// no GL context; they live with the game's tests.
+// The game's input path: key names, the --input script format, and InputState's queued presses.
+// These need no GL context; they live with the game's tests.
 
 #include <gtest/gtest.h>
 
@@ -46,16 +46,19 @@ TEST(GameInputScript, ParsesTheContractExample) {
 
 TEST(GameInputScript, HoldsKeysOverHalfOpenRanges) {
   const InputScript script = InputScript::Parse("W:0-2,Shift:1-2,W:3-3.5");
-  InputState input;
+  InputState input;  // each Apply() is a step of its own, closed by EndStep() as the game does
   script.Apply(0.0, input);
   EXPECT_TRUE(input.Down(Key::kW));
   EXPECT_FALSE(input.Down(Key::kShift));
+  input.EndStep();
   script.Apply(1.5, input);
   EXPECT_TRUE(input.Down(Key::kW));
   EXPECT_TRUE(input.Down(Key::kShift));
+  input.EndStep();
   script.Apply(2.0, input);  // END is exclusive
   EXPECT_FALSE(input.Down(Key::kW));
   EXPECT_FALSE(input.Down(Key::kShift));
+  input.EndStep();
   script.Apply(3.2, input);  // a key may be held in several ranges
   EXPECT_TRUE(input.Down(Key::kW));
 }
@@ -93,6 +96,69 @@ TEST(GameInputState, PressedIsTrueOnlyOnTheStepAKeyGoesDown) {
   input.EndStep();
   input.SetKey(Key::kSpace, true);
   EXPECT_TRUE(input.Pressed(Key::kSpace));
+}
+
+TEST(GameInputState, ATapBetweenTwoStepsIsSeenByExactlyOneStep) {
+  InputState input;
+  input.SetKey(Key::kEscape, true);  // down and up again between two polls of a slow frame
+  input.SetKey(Key::kEscape, false);
+  EXPECT_TRUE(input.Pressed(Key::kEscape));
+  EXPECT_TRUE(input.Down(Key::kEscape));  // the tap acts for the one step that sees it
+  input.EndStep();
+  EXPECT_FALSE(input.Pressed(Key::kEscape));
+  EXPECT_FALSE(input.Down(Key::kEscape));
+  // Two taps before a step are two presses, one per step.
+  for (int tap = 0; tap < 2; ++tap) {
+    input.SetKey(Key::kSpace, true);
+    input.SetKey(Key::kSpace, false);
+  }
+  int presses = 0;
+  for (int step = 0; step < 4; ++step, input.EndStep()) presses += input.Pressed(Key::kSpace);
+  EXPECT_EQ(presses, 2);
+  // Mouse buttons queue their presses the same way.
+  input.SetMouseButton(0, true);
+  input.SetMouseButton(0, false);
+  EXPECT_TRUE(input.MousePressed(0));
+  EXPECT_TRUE(input.MouseDown(0));
+  input.EndStep();
+  EXPECT_FALSE(input.MousePressed(0));
+  EXPECT_FALSE(input.MouseDown(0));
+  EXPECT_FALSE(input.MousePressed(5));
+}
+
+TEST(GameInputState, AKeyHeldOverManyStepsIsPressedOnce) {
+  InputState input;
+  input.SetKey(Key::kP, true);
+  int presses = 0;
+  for (int step = 0; step < 10; ++step, input.EndStep()) {
+    input.SetKey(Key::kP, true);  // sources repeat the held state every poll
+    presses += input.Pressed(Key::kP);
+    EXPECT_TRUE(input.Down(Key::kP));
+  }
+  EXPECT_EQ(presses, 1);
+  input.SetKey(Key::kP, true);
+  input.Clear();  // focus loss drops queued presses with the held keys
+  EXPECT_FALSE(input.Pressed(Key::kP));
+}
+
+TEST(GameInputScript, ARangeShorterThanAStepIsOneTap) {
+  const double step = 1.0 / 60.0;
+  const InputScript script = InputScript::Parse("Space:1.001-1.01,P:1.001-1.5,F1:1-1");
+  InputState input;
+  int spacePresses = 0, spaceDownSteps = 0, pPresses = 0, pDownSteps = 0, f1Presses = 0;
+  for (int i = 0; i < 120; ++i, input.EndStep()) {
+    script.Apply(i * step, (i + 1) * step, input);
+    spacePresses += input.Pressed(Key::kSpace);
+    spaceDownSteps += input.Down(Key::kSpace);
+    pPresses += input.Pressed(Key::kP);
+    pDownSteps += input.Down(Key::kP);
+    f1Presses += input.Pressed(Key::kF1);
+  }
+  EXPECT_EQ(spacePresses, 1);  // the tap holds no step start, yet one step sees it
+  EXPECT_EQ(spaceDownSteps, 1);
+  EXPECT_EQ(pPresses, 1);     // a range that reaches the next step start is an ordinary hold
+  EXPECT_EQ(pDownSteps, 29);  // steps starting at 61/60 ... 89/60
+  EXPECT_EQ(f1Presses, 0);    // an empty range holds nothing
 }
 
 TEST(GameInputState, MouseDeltaAccumulatesPerStepAndIgnoresTheFirstReport) {

@@ -1,6 +1,7 @@
 // The real WalkerGame survives what players' machines do to it: a surface minimised to 0x0, a storm
-// of resizes, and a multi-second stall, after which catch-up is bounded instead of running
-// hundreds of updates or jumping the animation.
+// of resizes, a multi-second stall, after which catch-up is bounded instead of running hundreds of
+// updates or jumping the animation, and frames so slow that a tapped key goes down and up between
+// two polls.
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,55 @@ TEST(GameReliability, StallCatchUpIsBounded) {
   // Game time is whole steps: the stall did not jump the simulation or the animation ahead.
   EXPECT_NEAR(game.Time().total, 40.0 / 60.0, 1e-9);
   EXPECT_GT(seconds, 2.0);
+}
+
+// Frames of 200 ms, as a software renderer in a window gives, with the loop on the wall clock: each
+// frame runs the bounded catch-up, several updates. A key event is injected after one frame's Draw,
+// where GLFW's callbacks would deliver it during the next poll.
+class SlowFrameGame : public walker::WalkerGame {
+ public:
+  SlowFrameGame(const walker::Options& options, bool release)
+      : WalkerGame(options), release_(release) {}
+  void Update(const engine::GameTime& time) override {
+    pressedSteps += Input().Pressed(engine::Key::kP);
+    ++updatesSinceDraw;
+    WalkerGame::Update(time);
+  }
+  void Draw(const engine::GameTime& time) override {
+    WalkerGame::Draw(time);
+    maxUpdatesPerFrame = std::max(maxUpdatesPerFrame, updatesSinceDraw);
+    updatesSinceDraw = 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (++frames == 3) {
+      Input().SetKey(engine::Key::kP, true);
+      if (release_) Input().SetKey(engine::Key::kP, false);
+    }
+  }
+  int pressedSteps = 0;
+  int frames = 0;
+  int updatesSinceDraw = 0;
+  int maxUpdatesPerFrame = 0;
+
+ private:
+  bool release_;
+};
+
+TEST(GameReliability, ATapInsideOneSlowFrameIsSeenOnce) {
+  walker::Options options = HeadlessOptions(30, "W:0-10");
+  options.game.lockstep = false;
+  SlowFrameGame game(options, /*release=*/true);
+  ASSERT_EQ(game.Run(), 0);
+  EXPECT_GT(game.maxUpdatesPerFrame, 1);  // the frames really ran catch-up
+  EXPECT_EQ(game.pressedSteps, 1);
+}
+
+TEST(GameReliability, AKeyHeldAcrossCatchUpUpdatesIsPressedOnce) {
+  walker::Options options = HeadlessOptions(30, "W:0-10");
+  options.game.lockstep = false;
+  SlowFrameGame game(options, /*release=*/false);
+  ASSERT_EQ(game.Run(), 0);
+  EXPECT_GT(game.maxUpdatesPerFrame, 1);
+  EXPECT_EQ(game.pressedSteps, 1);
 }
 
 }  // namespace
