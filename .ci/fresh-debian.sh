@@ -98,8 +98,14 @@ mount --rbind /dev "$root/dev" || fail "cannot bind-mount /dev into the root (bi
 mount --make-rslave "$root/dev"
 chroot "$root" /bin/true || fail "chroot into the new root does not work"
 
-# What any installed Debian 12 has: name resolution, and the release's updates and security.
+# What any installed Debian 12 on this network has: name resolution, the network's own CA
+# certificates (where TLS is inspected on the way out, the ca-certificates package adds them to the
+# bundle when it installs) and the release's updates and security.
 cp -L /etc/resolv.conf "$root/etc/resolv.conf"
+if compgen -G "/usr/local/share/ca-certificates/*" >/dev/null; then
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp -L /usr/local/share/ca-certificates/* "$root/usr/local/share/ca-certificates/"
+fi
 cat >"$root/etc/apt/sources.list" <<EOF
 deb $mirror $suite main
 deb $mirror $suite-updates main
@@ -112,8 +118,16 @@ git clone -q --no-hardlinks "$repo" "$root/work/walker"
 cp -a "$shared" "$root/work/shared"
 say "root ready in $root; clone at $(git -C "$root/work/walker" rev-parse --short HEAD)"
 
+# The network's settings pass through too (proxies, and where TLS clients find their CAs); nothing
+# else of the host's environment does, and there is no DISPLAY or WAYLAND_DISPLAY.
+network_env=()
+for name in http_proxy https_proxy no_proxy HTTP_PROXY HTTPS_PROXY NO_PROXY \
+  NODE_EXTRA_CA_CERTS SSL_CERT_FILE SSL_CERT_DIR REQUESTS_CA_BUNDLE; do
+  [[ -n "${!name:-}" ]] && network_env+=("$name=${!name}")
+done
+
 in_root() { # COMMAND LOG: runs a README command in the clone, with a clean environment and no display
-  chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb LANG=C.UTF-8 CI="${CI:-}" \
+  chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb LANG=C.UTF-8 CI="${CI:-}" "${network_env[@]}" \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
     /bin/bash -c "cd /work/walker && $1" >"$2" 2>&1
 }
