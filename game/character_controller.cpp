@@ -1,5 +1,6 @@
 #include "game/character_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walker {
@@ -41,7 +42,12 @@ void CharacterController::Update(const MoveIntent& intent, const MovementTuning&
   const float rate = glm::length(target) > Speed() ? tuning.acceleration : tuning.deceleration;
   const float step = rate * dt;
   velocity_ = gapLength <= step ? target : velocity_ + gap * (step / gapLength);
-  position_ += velocity_ * dt;
+  if (world_) {
+    position_ = world_->Move(position_, velocity_ * dt, capsule_, &velocity_);
+    maxPenetration_ = std::max(maxPenetration_, world_->Penetration(position_, capsule_));
+  } else {
+    position_ += velocity_ * dt;
+  }
 
   // Turn toward the way the character is going (or about to go, while it speeds up).
   const glm::vec3 facing = glm::length(target) > 1e-3f ? target : velocity_;

@@ -6,9 +6,13 @@
 // the walk or run speed; the velocity approaches it at a bounded acceleration, so starts and stops
 // take a moment but the character never overshoots. The heading turns smoothly toward the
 // direction of travel. Heading is in radians about +Y; 0 faces +Z and positive turns toward +X,
-// so the facing direction is (sin h, 0, cos h). Plain data, no allocation.
+// so the facing direction is (sin h, 0, cos h). With a CollisionWorld the move slides along the
+// world's colliders instead of passing through them, and the deepest penetration after any step
+// is kept for checks. Plain data, no allocation.
 
 #include <glm/glm.hpp>
+
+#include "game/collision_world.h"
 
 namespace walker {
 
@@ -30,6 +34,14 @@ class CharacterController {
  public:
   void Update(const MoveIntent& intent, const MovementTuning& tuning, float dt);
   void Teleport(const glm::vec3& position, float heading);
+  // Moves collide with `world` (null: nothing collides); the world must outlive the controller.
+  void SetCollision(const CollisionWorld* world, const Capsule& capsule) {
+    world_ = world;
+    capsule_ = capsule;
+  }
+  const Capsule& CollisionCapsule() const { return capsule_; }
+  // The deepest the capsule has been inside a collider after a step, in metres.
+  float MaxPenetration() const { return maxPenetration_; }
 
   const glm::vec3& Position() const { return position_; }
   const glm::vec3& Velocity() const { return velocity_; }
@@ -41,6 +53,9 @@ class CharacterController {
   glm::vec3 position_{0.0f};
   glm::vec3 velocity_{0.0f};
   float heading_ = 0.0f;
+  const CollisionWorld* world_ = nullptr;
+  Capsule capsule_;
+  float maxPenetration_ = 0.0f;
 };
 
 // The angle `from` must turn by to reach `to`, in (-pi, pi].

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "engine/core/steady_heap.h"
+#include "engine/graphics/image.h"
+#include "game/collision_world.h"
 #include "game/options.h"
 #include "game/walker_game.h"
 
@@ -16,6 +18,20 @@ int main(int argc, char** argv) {
   }
   if (options->showHelp) {
     std::fputs(walker::UsageText(), stdout);
+    return 0;
+  }
+  if (!options->worldJsonPath.empty()) {
+    // The world's colliders need no window or GL: written straight from the layout.
+    try {
+      walker::CollisionWorld world;
+      world.Build(walker::MakeWorldLayout(), walker::kWorldHalfSize);
+      const std::string json = walker::WorldJson(world) + "\n";
+      engine::WriteFileAtomically(options->worldJsonPath, json.data(), json.size());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "walker: %s\n", e.what());
+      return 1;
+    }
+    std::printf("wrote %s\n", options->worldJsonPath.c_str());
     return 0;
   }
   // A headless run with no --frames still ends: two seconds of game time.

@@ -1,5 +1,6 @@
 #include "game/options.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -22,6 +23,29 @@ bool ParseSize(const std::string& text, int* width, int* height) {
   if (w < 1 || h < 1 || w > 16384 || h > 16384) return false;
   *width = static_cast<int>(w);
   *height = static_cast<int>(h);
+  return true;
+}
+
+// "X,Z" or "X,Z,HEADING_DEG", each finite and within 100 km; the heading comes back in radians.
+bool ParseSpawn(const std::string& text, Spawn* spawn) {
+  double values[3] = {0.0, 0.0, 0.0};
+  int count = 0;
+  size_t begin = 0;
+  for (;;) {
+    const size_t comma = text.find(',', begin);
+    const size_t end = comma == std::string::npos ? text.size() : comma;
+    if (count == 3 || !ParseNumber(text.substr(begin, end - begin).c_str(), &values[count]) ||
+        !std::isfinite(values[count]) || std::fabs(values[count]) > 1e5) {
+      return false;
+    }
+    ++count;
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  if (count < 2) return false;
+  spawn->x = static_cast<float>(values[0]);
+  spawn->z = static_cast<float>(values[1]);
+  spawn->heading = static_cast<float>(values[2] * (3.14159265358979 / 180.0));
   return true;
 }
 
@@ -49,6 +73,10 @@ const char* UsageText() {
          "  --crowd N              N independently animated characters\n"
          "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
          "  --bone NAME            the bone the weights view shows\n"
+         "  --world-json FILE      write the world's colliders and collectibles as JSON, then "
+         "exit\n"
+         "  --spawn X,Z[,DEG]      start the hero at X,Z facing DEG (0 faces +Z, 90 faces +X)\n"
+         "  --trace FILE.csv       write the hero's position, heading and grounded state per step\n"
          "  --help                 this text\n";
 }
 
@@ -149,6 +177,21 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
         return std::nullopt;
       }
       options.crowd = static_cast<int>(number);
+    } else if (flag == "--world-json") {
+      if (!value(&text)) return std::nullopt;
+      options.worldJsonPath = text;
+    } else if (flag == "--trace") {
+      if (!value(&text)) return std::nullopt;
+      options.tracePath = text;
+    } else if (flag == "--spawn") {
+      if (!value(&text)) return std::nullopt;
+      Spawn spawn;
+      if (!ParseSpawn(text, &spawn)) {
+        *error = std::string("bad --spawn '") + text +
+                 "' (expected X,Z or X,Z,HEADING_DEG in metres and degrees, e.g. 2,-3,90)";
+        return std::nullopt;
+      }
+      options.spawn = spawn;
     } else {
       *error = "unknown option '" + flag + "'";
       return std::nullopt;

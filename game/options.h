@@ -9,6 +9,11 @@
 
 namespace walker {
 
+// Where the hero starts: metres on the ground, and a heading in radians (0 faces +Z, pi/2 +X).
+struct Spawn {
+  float x = 0.0f, z = 0.0f, heading = 0.0f;
+};
+
 struct Options {
   engine::GameSettings game;
   std::string modelPath;           // --model FILE (.glb/.gltf or a compiled .model)
@@ -22,6 +27,9 @@ struct Options {
   int crowd = 0;                   // --crowd N
   std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
   std::string debugBone;           // --bone NAME: the weight heatmap's bone
+  std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit
+  std::optional<Spawn> spawn;      // --spawn X,Z[,HEADING_DEG]
+  std::string tracePath;           // --trace FILE.csv: the hero's path, one row per step
   bool showHelp = false;
 };
 

@@ -20,19 +20,23 @@ std::string StatsJson(const StatsReport& report) {
   nlohmann::json clips = nlohmann::json::array();
   for (const auto& [name, weight] : report.clips)
     clips.push_back({{"name", name}, {"weight", weight}});
-  nlohmann::json json = {{"model", report.model},
-                         {"position", {report.position.x, report.position.y, report.position.z}},
-                         {"heading_rad", report.headingRadians},
-                         {"heading_deg", glm::degrees(report.headingRadians)},
-                         {"speed", report.speed},
-                         {"walk_speed", report.walkSpeed},
-                         {"run_speed", report.runSpeed},
-                         {"gait", report.gait},
-                         {"clips", clips},
-                         {"frame_ms", Timing(report.frameMs)},
-                         {"update_ms", Timing(report.updateMs)},
-                         {"updates", report.updates},
-                         {"game_time", report.gameTime}};
+  nlohmann::json json = {
+      {"model", report.model},
+      {"position", {report.position.x, report.position.y, report.position.z}},
+      {"heading_rad", report.headingRadians},
+      {"heading_deg", glm::degrees(report.headingRadians)},
+      {"speed", report.speed},
+      {"walk_speed", report.walkSpeed},
+      {"run_speed", report.runSpeed},
+      {"gait", report.gait},
+      {"clips", clips},
+      {"frame_ms", Timing(report.frameMs)},
+      {"update_ms", Timing(report.updateMs)},
+      {"updates", report.updates},
+      {"game_time", report.gameTime},
+      {"grounded", report.grounded},
+      {"max_penetration", report.maxPenetration},
+      {"capsule", {{"radius", report.capsuleRadius}, {"height", report.capsuleHeight}}}};
   if (report.crowd > 0) {
     json["crowd"] = {{"count", report.crowd},
                      {"threads", report.crowdThreads},

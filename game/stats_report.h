@@ -5,8 +5,10 @@
 // turns toward +X), "speed" (m/s), "walk_speed" and "run_speed" (the clips' ground speeds, m/s),
 // "gait", "clips": [{"name", "weight"}...] (the clips shaping the pose, weights summing to 1 before
 // the layer), "frame_ms" and "update_ms" ({"mean", "median", "max", "count"}), "updates",
-// "game_time", and with --crowd "crowd": {"count", "threads", "update_ms"} (the crowd's
-// multithreaded pose update per step)}. Written atomically.
+// "game_time", "grounded", "max_penetration" (the deepest the hero's capsule was inside any
+// collider after a step, metres), "capsule" ({"radius", "height"}: the hero's collision shape,
+// metres), and with --crowd "crowd": {"count", "threads", "update_ms"} (the
+// crowd's multithreaded pose update per step)}. Written atomically.
 
 #include <string>
 #include <utility>
@@ -32,6 +34,9 @@ struct StatsReport {
   int crowd = 0;  // 0: no crowd, and no "crowd" entry
   int crowdThreads = 0;
   engine::TimingSummary crowdUpdateMs;
+  bool grounded = true;
+  float maxPenetration = 0.0f;
+  float capsuleRadius = 0.0f, capsuleHeight = 0.0f;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -215,13 +215,38 @@ void WalkerGame::LoadContent() {
     const glm::mat4 bind = glm::inverse(skeleton.bonesInverseBindPose[pelvisBone_]);
     pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
   }
-  controller_.Teleport(glm::vec3(0.0f), 0.0f);
-  follow_.Snap(controller_.Position());
+  collision_.Build(world_.Layout(), kWorldHalfSize);
+  PlaceHero();
+  if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
   UpdateCamera(0.0f);
+}
+
+void WalkerGame::PlaceHero() {
+  // The hero's capsule: a human's shoulder radius, and the character's standing height.
+  Capsule capsule;
+  const engine::ModelData& data = *model_.data;
+  capsule.height =
+      std::max(2.0f * capsule.radius, (data.boundsMax.y - data.boundsMin.y) * modelScale_);
+  if (!posing_) controller_.SetCollision(&collision_, capsule);
+  const Spawn spawn = options_.spawn.value_or(Spawn{});
+  const glm::vec3 asked(spawn.x, 0.0f, spawn.z);
+  glm::vec3 start = asked;
+  if (!posing_) start = collision_.NearestFree(asked, capsule);
+  if (start != asked) {
+    std::fprintf(
+        stderr,
+        "walker: warning: --spawn %.2f,%.2f is inside a collider or past the world's edge; "
+        "starting at the nearest free point %.2f,%.2f\n",
+        asked.x, asked.z, start.x, start.z);
+  }
+  controller_.Teleport(start, spawn.heading);
+  follow_.yaw = spawn.heading;  // the camera starts behind the hero, so W walks along the heading
+  follow_.Snap(controller_.Position());
 }
 
 void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
+  trace_.Close();
   world_.Unload();
   text_.reset();
 #ifdef WALKER_HAS_IMGUI
@@ -352,6 +377,10 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
   }
   teaching_.Update(*animation_);
   UpdateCamera(dt);
+  if (trace_.IsOpen()) {
+    trace_.Record(UpdateCount() + 1, realTime.total, controller_.Position(), controller_.Heading(),
+                  true);
+  }
   input_.EndStep();
 }
 
@@ -625,6 +654,10 @@ void WalkerGame::WriteStatsFile() {
     report.crowdUpdateMs = crowdUpdateTimes_.Summary();
   }
   report.gameTime = Time().total;
+  report.grounded = true;
+  report.maxPenetration = controller_.MaxPenetration();
+  report.capsuleRadius = controller_.CollisionCapsule().radius;
+  report.capsuleHeight = controller_.CollisionCapsule().height;
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());
 }

@@ -37,9 +37,11 @@
 #ifdef WALKER_HAS_IMGUI
 #include "game/imgui_layer.h"
 #endif
+#include "game/collision_world.h"
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
+#include "game/path_trace.h"
 #include "game/teaching_view.h"
 #include "game/world.h"
 
@@ -59,6 +61,7 @@ class WalkerGame : public engine::Game {
   void UnloadContent() override;
 
   const CharacterController& Character() const { return controller_; }
+  const CollisionWorld& Collision() const { return collision_; }
   const Locomotion& Gaits() const { return locomotion_; }
   engine::InputState& Input() { return input_; }
 
@@ -77,6 +80,7 @@ class WalkerGame : public engine::Game {
   void BuildPanel();
   void StartBrowsing(int clip);  // plays `clip` in place; -1 returns to gameplay
   const char* ModeName() const;  // "pose", "browse" or the gait
+  void PlaceHero();              // at the origin or --spawn, out of any collider
   void WriteStatsFile();
   glm::mat4 CharacterWorld(const glm::vec3& position, float heading) const;
 
@@ -107,6 +111,8 @@ class WalkerGame : public engine::Game {
   engine::Camera camera_;
   engine::SceneLights lights_;
   World world_;
+  CollisionWorld collision_;  // built from the world's layout; the controller moves through it
+  PathTrace trace_;
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;
   std::unique_ptr<engine::GpuModel> gpuModel_;

@@ -47,15 +47,6 @@ std::vector<uint8_t> Paint(int size, Shade shade) {
   return pixels;
 }
 
-// A small deterministic generator for prop placement.
-struct Lcg {
-  uint32_t state;
-  float Next() {
-    state = state * 1664525u + 1013904223u;
-    return static_cast<float>(state >> 8) / 16777216.0f;
-  }
-};
-
 }  // namespace
 
 std::vector<uint8_t> PaintGrass(int size) {
@@ -147,64 +138,15 @@ void World::Load() {
   props_.pop_back();
   ground_ = std::make_unique<GroundProgram>();
 
-  auto box = [](glm::vec3 position, glm::vec3 size, float yaw) {
-    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
-    m = glm::rotate(m, yaw, glm::vec3(0, 1, 0));
-    return glm::scale(m, size);
-  };
-  // Crates: a few near the start, stacked, to give the hero's 1.8 m a visible scale.
-  const struct {
-    glm::vec3 position;
-    float size, yaw;
-  } crates[] = {{{2.6f, 0.5f, 3.2f}, 1.0f, 0.2f},   {{3.5f, 0.4f, 2.4f}, 0.8f, -0.4f},
-                {{2.9f, 1.4f, 3.0f}, 0.8f, 0.7f},   {{-3.8f, 0.45f, 6.5f}, 0.9f, 0.1f},
-                {{-6.0f, 0.5f, -3.5f}, 1.0f, 0.9f}, {{7.5f, 0.35f, -2.0f}, 0.7f, 0.3f}};
-  for (const auto& crate : crates) {
-    AddProp(cube, box(crate.position, glm::vec3(crate.size), crate.yaw), glm::vec3(1.0f), planks);
-    if (crate.position.y < 1.0f) shadows_.push_back({crate.position, crate.size * 0.9f});
-  }
-  // Stone pillars in a loose avenue ahead of the start.
-  for (int i = 0; i < 6; ++i) {
-    const float z = 6.0f + i * 5.0f;
-    for (float side : {-1.0f, 1.0f}) {
-      const float height = 2.6f + 0.4f * std::sin(i * 1.7f + side);
-      const glm::vec3 position(side * 4.5f, height * 0.5f, z);
-      AddProp(cube, box(position, glm::vec3(0.6f, height, 0.6f), 0.0f), glm::vec3(1.0f), stone,
-              glm::vec2(1.0f, height / 2.0f));
-      AddProp(cube,
-              box(glm::vec3(position.x, height + 0.1f, z), glm::vec3(0.85f, 0.2f, 0.85f), 0.0f),
-              glm::vec3(0.95f), stone);
-      shadows_.push_back({position, 0.7f});
-    }
-  }
-  // Trees and rocks scattered around, away from the start.
-  Lcg random{20240611u};
-  for (int i = 0; i < 40; ++i) {
-    const float angle = random.Next() * 6.2831853f;
-    const float radius = 9.0f + random.Next() * 30.0f;
-    const glm::vec3 base(std::cos(angle) * radius, 0.0f, std::sin(angle) * radius);
-    if (std::fabs(base.x) < 6.0f && base.z > 3.0f && base.z < 36.0f) continue;  // keep the avenue
-    const float height = 2.2f + random.Next() * 2.0f;
-    const float crown = 1.1f + random.Next() * 0.8f;
-    AddProp(cube,
-            box(base + glm::vec3(0.0f, height * 0.5f, 0.0f), glm::vec3(0.3f, height, 0.3f),
-                random.Next() * 3.0f),
-            glm::vec3(1.0f), bark, glm::vec2(1.0f, 2.0f));
-    const glm::vec3 leaves =
-        glm::mix(glm::vec3(0.18f, 0.42f, 0.15f), glm::vec3(0.35f, 0.55f, 0.2f), random.Next());
-    AddProp(ball, box(base + glm::vec3(0.0f, height + crown * 0.6f, 0.0f), glm::vec3(crown), 0.0f),
-            leaves, nullptr, glm::vec2(1.0f), 0.05f);
-    AddProp(ball,
-            box(base + glm::vec3(crown * 0.45f, height + crown * 0.2f, crown * 0.2f),
-                glm::vec3(crown * 0.7f), 0.0f),
-            leaves * 0.9f, nullptr, glm::vec2(1.0f), 0.05f);
-    shadows_.push_back({base, crown * 1.2f});
-    if (i % 3 == 0) {
-      const glm::vec3 rock = base + glm::vec3(2.0f, 0.0f, -1.5f);
-      const float size = 0.3f + random.Next() * 0.4f;
-      AddProp(ball, box(rock + glm::vec3(0.0f, size * 0.35f, 0.0f), glm::vec3(size), 0.0f),
-              glm::vec3(0.55f, 0.54f, 0.5f), stone, glm::vec2(1.0f), 0.15f);
-    }
+  // The props, from the same layout the colliders are built from.
+  layout_ = MakeWorldLayout();
+  for (const PropPlacement& prop : layout_.props) {
+    const engine::Texture2D* surface = prop.surface == PropSurface::kPlanks  ? planks
+                                       : prop.surface == PropSurface::kStone ? stone
+                                       : prop.surface == PropSurface::kBark  ? bark
+                                                                             : nullptr;
+    AddProp(prop.shape == PropShape::kSphere ? ball : cube, PropWorldMatrix(prop), prop.color,
+            surface, prop.uvTile, prop.specular);
   }
 }
 
@@ -245,7 +187,7 @@ void World::Unload() {
   ground_.reset();
   groundProp_ = Prop{};
   props_.clear();
-  shadows_.clear();
+  layout_ = WorldLayout{};
   meshes_.clear();
   textures_.clear();
 }

@@ -3,8 +3,8 @@
 // wooden crates, trees and rocks placed around the start for scale and parallax.
 //
 // Textures are painted procedurally at load time (value noise from stb_perlin), props are engine
-// primitives with a world matrix and a LightMaterial each. Placement is fixed (a seeded generator),
-// so screenshots are reproducible. Draw() makes no allocation.
+// primitives with a world matrix and a LightMaterial each, placed by WorldLayout (a seeded
+// generator, so screenshots are reproducible). Draw() makes no allocation.
 
 #include <memory>
 #include <vector>
@@ -18,6 +18,7 @@
 #include "engine/graphics/shadow_map.h"
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/texture2d.h"
+#include "game/world_layout.h"
 
 namespace walker {
 
@@ -41,11 +42,10 @@ class World {
   void Unload();
 
   // Ground positions of props that get a blob shadow, with their radius.
-  struct ShadowSpot {
-    glm::vec3 center;
-    float radius;
-  };
-  const std::vector<ShadowSpot>& ShadowSpots() const { return shadows_; }
+  using ShadowSpot = walker::ShadowSpot;
+  const std::vector<ShadowSpot>& ShadowSpots() const { return layout_.shadows; }
+  // What Load() placed: the same list the colliders are built from.
+  const WorldLayout& Layout() const { return layout_; }
 
  private:
   struct Prop {
@@ -73,7 +73,7 @@ class World {
   std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
   std::vector<std::unique_ptr<engine::Texture2D>> textures_;
   std::vector<Prop> props_;
-  std::vector<ShadowSpot> shadows_;
+  WorldLayout layout_;
 };
 
 }  // namespace walker

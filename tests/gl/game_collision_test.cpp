@@ -1,0 +1,235 @@
+// The hero's capsule against the world's colliders: push-out, sliding, corners, tunnelling at run
+// speed with a 0.25 s step, spawning inside a prop, and one collider for every drawn prop. These
+// need no GL context; they live with the game's tests.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "game/character_controller.h"
+#include "game/collision_world.h"
+#include "game/world_layout.h"
+
+namespace {
+
+using walker::Capsule;
+using walker::CollisionWorld;
+using walker::PropKind;
+using walker::PropPlacement;
+using walker::PropShape;
+using walker::WorldLayout;
+
+PropPlacement Box(glm::vec3 center, glm::vec3 size, float yaw = 0.0f) {
+  PropPlacement prop;
+  prop.kind = PropKind::kCrate;
+  prop.center = center;
+  prop.size = size;
+  prop.yaw = yaw;
+  return prop;
+}
+
+CollisionWorld WorldOf(std::initializer_list<PropPlacement> props, float boundary = 50.0f) {
+  WorldLayout layout;
+  layout.props = props;
+  CollisionWorld world;
+  world.Build(layout, boundary);
+  return world;
+}
+
+// Moves like the game: `steps` steps of `dt` toward `velocity`. Each step starts from the intended
+// velocity again, as the controller's steering does, and contacts take their part of it within
+// the step. `path`, when given, receives every position.
+glm::vec3 Walk(const CollisionWorld& world, glm::vec3 feet, glm::vec3 velocity, float dt, int steps,
+               float* deepest = nullptr, std::vector<glm::vec3>* path = nullptr) {
+  const Capsule capsule;
+  if (path) path->push_back(feet);
+  for (int i = 0; i < steps; ++i) {
+    glm::vec3 stepVelocity = velocity;
+    feet = world.Move(feet, stepVelocity * dt, capsule, &stepVelocity);
+    if (deepest) *deepest = std::max(*deepest, world.Penetration(feet, capsule));
+    if (path) path->push_back(feet);
+  }
+  return feet;
+}
+
+// Whether the straight line from `a` to `b` cuts the prop's footprint on the ground: the capsule's
+// axis jumping across the prop between two steps.
+bool CrossesFootprint(const walker::Collider& prop, glm::vec3 a, glm::vec3 b) {
+  const glm::vec2 center(prop.center.x, prop.center.z);
+  auto local = [&](glm::vec3 p) {  // into the box's frame: undo glm's turn of +Z toward +X
+    const glm::vec2 d = glm::vec2(p.x, p.z) - center;
+    const float c = std::cos(prop.yaw), s = std::sin(prop.yaw);
+    return glm::vec2(c * d.x - s * d.y, s * d.x + c * d.y);
+  };
+  const glm::vec2 p = local(a), q = local(b);
+  if (prop.shape == walker::ColliderShape::kSphere) {
+    const glm::vec2 d = q - p;
+    const float t =
+        glm::dot(d, d) > 0 ? std::clamp(-glm::dot(p, d) / glm::dot(d, d), 0.0f, 1.0f) : 0;
+    return glm::length(p + d * t) < prop.radius;
+  }
+  // Clip the segment against the rectangle, one slab per axis.
+  float enter = 0, leave = 1;
+  const float half[2] = {prop.halfSize.x, prop.halfSize.z};
+  for (int axis = 0; axis < 2; ++axis) {
+    const float start = p[axis], delta = q[axis] - p[axis];
+    if (std::fabs(delta) < 1e-9f) {
+      if (std::fabs(start) > half[axis]) return false;
+      continue;
+    }
+    float t0 = (-half[axis] - start) / delta, t1 = (half[axis] - start) / delta;
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+    if (enter > leave) return false;
+  }
+  return true;
+}
+
+TEST(GameCollision, PushesTheCapsuleOutOfABoxFaceAndAYawedBox) {
+  const CollisionWorld world = WorldOf({Box({0, 0.5f, 0}, {1, 1, 1})});
+  const Capsule capsule;
+  // 0.2 m from the +X face: 0.1 m inside the capsule's radius.
+  EXPECT_NEAR(world.Penetration({0.7f, 0, 0}, capsule), 0.1f, 1e-5f);
+  const glm::vec3 out = world.NearestFree({0.7f, 0, 0}, capsule);
+  EXPECT_NEAR(out.x, 0.8f, 1e-4f);
+  EXPECT_NEAR(out.z, 0.0f, 1e-5f);
+  // Far enough away, or above the box's top, nothing touches.
+  EXPECT_EQ(world.Penetration({0.81f, 0, 0}, capsule), 0.0f);
+  EXPECT_EQ(world.Penetration({0.0f, 1.31f, 0}, capsule), 0.0f);
+
+  // A box turned by 45 degrees reaches 0.707 m along +X: its corner is there, not its face.
+  const CollisionWorld turned = WorldOf({Box({0, 0.5f, 0}, {1, 1, 1}, 0.7853982f)});
+  EXPECT_NEAR(turned.Penetration({0.9f, 0, 0}, capsule), 0.3f - (0.9f - 0.7071068f), 1e-4f);
+  EXPECT_EQ(turned.Penetration({1.01f, 0, 0}, capsule), 0.0f);
+}
+
+TEST(GameCollision, SlidesAlongAWallInsteadOfStopping) {
+  // A wall along X at z = 2; the hero walks at 45 degrees into it.
+  const CollisionWorld world = WorldOf({Box({0, 1, 2.25f}, {20, 2, 0.5f})});
+  const glm::vec3 diagonal = glm::vec3(1, 0, 1) * (1.4f / std::sqrt(2.0f));
+  float deepest = 0;
+  const glm::vec3 end = Walk(world, {0, 0, 0}, diagonal, 1.0f / 60.0f, 180, &deepest);
+  EXPECT_NEAR(end.z, 2.0f - 0.3f, 1e-4f);  // against the wall
+  EXPECT_GT(end.x, 2.5f);                  // and still going along it
+  EXPECT_LE(deepest, 1e-4f);
+}
+
+TEST(GameCollision, NoStickingAtCorners) {
+  // Past a box's outer corner: brushing it on the way leaves the hero moving on beyond it.
+  const CollisionWorld box = WorldOf({Box({1, 0.5f, 0}, {1, 1, 1})});
+  const glm::vec3 along(0, 0, 1.4f);
+  const glm::vec3 passed = Walk(box, {0.35f, 0, -3}, along, 1.0f / 60.0f, 300);
+  EXPECT_GT(passed.z, 2.0f);
+  // Into an inner corner of two walls: it stops in the corner, touching both, inside neither.
+  const CollisionWorld corner =
+      WorldOf({Box({0, 1, 2.25f}, {6, 2, 0.5f}), Box({2.25f, 1, 0}, {0.5f, 2, 6})});
+  float deepest = 0;
+  const glm::vec3 end = Walk(corner, {0, 0, 0}, glm::vec3(1, 0, 1), 1.0f / 60.0f, 240, &deepest);
+  EXPECT_NEAR(end.x, 1.7f, 1e-3f);
+  EXPECT_NEAR(end.z, 1.7f, 1e-3f);
+  EXPECT_LE(deepest, 1e-4f);
+  // And it walks back out of the corner freely.
+  const glm::vec3 back = Walk(corner, end, glm::vec3(-1.4f, 0, 0), 1.0f / 60.0f, 60);
+  EXPECT_NEAR(back.x, end.x - 1.4f, 1e-3f);
+}
+
+TEST(GameCollision, NoTunnellingAtRunSpeedWithAQuarterSecondStep) {
+  // Every ground-level prop of the real world, approached head-on (along each face normal of a
+  // box, from 8 directions at a sphere) at run speed with 0.25 s steps, 0.875 m a step, wider
+  // than a trunk: no step carries the hero across the prop, and none ends inside anything. (It may
+  // slide round a prop when a neighbour or a low crown turns it aside.)
+  const WorldLayout layout = walker::MakeWorldLayout();
+  CollisionWorld world;
+  world.Build(layout, walker::kWorldHalfSize);
+  const Capsule capsule;
+  int approaches = 0;
+  for (const walker::Collider& prop : world.Colliders()) {
+    if (prop.kind == PropKind::kCrown || prop.kind == PropKind::kPillarCap) continue;
+    const bool box = prop.shape == walker::ColliderShape::kBox;
+    if (prop.center.y - (box ? prop.halfSize.y : prop.radius) > 1.0f) continue;  // stacked crates
+    const int directions = box ? 4 : 8;
+    for (int k = 0; k < directions; ++k) {
+      const float angle = (box ? prop.yaw : 0.0f) + k * (6.2831853f / directions);
+      // Toward the prop, turned the way glm turns +Z toward +X.
+      const glm::vec3 direction(std::sin(angle), 0, std::cos(angle));
+      const glm::vec3 ground(prop.center.x, 0, prop.center.z);
+      const glm::vec3 start = ground - direction * (prop.reach + 1.5f);
+      if (world.Penetration(start, capsule) > 0.0f) continue;  // another prop stands there
+      float deepest = 0;
+      std::vector<glm::vec3> path;
+      Walk(world, start, direction * 3.5f, 0.25f, 12, &deepest, &path);
+      for (size_t i = 1; i < path.size(); ++i) {
+        EXPECT_FALSE(CrossesFootprint(prop, path[i - 1], path[i]))
+            << "step " << i << " jumped across the prop at " << prop.center.x << ","
+            << prop.center.z;
+      }
+      EXPECT_LE(deepest, 1e-4f);
+      ++approaches;
+    }
+  }
+  EXPECT_GT(approaches, 150);
+}
+
+TEST(GameCollision, TheBoundaryHoldsTheHeroInside) {
+  const CollisionWorld world = WorldOf({}, 10.0f);
+  glm::vec3 velocity(3.5f, 0, 0);
+  const glm::vec3 end = world.Move({9, 0, 0}, velocity * 2.0f, Capsule{}, &velocity);
+  EXPECT_NEAR(end.x, 9.7f, 1e-5f);
+  EXPECT_EQ(velocity.x, 0.0f);
+  EXPECT_GT(world.Penetration({10.5f, 0, 0}, Capsule{}), 0.7f);
+}
+
+TEST(GameCollision, ALowTreeCrownStopsTheHeadAndAHighOneDoesNot) {
+  PropPlacement low;
+  low.kind = PropKind::kCrown;
+  low.shape = PropShape::kSphere;
+  low.center = {0, 2.2f, 0};  // bottom at 1.2 m: the head meets it
+  low.size = glm::vec3(2.0f);
+  PropPlacement high = low;
+  high.center = {0, 3.2f, 0};  // bottom at 2.2 m: above a 1.8 m hero
+  const glm::vec3 run(0, 0, 3.5f);
+  const CollisionWorld lowWorld = WorldOf({low});
+  EXPECT_LT(Walk(lowWorld, {0, 0, -4}, run, 1.0f / 60.0f, 120).z, 0.0f);
+  const CollisionWorld highWorld = WorldOf({high});
+  EXPECT_GT(Walk(highWorld, {0, 0, -4}, run, 1.0f / 60.0f, 120).z, 2.0f);
+}
+
+TEST(GameCollision, EveryDrawnPropHasAColliderOfItsShape) {
+  const WorldLayout layout = walker::MakeWorldLayout();
+  CollisionWorld world;
+  world.Build(layout, walker::kWorldHalfSize);
+  ASSERT_EQ(world.Colliders().size(), layout.props.size());
+  for (size_t i = 0; i < layout.props.size(); ++i) {
+    const PropPlacement& prop = layout.props[i];
+    const walker::Collider& collider = world.Colliders()[i];
+    EXPECT_EQ(collider.kind, prop.kind);
+    EXPECT_EQ(collider.center, prop.center);
+    if (prop.shape == PropShape::kSphere) {
+      EXPECT_EQ(collider.shape, walker::ColliderShape::kSphere);
+      EXPECT_FLOAT_EQ(collider.radius, prop.size.x * 0.5f);
+    } else {
+      EXPECT_EQ(collider.shape, walker::ColliderShape::kBox);
+      EXPECT_EQ(collider.halfSize, prop.size * 0.5f);
+      EXPECT_EQ(collider.yaw, prop.yaw);
+    }
+  }
+}
+
+TEST(GameCollision, TheControllerCollidesAndRecordsItsDeepestPenetration) {
+  const CollisionWorld world = WorldOf({Box({0, 1, 3}, {2, 2, 1})});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  walker::MovementTuning tuning;
+  walker::MoveIntent intent;
+  intent.move = {0, 1};
+  intent.run = true;
+  for (int i = 0; i < 240; ++i) controller.Update(intent, tuning, 1.0f / 60.0f);
+  EXPECT_NEAR(controller.Position().z, 3.0f - 0.5f - 0.3f, 1e-4f);
+  EXPECT_LE(controller.MaxPenetration(), 1e-4f);
+  EXPECT_LT(controller.Speed(), 0.01f);  // the wall took the velocity into it
+}
+
+}  // namespace
