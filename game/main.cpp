@@ -11,11 +11,11 @@ int main(int argc, char** argv) {
   std::string error;
   auto options = walker::ParseOptions(argc, argv, &error);
   if (!options) {
-    std::fprintf(stderr, "walker: %s\n%s", error.c_str(), walker::UsageText());
+    std::fprintf(stderr, "walker: %s\n%s", error.c_str(), walker::UsageText().c_str());
     return 2;
   }
   if (options->showHelp) {
-    std::fputs(walker::UsageText(), stdout);
+    std::fputs(walker::UsageText().c_str(), stdout);
     return 0;
   }
   // A headless run with no --frames still ends: two seconds of game time.

@@ -3,6 +3,9 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "engine/input/keys.h"
+#include "game/key_help.h"
+
 namespace walker {
 namespace {
 
@@ -27,29 +30,39 @@ bool ParseSize(const std::string& text, int* width, int* height) {
 
 }  // namespace
 
-const char* UsageText() {
-  return "usage: walker [options]\n"
-         "  --headless             render offscreen with the first headless backend that works\n"
-         "  --backend glfw|egl|osmesa  pick a backend (egl and osmesa imply --headless)\n"
-         "  --size WxH             drawable size (default 1280x720)\n"
-         "  --frames N             run N updates, then exit\n"
-         "  --dt S                 fixed step in seconds (default 1/60)\n"
-         "  --variable-step        one update per frame with the measured frame time\n"
-         "  --no-vsync             do not wait for the display's refresh\n"
-         "  --screenshot FILE.png  write the last frame as PNG\n"
-         "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero)\n"
-         "  --clip NAME            the clip to play or pose\n"
-         "  --time T               freeze the clip at T seconds; the camera frames the model\n"
-         "  --input SCRIPT         hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0\n"
-         "  --stats FILE.json      write position, heading, clips and timings at exit\n"
-         "  --idle-clip NAME       the idle clip (default: found by name, e.g. Idle, Robot_Idle)\n"
-         "  --walk-clip NAME       the walk clip (default: found by name, e.g. Walk, "
-         "Robot_Walking)\n"
-         "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
-         "  --crowd N              N independently animated characters\n"
-         "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
-         "  --bone NAME            the bone the weights view shows\n"
-         "  --help                 this text\n";
+std::string UsageText() {
+  std::string text =
+      "usage: walker [options]\n"
+      "  --headless             render offscreen with the first headless backend that works\n"
+      "  --backend glfw|egl|osmesa  pick a backend (egl and osmesa imply --headless)\n"
+      "  --size WxH             drawable size (default 1280x720)\n"
+      "  --frames N             run N updates, then exit\n"
+      "  --dt S                 fixed step in seconds (default 1/60)\n"
+      "  --variable-step        one update per frame with the measured frame time\n"
+      "  --no-vsync             do not wait for the display's refresh\n"
+      "  --screenshot FILE.png  write the last frame as PNG\n"
+      "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero)\n"
+      "  --clip NAME            the clip to play or pose\n"
+      "  --time T               freeze the clip at T seconds; the camera frames the model\n"
+      "  --input SCRIPT         hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0\n"
+      "  --stats FILE.json      write position, heading, clips and timings at exit\n"
+      "  --idle-clip NAME       the idle clip (default: found by name, e.g. Idle, Robot_Idle)\n"
+      "  --walk-clip NAME       the walk clip (default: found by name, e.g. Walk, "
+      "Robot_Walking)\n"
+      "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
+      "  --crowd N              N independently animated characters\n"
+      "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
+      "  --bone NAME            the bone the weights view shows\n"
+      "  --teach-keys N         thin every clip to N evenly spaced keys at load, so the\n"
+      "                         teaching view's snapped twin visibly lags (N >= 2)\n"
+      "  --help                 this text\n";
+  text += "\n--input key names (case-insensitive):";
+  for (int k = 0; k < engine::kKeyCount; ++k) {
+    text += ' ';
+    text += engine::KeyName(static_cast<engine::Key>(k));
+  }
+  text += "\n\nkeys (the same list as F1 in the game):\n" + KeyHelpText();
+  return text;
 }
 
 std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
@@ -142,6 +155,15 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
     } else if (flag == "--bone") {
       if (!value(&text)) return std::nullopt;
       options.debugBone = text;
+    } else if (flag == "--teach-keys") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) || number < 2 || number > 10000 ||
+          number != static_cast<long long>(number)) {
+        *error =
+            std::string("bad --teach-keys '") + text + "' (expected a whole number, 2 to 10000)";
+        return std::nullopt;
+      }
+      options.teachKeys = static_cast<int>(number);
     } else if (flag == "--crowd") {
       if (!value(&text)) return std::nullopt;
       if (!ParseNumber(text, &number) || number < 1 || number > 100000) {

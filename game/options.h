@@ -22,11 +22,13 @@ struct Options {
   int crowd = 0;                   // --crowd N
   std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
   std::string debugBone;           // --bone NAME: the weight heatmap's bone
+  int teachKeys = 0;               // --teach-keys N: thin every clip to N keys at load (0: off)
   bool showHelp = false;
 };
 
 // Parses argv. On a bad flag returns std::nullopt and fills `error`.
 std::optional<Options> ParseOptions(int argc, char** argv, std::string* error);
-const char* UsageText();
+// The flags, the key names --input accepts, and the controls (as the F1 overlay shows them).
+std::string UsageText();
 
 }  // namespace walker

@@ -1,6 +1,7 @@
 #include "game/teaching_view.h"
 
 #include <cstdio>
+#include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -13,7 +14,8 @@ constexpr float kLineHeight = 15.0f;
 constexpr float kTextScale = 1.5f;
 const glm::vec4 kTitle(1.0f, 0.85f, 0.5f, 1.0f);
 const glm::vec4 kText(0.88f, 0.92f, 1.0f, 1.0f);
-const glm::vec4 kStill(0.55f, 0.6f, 0.68f, 1.0f);
+const glm::vec4 kStill(0.72f, 0.76f, 0.82f, 1.0f);  // bone names
+const glm::vec4 kNote(0.62f, 0.8f, 0.95f, 1.0f);    // how to read the panel
 
 }  // namespace
 
@@ -25,11 +27,9 @@ void TeachingView::Load(std::shared_ptr<const engine::ModelData> model) {
   snapped_.SetSampler(engine::SamplerKind::kReference);
   const engine::AnimatedModelData& skeleton = model_->skeleton;
   const size_t bones = skeleton.BoneCount();
-  depth_.assign(bones, 0);
-  for (size_t i = 0; i < bones; ++i) {
-    const int32_t parent = skeleton.bonesParent[i];
-    if (parent >= 0 && static_cast<size_t>(parent) < i) depth_[i] = depth_[parent] + 1;
-  }
+  group_.assign(bones, -1);
+  groupBone_.clear();
+  groupBone_.reserve(bones);
   track_.assign(bones, -1);
   key_.assign(bones, -1);
   cursor_.assign(bones, 0);
@@ -57,6 +57,8 @@ void TeachingView::ChooseTracks(int clip) {
   std::fill(track_.begin(), track_.end(), -1);
   std::fill(key_.begin(), key_.end(), -1);
   std::fill(cursor_.begin(), cursor_.end(), 0u);
+  std::fill(group_.begin(), group_.end(), -1);
+  groupBone_.clear();
   const engine::AnimationData* data =
       clip >= 0 && clip < static_cast<int>(model_->skeleton.animations.size())
           ? &model_->skeleton.animations[clip]
@@ -70,6 +72,24 @@ void TeachingView::ChooseTracks(int clip) {
     if (chosen < 0 || (track.target == engine::TrackTarget::kRotation &&
                        data->tracks[chosen].target != engine::TrackTarget::kRotation)) {
       chosen = static_cast<int32_t>(t);
+    }
+  }
+  // Bones whose shown tracks have the same key times always show the same key, time and u.
+  for (size_t b = 0; b < track_.size(); ++b) {
+    if (track_[b] < 0) continue;
+    const engine::AnimationTrack& mine = data->tracks[track_[b]];
+    for (size_t g = 0; g < groupBone_.size() && group_[b] < 0; ++g) {
+      const engine::AnimationTrack& theirs = data->tracks[track_[groupBone_[g]]];
+      if (mine.keyCount != theirs.keyCount) continue;
+      const float* a = data->Times(mine);
+      const float* c = data->Times(theirs);
+      bool same = true;
+      for (uint32_t k = 0; k < mine.keyCount && same; ++k) same = a[k] == c[k];
+      if (same) group_[b] = static_cast<int32_t>(g);
+    }
+    if (group_[b] < 0) {
+      group_[b] = static_cast<int32_t>(groupBone_.size());
+      groupBone_.push_back(static_cast<int32_t>(b));
     }
   }
 }
@@ -131,69 +151,88 @@ void TeachingView::AddText(engine::TextOverlay& text, int width, int height,
     const float x = (0.5f + 0.5f * clip.x / clip.w) * width;
     const float y = (0.5f - 0.5f * clip.y / clip.w) * height - 24.0f;
     const float labelWidth = engine::TextOverlay::TextWidth(labels[i], kTextScale);
-    text.Panel(x - 0.5f * labelWidth - 4, y - 3, labelWidth + 8, 16, glm::vec4(0, 0, 0, 0.55f));
+    text.Panel(x - 0.5f * labelWidth - 4, y - 3, labelWidth + 8, 16,
+               glm::vec4(0.03f, 0.035f, 0.05f, 1.0f));
     text.Print(x - 0.5f * labelWidth, y, labels[i], kTitle, kTextScale);
   }
 
-  // The panel on the right: clip, time scale, then one line per bone.
-  constexpr float kKeyColumn = 190.0f, kTimeColumn = 250.0f, kFractionColumn = 330.0f;
-  const float panelWidth = 375.0f;
-  const float x = width - panelWidth - 8.0f;
-  float y = 8.0f;
-  const int fixedLines = 5;
-  const int room = static_cast<int>((height - 24.0f) / kLineHeight) - fixedLines;
-  const int bones = static_cast<int>(skeleton.BoneCount());
-  const int shown = bones < room ? bones : (room > 0 ? room : 0);
-  text.Panel(x, y, panelWidth, (fixedLines + shown + (shown < bones)) * kLineHeight + 12.0f,
-             glm::vec4(0.04f, 0.05f, 0.08f, 0.72f));
-  y += 6.0f;
+  // The panel on the right: clip, time scale, then one row per group of bones sharing key times,
+  // each followed by its bones' names. Opaque, so the text reads the same over any scene.
+  constexpr float kPanelWidth = 375.0f, kTextWidth = kPanelWidth - 24.0f;
+  const float x = width - kPanelWidth - 8.0f;
+  const float bottom = height - 8.0f - kLineHeight;
   const engine::AnimationData* clip = clip_ >= 0 ? &skeleton.animations[clip_] : nullptr;
-  std::snprintf(line_, sizeof(line_), "teaching view (T)   speed x%g", TeachingView::TimeScale());
-  text.Print(x + 8, y, line_, kTitle, kTextScale);
-  y += kLineHeight;
-  text.Print(x + 8, y, "M slower   N single step   P resume", kStill, kTextScale);
-  y += kLineHeight;
-  std::snprintf(line_, sizeof(line_), "clip %s   t = %.4f s of %.3f s",
-                clip ? clip->name.c_str() : "(bind pose)", time_, clip ? clip->duration : 0.0f);
-  text.Print(x + 8, y, line_, kText, kTextScale);
-  y += kLineHeight;
-  text.Print(x + 8, y, "bone", kStill, kTextScale);
-  text.Print(x + kKeyColumn, y, "key", kStill, kTextScale);
-  text.Print(x + kTimeColumn, y, "key time", kStill, kTextScale);
-  text.Print(x + kFractionColumn, y, "u", kStill, kTextScale);
-  y += kLineHeight;
-  text.Print(x + 8, y, "u: 0 at the key, 1 at the next one", kStill, kTextScale);
-  y += kLineHeight;
-  for (int b = 0; b < shown; ++b) {
-    const float indent = 8.0f * static_cast<float>(depth_[b] < 10 ? depth_[b] : 10);
-    const int key = key_[b];
-    const bool animated = clip && key >= 0;
-    text.Print(x + 8 + indent, y, skeleton.boneNames[b].c_str(), animated ? kText : kStill,
-               kTextScale);
-    if (animated) {
+  const int bones = static_cast<int>(skeleton.BoneCount());
+
+  // Two passes over the same layout: the first measures the panel's height, the second prints.
+  float panelBottom = 0.0f;
+  for (int pass = 0; pass < 2; ++pass) {
+    const bool print = pass == 1;
+    if (print) {
+      text.Panel(x, 8.0f, kPanelWidth, panelBottom - 8.0f + 6.0f,
+                 glm::vec4(0.03f, 0.035f, 0.05f, 1.0f));
+    }
+    float y = 14.0f;
+    auto line = [&](const char* content, const glm::vec4& colour, float indent = 0.0f) {
+      if (print && y <= bottom) text.Print(x + 8 + indent, y, content, colour, kTextScale);
+      y += kLineHeight;
+    };
+    // The names of the bones in `group` (-1: the bones without tracks), wrapped to the panel.
+    auto names = [&](int group) {
+      line_[0] = '\0';
+      size_t used = 0;
+      for (int b = 0; b < bones; ++b) {
+        const int32_t g = b < static_cast<int>(group_.size()) && clip ? group_[b] : -1;
+        if (g != group) continue;
+        const char* name = skeleton.boneNames[b].c_str();
+        char* end = line_ + used;
+        const int written = std::snprintf(end, sizeof(line_) - used, "%s%s", used ? " " : "", name);
+        if (written < 0 || used + written >= sizeof(line_) ||
+            engine::TextOverlay::TextWidth(line_, kTextScale) > kTextWidth - 12.0f) {
+          *end = '\0';
+          if (used) line(line_, kStill, 12.0f);
+          std::snprintf(line_, sizeof(line_), "%s", name);
+          used = std::strlen(line_);
+        } else {
+          used += static_cast<size_t>(written);
+        }
+      }
+      if (used) line(line_, kStill, 12.0f);
+    };
+
+    std::snprintf(line_, sizeof(line_), "teaching view (T)   speed x%g", TimeScale());
+    line(line_, kTitle);
+    line("M slower   N single step   P resume", kNote);
+    std::snprintf(line_, sizeof(line_), "clip %s   t = %.4f s of %.3f s",
+                  clip ? clip->name.c_str() : "(bind pose)", time_, clip ? clip->duration : 0.0f);
+    line(line_, kText);
+    line("key: the last key passed (index/count)", kNote);
+    line("u: 0 at that key, 1 at the next one", kNote);
+    for (size_t g = 0; clip && g < groupBone_.size(); ++g) {
+      const int b = groupBone_[g];
       const engine::AnimationTrack& track = clip->tracks[track_[b]];
       const float* times = clip->Times(track);
-      const float keyTime = times[key];
+      const int key = key_[b] < 0 ? 0 : key_[b];
       float u = 0.0f;
       if (static_cast<size_t>(key) + 1 < track.KeyCount()) {
-        const float span = times[key + 1] - keyTime;
-        u = span > 0.0f ? (time_ - keyTime) / span : 0.0f;
+        const float span = times[key + 1] - times[key];
+        u = span > 0.0f ? (time_ - times[key]) / span : 0.0f;
         u = u < 0.0f ? 0.0f : (u > 1.0f ? 1.0f : u);
       }
-      std::snprintf(line_, sizeof(line_), "%d/%zu", key, track.KeyCount());
-      text.Print(x + kKeyColumn, y, line_, kText, kTextScale);
-      std::snprintf(line_, sizeof(line_), "%.3f s", keyTime);
-      text.Print(x + kTimeColumn, y, line_, kText, kTextScale);
-      std::snprintf(line_, sizeof(line_), "%.2f", u);
-      text.Print(x + kFractionColumn, y, line_, kText, kTextScale);
-    } else {
-      text.Print(x + kKeyColumn, y, "-", kStill, kTextScale);
+      int members = 0;
+      for (int32_t member : group_) members += member == static_cast<int32_t>(g);
+      std::snprintf(line_, sizeof(line_), "key %d/%zu at %.3f s   u %.2f   %d bone%s", key,
+                    track.KeyCount(), times[key], u, members, members == 1 ? "" : "s");
+      line(line_, kText);
+      names(static_cast<int>(g));
     }
-    y += kLineHeight;
-  }
-  if (shown < bones) {
-    std::snprintf(line_, sizeof(line_), "... %d more bones", bones - shown);
-    text.Print(x + 8, y, line_, kStill, kTextScale);
+    bool still = !clip;
+    for (int b = 0; b < bones && !still; ++b) still = group_[b] < 0;
+    if (still) {
+      line(clip ? "not animated by this clip:" : "bones:", kNote);
+      names(-1);
+    }
+    panelBottom = y < bottom + kLineHeight ? y : bottom + kLineHeight;
   }
 }
 

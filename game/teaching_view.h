@@ -4,13 +4,14 @@
 // While it is on it shows, next to the character:
 //   - a twin that plays the same clip at the same time through the chapter's snapped keyframe
 //     sampling (ReferenceSampler), beside the interpolated character, so the difference is seen;
-//   - the bone hierarchy, indented by depth, with each bone's current key index, that key's time
-//     and how far playback is towards the next key (u in [0, 1));
+//   - a panel with each bone's current key index, that key's time and how far playback is towards
+//     the next key (u in [0, 1)); bones whose tracks share one run of key times (most exporters
+//     key every bone together) share one row, followed by their names;
 //   - slow motion (M cycles x1, x1/2, x1/4, x1/10) and single step (N pauses and advances one
 //     update; P resumes).
-// Layout: per-bone depth, chosen track and key cursor arrays are sized at Load(); the twin is an
-// AnimatedModel owned here and updated by hand (it is not a game component). Update and Draw work
-// on those arrays and a fixed text buffer: no allocation per frame.
+// Layout: per-bone chosen track, key cursor and key-time group arrays are sized at Load(); the twin
+// is an AnimatedModel owned here and updated by hand (it is not a game component). Update and Draw
+// work on those arrays and a fixed text buffer: no allocation per frame.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -57,6 +58,10 @@ class TeachingView {
   // has one), or -1 when the bone is not animated. For tests.
   int KeyIndex(int bone) const { return bone >= 0 && bone < int(key_.size()) ? key_[bone] : -1; }
   float KeyTime(int bone) const;
+  // The panel's rows: groups of bones whose shown tracks share key times, and each bone's group
+  // (-1 when the clip does not animate it). For tests.
+  int GroupCount() const { return static_cast<int>(groupBone_.size()); }
+  int Group(int bone) const { return bone >= 0 && bone < int(group_.size()) ? group_[bone] : -1; }
 
   static constexpr float kTimeScales[4] = {1.0f, 0.5f, 0.25f, 0.1f};
 
@@ -70,11 +75,12 @@ class TeachingView {
   int pendingSteps_ = 0;
   int clip_ = -1;
   float time_ = 0.0f;
-  std::vector<int> depth_;
-  std::vector<int32_t> track_;    // per bone: index into the clip's tracks, -1 for none
-  std::vector<int32_t> key_;      // per bone: current key of that track
-  std::vector<uint32_t> cursor_;  // per bone: search hint, the last key found
-  char line_[256] = {};
+  std::vector<int32_t> group_;      // per bone: its key-time group, -1 when not animated
+  std::vector<int32_t> groupBone_;  // per group: its first bone (whose track the row shows)
+  std::vector<int32_t> track_;      // per bone: index into the clip's tracks, -1 for none
+  std::vector<int32_t> key_;        // per bone: current key of that track
+  std::vector<uint32_t> cursor_;    // per bone: search hint, the last key found
+  char line_[512] = {};
 };
 
 }  // namespace walker

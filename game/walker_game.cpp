@@ -12,11 +12,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/animation/key_thinning.h"
 #include "engine/animation/pose_blend.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/image.h"
 #include "engine/graphics/model_framing.h"
 #include "engine/graphics/palette_limit.h"
+#include "game/key_help.h"
 #include "game/stats_report.h"
 #ifdef WALKER_HAS_IMGUI
 #include <imgui.h>
@@ -32,33 +34,6 @@ constexpr float kHeroRunSpeed = 3.5f;
 constexpr int kShadowMapSize = 1024;
 // The warm key light sits high, to the left of and behind the starting camera.
 const glm::vec3 kKeyLightOffset(7.0f, 10.0f, -6.0f);
-
-struct HelpLine {
-  const char* keys;
-  const char* action;
-};
-constexpr HelpLine kHelp[] = {
-    {"WASD / arrows", "move, relative to the camera"},
-    {"Shift", "run"},
-    {"Space", "jump; wave while moving"},
-    {"Mouse drag", "orbit the camera"},
-    {"Mouse wheel", "zoom"},
-    {"Q / E", "orbit (view 2: pick the heatmap bone)"},
-    {"Gamepad", "left stick move, right stick orbit"},
-    {"", "LB run, A jump"},
-    {"1", "skeleton overlay"},
-    {"2", "skin-weight heatmap"},
-    {"3", "bind pose"},
-    {"4", "wireframe"},
-    {"C", "clip browser: play each clip in turn"},
-    {"- / =", "clip browser: slower / faster"},
-    {"T", "teaching view: keys, snapped twin"},
-    {"M / N", "teaching: slow motion / one step"},
-    {"P", "pause"},
-    {"F12", "screenshot"},
-    {"F1", "this help"},
-    {"Esc", "quit"},
-};
 
 const char* DebugViewName(DebugView view) {
   switch (view) {
@@ -104,6 +79,14 @@ glm::mat4 WalkerGame::CharacterWorld(const glm::vec3& position, float heading) c
 void WalkerGame::LoadContent() {
   engine::Game::LoadContent();
   model_ = LoadCharacterModel(options_.modelPath);
+  if (options_.teachKeys > 0) {
+    // For teaching only: the game's own copy gets sparse keys; the content file is untouched.
+    auto thinned = std::make_shared<engine::ModelData>(*model_.data);
+    for (engine::AnimationData& clip : thinned->skeleton.animations) {
+      clip = engine::ThinKeys(clip, thinned->skeleton, options_.teachKeys);
+    }
+    model_.data = std::move(thinned);
+  }
   const engine::ModelData& data = *model_.data;
   const engine::AnimatedModelData& skeleton = data.skeleton;
   if (skeleton.BoneCount() > engine::kMaxPaletteBones) {
@@ -404,7 +387,7 @@ void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat
     lines_->Point(glm::vec3(world * model.BoneAbsolute(debugBone_)[3]),
                   glm::vec4(1.0f, 0.2f, 0.2f, 1.0f));
   }
-  lines_->Flush(camera_.Projection() * camera_.View(), 7.0f);
+  lines_->Flush(camera_.Projection() * camera_.View(), 9.0f, 4.0f);
 }
 
 void WalkerGame::DrawStatusText() {
@@ -458,7 +441,9 @@ void WalkerGame::DrawOverlay() {
 
   if (showHelp_) {
     constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 660.0f;
-    const int lines = static_cast<int>(sizeof(kHelp) / sizeof(kHelp[0]));
+    size_t lineCount = 0;
+    const HelpLine* help = HelpLines(&lineCount);
+    const int lines = static_cast<int>(lineCount);
     const float height = lines * kLine + 70.0f;
     // Top right, clear of the status panel on a 1280-pixel-wide window.
     const float x = std::max(8.0f, device.Width() - kWidth - 16.0f), y = 16.0f;
@@ -466,8 +451,8 @@ void WalkerGame::DrawOverlay() {
     text_->Print(x + 24, y + 16, "walker - controls", glm::vec4(1.0f, 0.85f, 0.5f, 1.0f));
     for (int i = 0; i < lines; ++i) {
       const float lineY = y + 54 + i * kLine;
-      text_->Print(x + 24, lineY, kHelp[i].keys, glm::vec4(0.6f, 0.85f, 1.0f, 1.0f));
-      text_->Print(x + 24 + kKeyColumn, lineY, kHelp[i].action, dim);
+      text_->Print(x + 24, lineY, help[i].keys, glm::vec4(0.6f, 0.85f, 1.0f, 1.0f));
+      text_->Print(x + 24 + kKeyColumn, lineY, help[i].action, dim);
     }
   } else {
     text_->Print(18, device.Height() - 30.0f, "F1 help", dim);

@@ -12,16 +12,19 @@ flat in vec3 eyePosition;
 
 out vec4 fragColor;
 
-// Blue (no influence) through green to red (full influence).
+// The heatmap's colour stops (engine/graphics/heatmap_palette.h, viridis), weight 0 to 1.
+uniform vec3 heatPalette[HEATMAP_STOPS];
+
 vec3 Heat(float t) {
-  t = clamp(t, 0.0, 1.0);
-  return t < 0.5 ? mix(vec3(0.05, 0.1, 0.6), vec3(0.1, 0.8, 0.2), t * 2.0)
-                 : mix(vec3(0.1, 0.8, 0.2), vec3(0.95, 0.1, 0.05), t * 2.0 - 1.0);
+  float scaled = clamp(t, 0.0, 1.0) * float(HEATMAP_STOPS - 1);
+  int i = min(int(scaled), HEATMAP_STOPS - 2);
+  return mix(heatPalette[i], heatPalette[i + 1], scaled - float(i));
 }
 
 void main() {
   if (debugBone >= 0) {
-    float shade = 0.35 + 0.65 * abs(normalize(worldNormal).y * 0.5 + 0.5);
+    // A little shape from the normal, kept mild so the colour still reads against the key.
+    float shade = 0.75 + 0.25 * abs(normalize(worldNormal).y * 0.5 + 0.5);
     fragColor = vec4(Heat(debugWeight) * shade, 1.0);
     return;
   }

@@ -8,6 +8,7 @@
 
 #include "engine/graphics/affine_rows.h"
 #include "engine/graphics/gl.h"
+#include "engine/graphics/heatmap_palette.h"
 #include "engine/graphics/palette_limit.h"
 
 namespace engine {
@@ -44,6 +45,7 @@ AnimatedModelEffect::AnimatedModelEffect()
   program_.Use();
   glUniform1i(paletteSampler_, kPaletteTextureUnit);
   glUniform1i(paletteBase_, 0);
+  glUniform3fv(program_.Location("heatPalette"), kHeatmapStops, &kHeatmapPalette[0].x);
 }
 
 AnimatedModelEffect::~AnimatedModelEffect() {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/graphics/gl.h"
+#include "engine/graphics/heatmap_palette.h"
 #include "engine/graphics/text_overlay.h"
 
 namespace engine {
@@ -79,14 +80,20 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
     renderer.Pose(frame.clip, frame.time);
     device.BeginFrame();
     renderer.Draw(request.cellWidth, request.cellHeight, framing, request.picture);
+    text.Clear();
+    if (request.picture.heatmapBone >= 0) {
+      // The colour key, in the cell's right margin.
+      const float barHeight = 0.4f * static_cast<float>(request.cellHeight);
+      AddHeatmapKey(text, static_cast<float>(request.cellWidth) - 22.0f,
+                    static_cast<float>(request.cellHeight) - barHeight - 14.0f, 14.0f, barHeight);
+    }
     if (request.labels) {
       const std::string label = FrameLabel(frame);
-      text.Clear();
       text.Panel(0.0f, 0.0f, static_cast<float>(request.cellWidth), 7.0f * kLabelScale + 8.0f,
                  glm::vec4(0.0f, 0.0f, 0.0f, 0.6f));
       text.Print(5.0f, 5.0f, label.c_str(), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), kLabelScale);
-      text.Draw(request.cellWidth, request.cellHeight);
     }
+    text.Draw(request.cellWidth, request.cellHeight);
     const Image cell = device.ReadPixels();
     const int x0 = (i % columns) * request.cellWidth;
     const int y0 = (i / columns) * request.cellHeight;

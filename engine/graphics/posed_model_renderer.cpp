@@ -61,7 +61,7 @@ void PosedModelRenderer::Draw(int width, int height, const Bounds& framing,
     debugDraw_.Skeleton(character_.BonesAbsolute().data(), skeleton.bonesParent.data(),
                         skeleton.BoneCount(), glm::mat4(1.0f), glm::vec4(1.0f, 0.85f, 0.2f, 1.0f),
                         glm::vec4(1.0f, 0.3f, 0.2f, 1.0f));
-    debugDraw_.Flush(camera_.Projection() * camera_.View(), 7.0f);
+    debugDraw_.Flush(camera_.Projection() * camera_.View(), 9.0f, 4.0f);
   }
   const std::string errors = GlErrorString();
   if (!errors.empty()) throw std::runtime_error("GL errors while drawing a pose: " + errors);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/graphics/heatmap_palette.h"
 #include "engine/graphics/palette_limit.h"
 
 namespace engine {
@@ -72,6 +73,7 @@ std::string ComposeShader(std::string_view stageFile, const std::vector<std::str
   std::ostringstream out;
   out << "#version 330 core\n";
   out << "#define MAX_BONES " << kMaxPaletteBones << "\n";
+  out << "#define HEATMAP_STOPS " << kHeatmapStops << "\n";
   for (const auto& define : defines) out << "#define " << define << "\n";
   std::set<std::string> included;
   included.insert(std::string(stageFile));

@@ -112,7 +112,20 @@ done
 [ -f "$SRC/docs/guide.md" ] || fail "docs/guide.md is missing"
 python3 "$WORK/check.py" "$SRC" "$SRC/docs/guide.md" || fail "docs/guide.md has broken references"
 # Every picture the guide shows is committed.
-for image in skeleton heatmap bind_vs_walk walk_cycle; do
+for image in skeleton heatmap bind_vs_walk walk_cycle snapping_plot teaching_view; do
   grep -q "images/guide/$image.png" "$SRC/docs/guide.md" || fail "guide does not show $image.png"
 done
+# Every picture is made by a command printed in the guide, which tools/guide_figures.sh runs.
+python3 - "$SRC/docs/guide.md" <<'PY' || fail "a picture of the guide has no command that makes it"
+import re, sys
+text = open(sys.argv[1], encoding="utf-8").read()
+shown = set(re.findall(r"\]\(images/guide/([\w.-]+\.png)\)", text))
+commands = " ".join(b for b in re.findall(r"```sh\n(.*?)```", text, flags=re.S))
+made = set(re.findall(r"docs/images/guide/([\w.-]+\.png)", commands))
+missing = sorted(shown - made)
+assert not missing, "no command makes %s" % missing
+PY
+# The guide can be found: the README (near the top) and the demo page link to it.
+head -20 "$SRC/README.md" | grep -q "](docs/guide.md)" || fail "README.md does not link the guide near the top"
+grep -q "](guide.md" "$SRC/docs/demo.md" || fail "docs/demo.md does not link the guide"
 echo "ok"

@@ -38,9 +38,11 @@ less "$(z step1)" "$(z step2)" || fail "the second step did not move the charact
 run plain 60 "W:0-0.5" --size 480x270 --screenshot plain.png
 run taught 60 "T:0-0.05,W:0-0.5" --size 480x270 --screenshot taught.png
 # With the help open (F1) the teaching panel steps aside, so the two never overlap.
+# --teach-keys thins the clips at load: the twin's pose changes (it holds sparse keys).
+run thinned 60 "T:0-0.05,W:0-0.5" --size 480x270 --screenshot thinned.png --teach-keys 3
 run helped 60 "F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped.png
 run helped_taught 60 "T:0-0.05,F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped_taught.png
-python3 - plain.png taught.png helped.png helped_taught.png <<'PY' || fail "teaching view pictures"
+python3 - plain.png taught.png helped.png helped_taught.png thinned.png <<'PY' || fail "teaching view pictures"
 import struct, sys, zlib
 def load(path):
     data = open(path, "rb").read()
@@ -73,6 +75,7 @@ w, h, ch, plain = load(sys.argv[1])
 _, _, _, taught = load(sys.argv[2])
 _, _, _, helped = load(sys.argv[3])
 _, _, _, helped_taught = load(sys.argv[4])
+_, _, _, thinned = load(sys.argv[5])
 def changed(x0, x1, y0, y1, a=plain, b=taught):
     n = 0
     for y in range(y0, y1):
@@ -86,5 +89,13 @@ help_shown = changed(w - 150, w, 0, h // 2, plain, helped)
 assert help_shown > 2000, "no help panel on the right: %d pixels changed" % help_shown
 overlap = changed(w - 150, w, 0, h // 2, helped, helped_taught)
 assert overlap < 50, "the teaching panel is drawn over the help: %d pixels changed" % overlap
+twin = changed(0, w // 2 - 30, 0, h, taught, thinned)
+assert twin > 100, "--teach-keys left the snapped twin unchanged: %d pixels changed" % twin
+# The panel is opaque: the same dark colour everywhere between its text, whatever is behind it.
+panel = [taught[y][x * ch:(x + 1) * ch][:3] for y in range(h // 4, h // 2) for x in range(w - 60, w - 12)]
+dark = sum(1 for p in panel if max(p) < 20)
+assert dark > 0.5 * len(panel), "the panel is not an opaque dark background: %d of %d" % (dark, len(panel))
 PY
+"$BIN/walker" --headless --frames 1 --teach-keys 1 >bad.log 2>&1 && fail "--teach-keys 1 was accepted"
+grep -q "bad --teach-keys '1'" bad.log || fail "unclear --teach-keys error: $(cat bad.log)"
 echo "ok"

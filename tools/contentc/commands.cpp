@@ -8,8 +8,9 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
       {"build", "IN -o OUT", "compile a .gltf/.glb into a .model file", &RunBuild},
       {"dump", "FILE [--json]", "list what a compiled .model file holds", &RunDump},
-      {"pose", "FILE --clip NAME --time T [--time T ...]",
-       "JSON: joint matrices and skinned vertices of a clip at each time (.glb/.gltf or .model)",
+      {"pose", "FILE --clip NAME --time T [--time T ...] [--explain-vertex V]",
+       "JSON: joint matrices and skinned vertices of a clip at each time (.glb/.gltf or .model); "
+       "--explain-vertex: the skinning of vertex V at the first time, worked through as text",
        &RunPose},
       {"contact-sheet",
        "FILE [--clip NAME] [--frames N | --time T ...] [--bind] [--skeleton] [--heatmap BONE] "
@@ -17,6 +18,9 @@ const std::vector<Command>& Commands() {
        "egl|osmesa] -o OUT.png",
        "render poses of a model headless into one PNG, each frame labelled with clip and time",
        &RunContactSheet},
+      {"plot",
+       "FILE --clip NAME --bone NAME [--teach-keys N] [--axis x|y|z] [--size WxH] -o OUT.png",
+       "PNG: one bone's rotation over a clip, interpolated against snapped, keys marked", &RunPlot},
   };
   return commands;
 }

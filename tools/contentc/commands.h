@@ -20,6 +20,7 @@ int RunBuild(const Args& args);
 int RunDump(const Args& args);
 int RunPose(const Args& args);
 int RunContactSheet(const Args& args);
+int RunPlot(const Args& args);
 
 const std::vector<Command>& Commands();
 

@@ -142,6 +142,11 @@ void PrintText(const engine::ModelData& model) {
                 clip.name.c_str(), clip.duration, clip.keyframes.size(), clip.tracks.size(),
                 TrackKeyCount(clip));
   }
+  if (!s.animations.empty()) {
+    std::printf(
+        "  (keyframes: the chapter's list, one per animated bone per key time of that bone;\n"
+        "   track keys: the keys of all translation, rotation and scale tracks added up)\n");
+  }
   std::printf("meshes: %zu\n", model.meshes.size());
   for (const engine::MeshData& mesh : model.meshes) {
     std::printf("  %s\n", mesh.name.c_str());

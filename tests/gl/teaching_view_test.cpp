@@ -1,0 +1,85 @@
+// The teaching view's panel groups bones that share key times into one row: the hero keys every
+// bone of its walk at the same times (one row for all 23 bones), while a clip whose bones are keyed
+// at different times gets one row per set of times, and bones a clip leaves alone are in none.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "engine/animation/animated_model.h"
+#include "engine/animation/key_thinning.h"
+#include "engine/content/model_reader.h"
+#include "game/teaching_view.h"
+
+namespace {
+
+std::shared_ptr<engine::ModelData> LoadHero() {
+  const std::filesystem::path path = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
+  if (!std::filesystem::exists(path)) return nullptr;
+  return std::make_shared<engine::ModelData>(engine::ReadModelFile(path.string()));
+}
+
+int ClipIndex(const engine::ModelData& model, const char* name) {
+  for (size_t c = 0; c < model.skeleton.animations.size(); ++c)
+    if (model.skeleton.animations[c].name == name) return static_cast<int>(c);
+  return -1;
+}
+
+TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
+  std::shared_ptr<engine::ModelData> hero = LoadHero();
+  if (!hero) GTEST_SKIP() << "build the content target first";
+  const int walk = ClipIndex(*hero, "walk"), wave = ClipIndex(*hero, "wave");
+  ASSERT_GE(walk, 0);
+  ASSERT_GE(wave, 0);
+  // Give the wave clip's tracks other key times than the walk's: thinned, they share 4 new times.
+  hero->skeleton.animations[wave] =
+      engine::ThinKeys(hero->skeleton.animations[wave], hero->skeleton, 4);
+  engine::AnimatedModel character(nullptr);
+  character.Load(hero);
+  walker::TeachingView view;
+  view.Load(hero);
+
+  character.Play(walk);
+  character.Seek(0.3f);
+  view.Update(character);
+  EXPECT_EQ(view.GroupCount(), 1);
+  for (int b = 0; b < static_cast<int>(hero->skeleton.BoneCount()); ++b)
+    EXPECT_EQ(view.Group(b), 0);
+
+  character.Play(wave);
+  view.Update(character);
+  EXPECT_EQ(view.GroupCount(), 1);
+  int animated = 0;
+  for (int b = 0; b < static_cast<int>(hero->skeleton.BoneCount()); ++b)
+    animated += view.Group(b) == 0;
+  EXPECT_EQ(animated, 5);  // the wave moves five bones of the right arm and chest
+
+  // Two sets of key times: half of the walk's tracks thinned to 3 keys, the rest as authored.
+  engine::AnimationData& clip = hero->skeleton.animations[walk];
+  const engine::AnimationData thin = engine::ThinKeys(clip, hero->skeleton, 3);
+  engine::AnimationData mixed;
+  mixed.name = "mixed";
+  mixed.duration = clip.duration;
+  for (size_t t = 0; t < clip.tracks.size(); ++t) {
+    const engine::AnimationData& from = clip.tracks[t].bone % 2 ? thin : clip;
+    const engine::AnimationTrack& track = from.tracks[t];
+    engine::AddTrack(
+        mixed, track.bone, track.target, track.interpolation,
+        std::vector<float>(from.Times(track), from.Times(track) + track.KeyCount()),
+        std::vector<glm::vec4>(from.Values(track), from.Values(track) + track.ValueCount()));
+  }
+  hero->skeleton.animations.push_back(mixed);
+  engine::AnimatedModel other(nullptr);
+  other.Load(hero);
+  walker::TeachingView view2;
+  view2.Load(hero);
+  other.Play(static_cast<int>(hero->skeleton.animations.size()) - 1);
+  other.Seek(0.4f);
+  view2.Update(other);
+  EXPECT_EQ(view2.GroupCount(), 2);
+  EXPECT_NE(view2.Group(0), view2.Group(1));
+  EXPECT_EQ(view2.Group(1), view2.Group(3));
+}
+
+}  // namespace
