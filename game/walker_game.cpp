@@ -15,6 +15,7 @@
 #include "engine/animation/key_thinning.h"
 #include "engine/animation/pose_blend.h"
 #include "engine/graphics/gl.h"
+#include "engine/graphics/heatmap_palette.h"
 #include "engine/graphics/image.h"
 #include "engine/graphics/model_framing.h"
 #include "engine/graphics/palette_limit.h"
@@ -552,6 +553,15 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+  if (debugView_ == DebugView::kWeights) {
+    // The heatmap's colour key, bottom right, clear of the other panels; no timings, so headless
+    // frames show it too.
+    const float barHeight = std::min(200.0f, 0.35f * device.Height());
+    text_->Clear();
+    engine::AddHeatmapKey(*text_, device.Width() - 30.0f, device.Height() - barHeight - 16.0f,
+                          16.0f, barHeight);
+    text_->Draw(device.Width(), device.Height());
+  }
   if (teaching_.Active() && !showHelp_) {
     // No timings in this panel, so it is drawn headless too and screenshots stay reproducible.
     // Both it and the help want the top right; the help wins until F1 closes it.

@@ -101,6 +101,10 @@ void DebugDraw::Flush(const glm::mat4& viewProjection, float pointSize, float li
   glUniform1f(pointSize_, pointSize);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  // The quads' winding follows the segments' directions on the screen, so none may be culled.
+  GLint culling = 0;
+  glGetIntegerv(GL_CULL_FACE, &culling);
+  glDisable(GL_CULL_FACE);
   if (wide && !quads_.empty()) {
     // Already in normalised device coordinates.
     const glm::mat4 identity(1.0f);
@@ -120,6 +124,7 @@ void DebugDraw::Flush(const glm::mat4& viewProjection, float pointSize, float li
   }
   glBindVertexArray(0);
   glEnable(GL_DEPTH_TEST);
+  if (culling) glEnable(GL_CULL_FACE);
   lines_.clear();
   points_.clear();
   quads_.clear();
