@@ -30,11 +30,13 @@ struct Options {
   std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit
   std::optional<Spawn> spawn;      // --spawn X,Z[,HEADING_DEG]
   std::string tracePath;           // --trace FILE.csv: the hero's path, one row per step
+  int teachKeys = 0;               // --teach-keys N: thin every clip to N keys at load (0: off)
   bool showHelp = false;
 };
 
 // Parses argv. On a bad flag returns std::nullopt and fills `error`.
 std::optional<Options> ParseOptions(int argc, char** argv, std::string* error);
-const char* UsageText();
+// The flags, the key names --input accepts, and the controls (as the F1 overlay shows them).
+std::string UsageText();
 
 }  // namespace walker
