@@ -12,6 +12,10 @@
 // unknown tags (after checking their checksum) and refuse trailing bytes. The limits bound every
 // count read from a file so that a hostile count cannot trigger a huge allocation.
 //
+// The texture section keeps each image as its PNG or JPEG file (the source's own bytes where it had
+// one, otherwise PNG-encoded offline), with the size and encoding in front so that both are checked
+// before anything is decoded.
+//
 // The animation section stores, per clip, the distinct key time arrays once, the keyframe records,
 // then each track with the index of its time array and its values: 4 floats per rotation value,
 // 3 per translation or scale value (read back with w = 0). Fixed-size records match the in-memory
@@ -28,7 +32,7 @@ constexpr uint32_t FourCC(char a, char b, char c, char d) {
 }
 
 constexpr uint32_t kMagic = FourCC('W', 'K', 'C', 'F');
-constexpr uint16_t kFormatVersion = 1;
+constexpr uint16_t kFormatVersion = 2;       // 2: textures hold their PNG/JPEG file
 constexpr uint16_t kByteOrderMark = 0xFEFF;  // reads back as 0xFFFE if the byte order is wrong
 constexpr size_t kHeaderSize = 16;
 constexpr size_t kSectionHeaderSize = 16;
@@ -44,7 +48,10 @@ constexpr uint16_t kMeshVersion = 1;
 constexpr uint32_t kMaterialSection = FourCC('M', 'A', 'T', 'L');
 constexpr uint16_t kMaterialVersion = 1;
 constexpr uint32_t kTextureSection = FourCC('T', 'E', 'X', 'R');
-constexpr uint16_t kTextureVersion = 1;
+constexpr uint16_t kTextureVersion = 2;
+// How a texture's image is stored in the texture section (v2), decoded to RGBA8 at load.
+constexpr uint32_t kPngEncoding = FourCC('P', 'N', 'G', ' ');
+constexpr uint32_t kJpegEncoding = FourCC('J', 'P', 'E', 'G');
 constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedModelData bones
 constexpr uint16_t kSkeletonVersion = 1;
 constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
@@ -64,6 +71,7 @@ constexpr uint32_t kMaxMeshes = 1u << 16;
 constexpr uint32_t kMaxMaterials = 1u << 12;
 constexpr uint32_t kMaxTextures = 1u << 10;
 constexpr uint32_t kMaxTextureSize = 16384;
+constexpr uint64_t kMaxTexturePixels = uint64_t(1) << 26;  // 8192 x 8192: 256 MiB decoded
 constexpr uint32_t kMaxClips = 1u << 12;
 constexpr uint32_t kMaxTracksPerClip = 1u << 16;
 constexpr uint32_t kMaxKeysPerTrack = 1u << 22;

@@ -1,5 +1,7 @@
-// Type readers for textures (decoded RGBA8) and materials.
+// Type readers for textures (PNG/JPEG files decoded to RGBA8 here, once per load) and materials.
+#include "engine/content/content_file.h"
 #include "engine/content/content_format.h"
+#include "engine/content/texture_codec.h"
 #include "engine/content/type_readers.h"
 
 namespace engine {
@@ -7,7 +9,7 @@ namespace engine {
 namespace cf = content_format;
 
 void ReadTextures(ByteReader& in, ModelData& model) {
-  uint32_t count = in.Count("texture count", cf::kMaxTextures, 16);
+  uint32_t count = in.Count("texture count", cf::kMaxTextures, 20);
   model.textures.resize(count);
   for (TextureData& texture : model.textures) {
     texture.name = in.String("texture name");
@@ -15,18 +17,29 @@ void ReadTextures(ByteReader& in, ModelData& model) {
     texture.width = in.U32("texture width");
     texture.height = in.U32("texture height");
     if (texture.width == 0 || texture.height == 0 || texture.width > cf::kMaxTextureSize ||
-        texture.height > cf::kMaxTextureSize) {
+        texture.height > cf::kMaxTextureSize ||
+        uint64_t(texture.width) * texture.height > cf::kMaxTexturePixels) {
       in.FailAt(sizeAt, "texture '" + texture.name + "' has a bad size " +
                             std::to_string(texture.width) + "x" + std::to_string(texture.height));
     }
-    uint64_t bytesAt = in.Offset();
-    uint32_t byteCount = in.U32("texture byte count");
-    if (uint64_t(byteCount) != uint64_t(texture.width) * texture.height * 4) {
-      in.FailAt(bytesAt, "texture '" + texture.name + "' byte count " + std::to_string(byteCount) +
-                             " does not match its size");
+    uint64_t encodingAt = in.Offset();
+    uint32_t encoding = in.U32("texture encoding");
+    if (encoding != cf::kPngEncoding && encoding != cf::kJpegEncoding) {
+      in.FailAt(encodingAt, "texture '" + texture.name + "' has an unknown encoding '" +
+                                TagName(encoding) + "'");
     }
-    const uint8_t* pixels = in.Take(byteCount, "texture pixels");
-    texture.rgba.assign(pixels, pixels + byteCount);
+    uint32_t byteCount = in.U32("texture byte count");
+    uint64_t bytesAt = in.Offset();
+    const uint8_t* bytes = in.Take(byteCount, "texture image");
+    if (ImageEncodingOf(bytes, byteCount) != encoding) {
+      in.FailAt(bytesAt, "texture '" + texture.name + "' is not the " +
+                             (encoding == cf::kPngEncoding ? "PNG" : "JPEG") +
+                             " file its header says");
+    }
+    std::string problem =
+        DecodeImageRgba(bytes, byteCount, texture.width, texture.height, texture.rgba);
+    if (!problem.empty()) in.FailAt(bytesAt, "texture '" + texture.name + "': " + problem);
+    texture.encoded.assign(bytes, bytes + byteCount);
   }
   in.ExpectEnd("the texture section");
 }

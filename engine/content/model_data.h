@@ -51,12 +51,15 @@ struct MaterialData {
   glm::vec2 uvTile{1.0f};
 };
 
-// Decoded RGBA8 pixels, top row first.
+// A texture: decoded RGBA8 pixels, top row first, and the image file they came from.
+// `encoded` is the PNG or JPEG stored in the .model (empty for textures built in memory; the writer
+// then PNG-encodes `rgba`). Readers fill both; the renderer uses `rgba`.
 struct TextureData {
   std::string name;
   uint32_t width = 0;
   uint32_t height = 0;
   std::vector<uint8_t> rgba;
+  std::vector<uint8_t> encoded;
 };
 
 struct ModelData {

@@ -42,15 +42,21 @@ void WriteFileAtomically(const std::string& path, const void* bytes, size_t size
   }
 }
 
+std::vector<uint8_t> EncodePng(int width, int height, const uint8_t* rgba) {
+  std::vector<uint8_t> encoded;
+  if (width <= 0 || height <= 0 ||
+      !stbi_write_png_to_func(AppendBytes, &encoded, width, height, 4, rgba, width * 4)) {
+    encoded.clear();
+  }
+  return encoded;
+}
+
 void SavePng(const Image& image, const std::string& path) {
   if (image.Empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
     throw std::runtime_error(path + ": refusing to write an empty or inconsistent image");
   }
-  std::vector<uint8_t> encoded;
-  if (!stbi_write_png_to_func(AppendBytes, &encoded, image.width, image.height, 4,
-                              image.rgba.data(), image.width * 4)) {
-    throw std::runtime_error(path + ": PNG encoding failed");
-  }
+  const std::vector<uint8_t> encoded = EncodePng(image.width, image.height, image.rgba.data());
+  if (encoded.empty()) throw std::runtime_error(path + ": PNG encoding failed");
   WriteFileAtomically(path, encoded.data(), encoded.size());
 }
 

@@ -22,6 +22,9 @@ struct Image {
   }
 };
 
+// The PNG file of `width` x `height` RGBA8 pixels; empty when encoding fails.
+std::vector<uint8_t> EncodePng(int width, int height, const uint8_t* rgba);
+
 // Throws std::runtime_error naming the file on failure.
 void SavePng(const Image& image, const std::string& path);
 Image LoadPng(const std::string& path);

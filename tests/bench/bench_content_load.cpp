@@ -1,9 +1,11 @@
-// Loading robot.glb's compiled .model through the ContentManager, against reading the same .glb
-// with tinygltf: LoadBinaryFromFile alone (JSON parse and buffer load), and the importer's parse
-// plus decode of every accessor into plain arrays (what a runtime without the pipeline would
-// need at least); the whole offline compile is listed for reference. At the end it prints how
-// many times faster the compiled load is, by wall and CPU time (fastest repetition of each). Skips
-// when ../shared/assets is absent.
+// Loading a compiled .model through the ContentManager, against reading its source .glb with
+// tinygltf: LoadBinaryFromFile alone (JSON parse, buffer load and, through tinygltf's default
+// image loader, stb_image decoding every image to RGBA8), and the importer's parse plus decode of
+// every accessor into plain arrays (what a runtime without the pipeline would need at least); the
+// whole offline compile is listed for reference. Models: every shared asset (robot.glb has no
+// images; girl, greenman and its props are textured) and the generated hero. At the end it prints,
+// per model, how many times faster the compiled load is, by wall and CPU time (fastest repetition
+// of each). A model whose source is absent (no ../shared/assets, or no hero built yet) is skipped.
 //
 //   build/bin/bench_content_load --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
@@ -19,71 +21,102 @@
 
 namespace {
 
-const std::string kSource = std::string(WALKER_SHARED_ASSETS) + "/robot.glb";
+struct BenchModel {
+  const char* name;
+  std::string source;
+  double goal;  // the speed-up over LoadBinaryFromFile the compiled load must reach
+};
 
-// Compiles robot.glb once into a private temporary folder and returns that folder.
-const std::string& CompiledRoot() {
-  static const std::string root = [] {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() / "walker-bench-content";
-    std::filesystem::create_directories(dir);
-    pipeline::BuildModelFile(kSource, (dir / "robot.model").string());
-    return dir.string();
-  }();
-  return root;
+const std::vector<BenchModel>& Models() {
+  static const std::vector<BenchModel> models = {
+      {"robot", std::string(WALKER_SHARED_ASSETS) + "/robot.glb", 30.0},
+      {"girl", std::string(WALKER_SHARED_ASSETS) + "/girl.glb", 1.0},
+      {"greenman", std::string(WALKER_SHARED_ASSETS) + "/greenman.glb", 1.0},
+      {"greenman_hat", std::string(WALKER_SHARED_ASSETS) + "/greenman_hat.glb", 1.0},
+      {"greenman_shield", std::string(WALKER_SHARED_ASSETS) + "/greenman_shield.glb", 1.0},
+      {"greenman_sword", std::string(WALKER_SHARED_ASSETS) + "/greenman_sword.glb", 1.0},
+      {"rigged_figure", std::string(WALKER_SHARED_ASSETS) + "/rigged_figure.glb", 1.0},
+      {"hero", std::string(WALKER_CONTENT_DIR) + "/src/hero.glb", 1.0},
+  };
+  return models;
 }
 
-bool HaveSource(benchmark::State& state) {
-  if (std::filesystem::exists(kSource)) return true;
-  state.SkipWithError(
-      ("shared test models not found at " + std::string(WALKER_SHARED_ASSETS)).c_str());
+// Compiles each source once into a private temporary folder and returns that folder.
+std::string CompiledRoot(const BenchModel& model) {
+  static const std::filesystem::path dir = [] {
+    std::filesystem::path d = std::filesystem::temp_directory_path() / "walker-bench-content";
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  static std::map<std::string, bool> built;
+  if (!built[model.name]) {
+    pipeline::BuildModelFile(model.source, (dir / (std::string(model.name) + ".model")).string());
+    built[model.name] = true;
+  }
+  return dir.string();
+}
+
+bool HaveSource(benchmark::State& state, const BenchModel& model) {
+  if (std::filesystem::exists(model.source)) return true;
+  state.SkipWithError(("source not found: " + model.source).c_str());
   return false;
 }
 
-void BM_ContentManagerLoad(benchmark::State& state) {
-  if (!HaveSource(state)) return;
-  const std::string& root = CompiledRoot();
+void ContentManagerLoad(benchmark::State& state, const BenchModel& m) {
+  if (!HaveSource(state, m)) return;
+  const std::string root = CompiledRoot(m);
   for (auto _ : state) {
     engine::ContentManager content(root);
-    auto model = content.Load<engine::ModelData>("robot");
+    auto model = content.Load<engine::ModelData>(m.name);
     benchmark::DoNotOptimize(model.get());
   }
   state.SetBytesProcessed(int64_t(state.iterations()) *
-                          int64_t(std::filesystem::file_size(root + "/robot.model")));
+                          int64_t(std::filesystem::file_size(root + "/" + m.name + ".model")));
 }
 
-void BM_TinyGltfLoadBinary(benchmark::State& state) {
-  if (!HaveSource(state)) return;
+void TinyGltfLoadBinary(benchmark::State& state, const BenchModel& m) {
+  if (!HaveSource(state, m)) return;
   for (auto _ : state) {
     tinygltf::TinyGLTF loader;
     tinygltf::Model model;
     std::string err, warn;
-    bool ok = loader.LoadBinaryFromFile(&model, &err, &warn, kSource);
+    bool ok = loader.LoadBinaryFromFile(&model, &err, &warn, m.source);
     benchmark::DoNotOptimize(ok);
   }
   state.SetBytesProcessed(int64_t(state.iterations()) *
-                          int64_t(std::filesystem::file_size(kSource)));
+                          int64_t(std::filesystem::file_size(m.source)));
 }
 
-void BM_TinyGltfParseAndDecode(benchmark::State& state) {
-  if (!HaveSource(state)) return;
+void TinyGltfParseAndDecode(benchmark::State& state, const BenchModel& m) {
+  if (!HaveSource(state, m)) return;
   for (auto _ : state) {
-    pipeline::RawScene scene = pipeline::ImportGltf(kSource);
+    pipeline::RawScene scene = pipeline::ImportGltf(m.source);
     benchmark::DoNotOptimize(scene.meshes.data());
   }
 }
 
-void BM_PipelineCompile(benchmark::State& state) {
-  if (!HaveSource(state)) return;
+void PipelineCompile(benchmark::State& state, const BenchModel& m) {
+  if (!HaveSource(state, m)) return;
   for (auto _ : state) {
-    engine::ModelData model = pipeline::CompileModel(kSource);
+    engine::ModelData model = pipeline::CompileModel(m.source);
     benchmark::DoNotOptimize(model.vertices.data());
   }
 }
 
-BENCHMARK(BM_ContentManagerLoad)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TinyGltfLoadBinary)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TinyGltfParseAndDecode)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PipelineCompile)->Unit(benchmark::kMillisecond);
+void RegisterAll() {
+  for (const BenchModel& m : Models()) {
+    const std::string suffix = std::string("/") + m.name;
+    benchmark::RegisterBenchmark(("BM_ContentManagerLoad" + suffix).c_str(), ContentManagerLoad, m)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_TinyGltfLoadBinary" + suffix).c_str(), TinyGltfLoadBinary, m)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_TinyGltfParseAndDecode" + suffix).c_str(),
+                                 TinyGltfParseAndDecode, m)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_PipelineCompile" + suffix).c_str(), PipelineCompile, m)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
 
 // Prints the usual table, then the speed-up of the compiled load over each tinygltf reference.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -101,14 +134,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   void PrintRatios() const {
-    auto load = times_.find("BM_ContentManagerLoad");
-    if (load == times_.end() || load->second.first <= 0 || load->second.second <= 0) return;
-    for (const char* reference : {"BM_TinyGltfLoadBinary", "BM_TinyGltfParseAndDecode"}) {
-      auto other = times_.find(reference);
-      if (other == times_.end()) continue;
-      std::printf("compiled .model load vs %s: %.1fx faster (wall), %.1fx (CPU); goal 20x\n",
-                  reference, other->second.first / load->second.first,
-                  other->second.second / load->second.second);
+    for (const BenchModel& m : Models()) {
+      const std::string suffix = std::string("/") + m.name;
+      auto load = times_.find("BM_ContentManagerLoad" + suffix);
+      if (load == times_.end() || load->second.first <= 0 || load->second.second <= 0) continue;
+      for (const char* reference : {"BM_TinyGltfLoadBinary", "BM_TinyGltfParseAndDecode"}) {
+        auto other = times_.find(reference + suffix);
+        if (other == times_.end()) continue;
+        std::printf(
+            "%s: compiled .model load vs %s: %.1fx faster (wall), %.1fx (CPU); goal %.0fx\n",
+            m.name, reference, other->second.first / load->second.first,
+            other->second.second / load->second.second, m.goal);
+      }
     }
   }
 
@@ -120,6 +157,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  RegisterAll();
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintRatios();

@@ -47,6 +47,10 @@ size_t Touch(const engine::ModelData& model) {
   for (const engine::MeshPart& part : model.parts) {
     if (part.indexCount > 0) sum += model.indices[part.firstIndex + part.indexCount - 1];
   }
+  for (const engine::TextureData& texture : model.textures) {
+    const size_t pixels = size_t(texture.width) * texture.height * 4;
+    if (pixels > 0) sum += texture.rgba[pixels - 1];  // decoded exactly to the stated size
+  }
   return sum;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "content_test_model.h"
 #include "engine/content/content_format.h"
@@ -201,7 +202,7 @@ TEST(ContentMalformed, SemanticRanges) {
   ExpectError(pipeline::WriteModel(m), "texture index 1");
   m = MakeSampleModel();
   m.textures[0].rgba.pop_back();
-  ExpectError(pipeline::WriteModel(m), "byte count");
+  EXPECT_THROW(pipeline::WriteModel(m), std::invalid_argument);
   m = MakeSampleModel();
   m.meshes[1].partCount = 2;
   ExpectError(pipeline::WriteModel(m), "part range");
@@ -214,6 +215,54 @@ TEST(ContentMalformed, SemanticRanges) {
   m = MakeSampleModel();
   m.skeleton.animations[0].tracks[0].bone = 3;
   ExpectError(pipeline::WriteModel(m), "track bone 3");
+}
+
+// The texture section of the sample model: count, name "checker", then the fields below.
+constexpr size_t kTextureWidthAt = 4 + 4 + 7;
+constexpr size_t kTextureEncodingAt = kTextureWidthAt + 8;
+constexpr size_t kTextureImageAt = kTextureEncodingAt + 8;
+
+TEST(ContentMalformed, TextureImagesAreChecked) {
+  const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel());
+  const size_t textures = FindSection(good, cf::kTextureSection);
+  ASSERT_EQ(engine::LoadU32(&good[textures + kTextureEncodingAt]), cf::kPngEncoding);
+  // A size in the section header that the image does not have.
+  std::vector<uint8_t> bytes = good;
+  PutU32(bytes, textures + kTextureWidthAt, 3);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "image is 2x1, the section says 3x1"), textures + kTextureImageAt);
+  // A size over the limits, refused before decoding.
+  bytes = good;
+  PutU32(bytes, textures + kTextureWidthAt, 9000);
+  PutU32(bytes, textures + kTextureWidthAt + 4, 9000);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "bad size 9000x9000"), textures + kTextureWidthAt);
+  // An encoding this build does not know, and a header that names the wrong one.
+  bytes = good;
+  PutU32(bytes, textures + kTextureEncodingAt, cf::FourCC('D', 'D', 'S', ' '));
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "unknown encoding 'DDS '"), textures + kTextureEncodingAt);
+  bytes = good;
+  PutU32(bytes, textures + kTextureEncodingAt, cf::kJpegEncoding);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "is not the JPEG file its header says"), textures + kTextureImageAt);
+  // Damage inside the PNG: its chunk lengths and compressed data no longer add up.
+  for (size_t at : {size_t(8), size_t(16), size_t(33), size_t(40)}) {
+    bytes = good;
+    bytes[textures + kTextureImageAt + at] ^= 0xFF;
+    Reseal(bytes);
+    EXPECT_EQ(ExpectError(bytes, "texture 'checker'"), textures + kTextureImageAt) << at;
+  }
+}
+
+TEST(ContentMalformed, OlderFilesAreRefusedNamingBothVersions) {
+  std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  bytes[4] = 1;  // the format before textures kept their image files
+  EXPECT_EQ(ExpectError(bytes, "unsupported format version 1 (this build reads 2)"), 4u);
+  bytes = pipeline::WriteModel(MakeSampleModel());
+  const size_t textures = FindSection(bytes, cf::kTextureSection);
+  bytes[textures - 12] = 1;
+  EXPECT_EQ(ExpectError(bytes, "'TEXR' section version 1 (this build reads 2)"), textures);
 }
 
 TEST(ContentMalformed, TrailingAndDuplicateSections) {

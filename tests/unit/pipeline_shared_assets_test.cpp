@@ -8,6 +8,7 @@
 
 #include "content_test_model.h"
 #include "engine/content/content_manager.h"
+#include "engine/content/model_reader.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -119,6 +120,31 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
   EXPECT_EQ(model.materials.size(), gltf.materials.empty() ? 1u : gltf.materials.size());
   size_t skinJoints = gltf.skins.empty() ? 0 : gltf.skins[0].joints.size();
   EXPECT_EQ(skinJoints, facts.joints);
+}
+
+// Textures are stored as the source's own image files (no re-encoding, no raw pixels) and load
+// back to exactly the pixels tinygltf decodes from the .glb.
+TEST_P(SharedAssets, TexturesKeepTheSourceImageFiles) {
+  const AssetFacts& facts = GetParam();
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model gltf;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&gltf, &err, &warn, AssetPath(facts.file))) << err;
+  content_test::TempDir dir;
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / "m.model");
+  const engine::ModelData model = engine::ReadModelFile(dir / "m.model");
+  ASSERT_EQ(model.textures.size(), gltf.images.size());
+  for (size_t i = 0; i < gltf.images.size(); ++i) {
+    const tinygltf::Image& image = gltf.images[i];
+    const tinygltf::BufferView& view = gltf.bufferViews[size_t(image.bufferView)];
+    const uint8_t* source = gltf.buffers[size_t(view.buffer)].data.data() + view.byteOffset;
+    const engine::TextureData& t = model.textures[i];
+    EXPECT_EQ(t.encoded, std::vector<uint8_t>(source, source + view.byteLength)) << t.name;
+    ASSERT_EQ(image.component, 4);
+    EXPECT_EQ(t.width, uint32_t(image.width));
+    EXPECT_EQ(t.height, uint32_t(image.height));
+    EXPECT_TRUE(t.rgba == image.image) << t.name << ": decoded pixels differ from tinygltf's";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedAssets, ::testing::ValuesIn(Facts()),

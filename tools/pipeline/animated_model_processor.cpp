@@ -197,7 +197,7 @@ engine::MaterialData AnimatedModelProcessor::ConvertMaterial(const RawMaterial& 
       texture = int(model.textures.size());
       // A stand-in checker says so in its name, so `contentc dump` shows the problem too.
       const std::string name = image.isPlaceholder ? "missing: " + image.name : image.name;
-      model.textures.push_back({name, image.width, image.height, image.rgba});
+      model.textures.push_back({name, image.width, image.height, image.rgba, image.encoded});
     }
     material.texture = texture;
   }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <stb/stb_image.h>
 #include <tiny_gltf.h>
@@ -13,6 +14,7 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "engine/content/texture_codec.h"
 
 namespace pipeline {
 namespace {
@@ -27,8 +29,12 @@ constexpr size_t kMaxAccessorValues = size_t(1) << 26;
 constexpr uint32_t kCheckerSize = 64;
 constexpr uint32_t kCheckerCell = 8;
 
+// The PNG and JPEG files of the images, by image index, kept so that the compiled file can store
+// them instead of their pixels.
+using EncodedImages = std::map<int, std::vector<uint8_t>>;
+
 bool DecodeImage(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int,
-                 int, const unsigned char* bytes, int size, void*) {
+                 int, const unsigned char* bytes, int size, void* encodedImages) {
   int width = 0, height = 0, channels = 0;
   stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
   if (!pixels) {
@@ -46,6 +52,8 @@ bool DecodeImage(tinygltf::Image* image, const int index, std::string* err, std:
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
   image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
   stbi_image_free(pixels);
+  if (engine::ImageEncodingOf(bytes, size_t(size)) != 0)
+    (*static_cast<EncodedImages*>(encodedImages))[index].assign(bytes, bytes + size);
   return true;
 }
 
@@ -538,7 +546,8 @@ void FillChecker(RawImage& image) {
   }
 }
 
-void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawScene& scene) {
+void ImportMaterials(const tinygltf::Model& model, const std::string& file, EncodedImages& encoded,
+                     RawScene& scene) {
   for (size_t i = 0; i < model.images.size(); ++i) {
     const tinygltf::Image& src = model.images[i];
     RawImage image;
@@ -549,6 +558,8 @@ void ImportMaterials(const tinygltf::Model& model, const std::string& file, RawS
       image.width = uint32_t(src.width);
       image.height = uint32_t(src.height);
       image.rgba = src.image;
+      auto kept = encoded.find(int(i));
+      if (kept != encoded.end()) image.encoded = std::move(kept->second);
     } else {
       const std::string where = src.uri.empty() || src.uri.compare(0, 5, "data:") == 0
                                     ? std::string("embedded data")
@@ -632,7 +643,8 @@ RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::stri
                               const std::string* baseDir) {
   if (size > size_t(UINT_MAX)) throw ContentError(name, "the file is too large for glTF");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&DecodeImage, nullptr);
+  EncodedImages encoded;
+  loader.SetImageLoader(&DecodeImage, &encoded);
   if (!baseDir) loader.SetFsCallbacks({&NoFileExists, &NoExpand, &NoRead, &NoWrite, nullptr});
   tinygltf::Model model;
   std::string err, warn;
@@ -656,7 +668,7 @@ RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::stri
   ImportMeshes(model, decoder, scene);
   ImportSkins(model, decoder, scene);
   ImportClips(model, decoder, scene);
-  ImportMaterials(model, name, scene);
+  ImportMaterials(model, name, encoded, scene);
   return scene;
 }
 

@@ -4,8 +4,9 @@
 // It mirrors the glTF document closely but with every accessor already decoded into plain vectors:
 // a node tree (parent index and children per node, local TRS), meshes made of primitives with
 // their vertex streams, skins (joint nodes and inverse bind matrices), clips made of channels, and
-// materials with their images decoded to RGBA8. Indices between these arrays are glTF indices and
-// have been range-checked by the importer. Tests and tools may edit it freely before processing.
+// materials with their images decoded to RGBA8 (PNG and JPEG files also kept as they were). Indices
+// between these arrays are glTF indices and have been range-checked by the importer. Tests and
+// tools may edit it freely before processing.
 
 #include <cstdint>
 #include <string>
@@ -68,7 +69,8 @@ struct RawImage {
   uint32_t width = 0;
   uint32_t height = 0;
   std::vector<uint8_t> rgba;
-  bool isPlaceholder = false;  // a checker standing in for a missing or undecodable image
+  std::vector<uint8_t> encoded;  // the source's PNG or JPEG file, kept as is; empty for others
+  bool isPlaceholder = false;    // a checker standing in for a missing or undecodable image
 };
 
 struct RawMaterial {
