@@ -1,17 +1,17 @@
-// Type reader for AnimationData clips: key time runs (shared by the tracks that use them), the
-// chapter's flat keyframe list, and the authored tracks. Runs are copied into the clip's pools,
-// then validated.
+// Type reader for AnimationData clips: key time runs (shared by the tracks that use them) and the
+// authored tracks. Runs are copied into the clip's pools, then validated; the chapter's flat
+// keyframe list is then derived from the tracks.
 #include <cmath>
 
 #include "engine/content/content_format.h"
 #include "engine/content/finite_copy.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/content/type_readers.h"
 
 namespace engine {
 
 namespace cf = content_format;
 
-static_assert(sizeof(Keyframe) == cf::kKeyframeRecordSize, "Keyframe must match its record");
 static_assert(sizeof(glm::vec4) == 16, "tracks hold packed vec4 values");
 
 namespace {
@@ -39,51 +39,6 @@ bool TimesValid(const float* times, size_t count, float duration) {
     }
   }
   in.FailAt(timesAt, "key times of clip '" + clip.name + "' are invalid");
-}
-
-// The exact error for a keyframe block that failed the fast check.
-[[noreturn]] void FailOnKeyframes(const ByteReader& in, const AnimationData& clip,
-                                  uint64_t recordsAt, uint32_t boneCount) {
-  float previousTime = 0.0f;
-  for (uint32_t k = 0; k < clip.keyframes.size(); ++k) {
-    const Keyframe& key = clip.keyframes[k];
-    const uint64_t at = recordsAt + uint64_t(k) * cf::kKeyframeRecordSize;
-    if (key.bone >= boneCount) {
-      in.FailAt(at + 4, "keyframe bone " + std::to_string(key.bone) + " is out of range");
-    }
-    const BoneTransform& t = key.transform;
-    if (!std::isfinite(key.time) || !AllFinite(&t.translation.x, 3) ||
-        !AllFinite(&t.rotation.x, 4) || !AllFinite(&t.scale.x, 3)) {
-      in.FailAt(at, "keyframe " + std::to_string(k) + " of clip '" + clip.name + "' is not finite");
-    }
-    if (key.time < previousTime || key.time > clip.duration) {
-      in.FailAt(at, "keyframe " + std::to_string(k) + " of clip '" + clip.name +
-                        "' is out of time order or past the clip's duration");
-    }
-    previousTime = key.time;
-  }
-  in.FailAt(recordsAt, "keyframes of clip '" + clip.name + "' are invalid");
-}
-
-void ReadKeyframes(ByteReader& in, AnimationData& clip, uint32_t boneCount) {
-  uint32_t count = in.Count("keyframe count", cf::kMaxKeyframesPerClip, cf::kKeyframeRecordSize);
-  const uint64_t recordsAt = in.Offset();
-  const uint8_t* records = in.Take(size_t(count) * cf::kKeyframeRecordSize, "keyframes");
-  clip.keyframes.resize(count);
-  if (count == 0) return;
-  // The record is the struct's layout: time, bone, then TRS floats, all 4-byte words. The copy
-  // checks every word: a bone word only looks non-finite when it is far out of range, which the
-  // scan then reports as such.
-  bool bad =
-      !CopyFiniteWords(clip.keyframes.data(), records, size_t(count) * cf::kKeyframeRecordSize / 4);
-  bad |= clip.keyframes[0].time < 0.0f || clip.keyframes[count - 1].time > clip.duration;
-  float previousTime = 0.0f;
-  for (const Keyframe& key : clip.keyframes) {
-    bad |= key.bone >= boneCount;
-    bad |= key.time < previousTime;
-    previousTime = key.time;
-  }
-  if (bad) FailOnKeyframes(in, clip, recordsAt, boneCount);
 }
 
 // Sums the values of the track records ahead, so the pool is sized once. It stops quietly at the
@@ -139,8 +94,6 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
         FailOnTimes(in, clip, times, keys, timesAt);
     }
 
-    ReadKeyframes(in, clip, boneCount);
-
     uint32_t trackCount = in.Count("track count", cf::kMaxTracksPerClip, 12);
     clip.tracks.resize(trackCount);
     // Sized once; bounded by the bytes left, so a hostile count cannot make it huge. Should the
@@ -185,6 +138,15 @@ void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
       }
     }
     clip.keyValues.resize(usedValues);
+    // The derived list has at most one keyframe per track key; the compiler keeps that total
+    // within the limit, so a file over it is refused before the list is built.
+    uint64_t trackKeys = 0;
+    for (const AnimationTrack& track : clip.tracks) trackKeys += track.keyCount;
+    if (trackKeys > cf::kMaxKeyframesPerClip) {
+      in.Fail("clip '" + clip.name + "' has " + std::to_string(trackKeys) +
+              " track keys, more than the keyframe limit");
+    }
+    BuildKeyframes(clip, skeleton.bonesBindPose);
   }
   in.ExpectEnd("the animation section");
 }

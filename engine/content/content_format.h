@@ -16,10 +16,11 @@
 // one, otherwise PNG-encoded offline), with the size and encoding in front so that both are checked
 // before anything is decoded.
 //
-// The animation section stores, per clip, the distinct key time arrays once, the keyframe records,
-// then each track with the index of its time array and its values: 4 floats per rotation value,
-// 3 per translation or scale value (read back with w = 0). Fixed-size records match the in-memory
-// structs on little-endian hosts, so readers copy them in bulk and then validate every field.
+// The animation section stores, per clip, the distinct key time arrays once, then each track with
+// the index of its time array and its values: 4 floats per rotation value, 3 per translation or
+// scale value (read back with w = 0). The chapter's keyframe list is not stored: the reader derives
+// it from the tracks (keyframe_list.h). Fixed-size records match the in-memory structs on
+// little-endian hosts, so readers copy them in bulk and then validate every field.
 
 #include <cstddef>
 #include <cstdint>
@@ -55,7 +56,7 @@ constexpr uint32_t kJpegEncoding = FourCC('J', 'P', 'E', 'G');
 constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedModelData bones
 constexpr uint16_t kSkeletonVersion = 1;
 constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
-constexpr uint16_t kAnimationVersion = 1;
+constexpr uint16_t kAnimationVersion = 2;                           // 2: no keyframe records
 // Optional: where the content came from (the importer's name). Older files lack it; old readers
 // skip it as an unknown tag.
 constexpr uint32_t kSourceSection = FourCC('S', 'R', 'C', 'E');
@@ -79,7 +80,6 @@ constexpr uint32_t kMaxKeyframesPerClip = 1u << 24;
 
 // Fixed record sizes in bytes, as written.
 constexpr size_t kVertexRecordSize = 56;  // 3f position, 3f normal, 2f uv, 4 u16 joints, 4f weights
-constexpr size_t kKeyframeRecordSize = 48;  // f32 time, u32 bone, 3f T, 4f R, 3f S
-constexpr size_t kPartRecordSize = 20;      // 5 u32
+constexpr size_t kPartRecordSize = 20;    // 5 u32
 
 }  // namespace engine::content_format

@@ -162,12 +162,6 @@ TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   engine::ModelData m = MakeSampleModel();
-  m.skeleton.animations[0].keyframes[1].time = nan;
-  ExpectError(pipeline::WriteModel(m), "not finite");
-  m = MakeSampleModel();
-  m.skeleton.animations[0].keyframes[2].transform.rotation.y = inf;
-  ExpectError(pipeline::WriteModel(m), "not finite");
-  m = MakeSampleModel();
   m.skeleton.animations[0].Times(m.skeleton.animations[0].tracks[0])[1] = nan;
   ExpectError(pipeline::WriteModel(m), "key time");
   m = MakeSampleModel();
@@ -206,12 +200,6 @@ TEST(ContentMalformed, SemanticRanges) {
   m = MakeSampleModel();
   m.meshes[1].partCount = 2;
   ExpectError(pipeline::WriteModel(m), "part range");
-  m = MakeSampleModel();
-  m.skeleton.animations[0].keyframes[3].bone = 7;
-  ExpectError(pipeline::WriteModel(m), "keyframe bone 7");
-  m = MakeSampleModel();
-  std::swap(m.skeleton.animations[0].keyframes[0], m.skeleton.animations[0].keyframes[3]);
-  ExpectError(pipeline::WriteModel(m), "time order");
   m = MakeSampleModel();
   m.skeleton.animations[0].tracks[0].bone = 3;
   ExpectError(pipeline::WriteModel(m), "track bone 3");
@@ -263,6 +251,11 @@ TEST(ContentMalformed, OlderFilesAreRefusedNamingBothVersions) {
   const size_t textures = FindSection(bytes, cf::kTextureSection);
   bytes[textures - 12] = 1;
   EXPECT_EQ(ExpectError(bytes, "'TEXR' section version 1 (this build reads 2)"), textures);
+  // Version 1 animation sections also held the keyframe list; version 2 derives it.
+  bytes = pipeline::WriteModel(MakeSampleModel());
+  const size_t animations = FindSection(bytes, cf::kAnimationSection);
+  bytes[animations - 12] = 1;
+  EXPECT_EQ(ExpectError(bytes, "'ANIM' section version 1 (this build reads 2)"), animations);
 }
 
 TEST(ContentMalformed, TrailingAndDuplicateSections) {

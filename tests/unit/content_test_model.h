@@ -14,6 +14,7 @@
 
 #include "engine/content/byte_reader.h"
 #include "engine/content/content_format.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/content/model_data.h"
 
 namespace content_test {
@@ -38,18 +39,12 @@ inline engine::ModelData MakeSampleModel() {
   engine::AnimationData clip;
   clip.name = "wave";
   clip.duration = 2.0f;
-  for (int k = 0; k < 4; ++k) {
-    engine::Keyframe key;
-    key.time = 0.5f * k;
-    key.bone = uint32_t(k % 3);
-    key.transform.translation = glm::vec3(k, 0.0f, 1.0f);
-    clip.keyframes.push_back(key);
-  }
   engine::AddTrack(clip, 1, engine::TrackTarget::kRotation, engine::Interpolation::kLinear,
                    {0.0f, 1.0f, 2.0f}, {{0, 0, 0, 1}, {0, 0.7071f, 0, 0.7071f}, {0, 1, 0, 0}});
   engine::AddTrack(
       clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline, {0.0f, 2.0f},
       {{0, 0, 0, 0}, {1, 2, 3, 0}, {0.5f, 0, 0, 0}, {0, 0.5f, 0, 0}, {4, 5, 6, 0}, {0, 0, 0, 0}});
+  engine::BuildKeyframes(clip, s.bonesBindPose);  // as the compiler and the reader derive them
   s.animations.push_back(clip);
   engine::AnimationData empty;
   empty.name = "still";

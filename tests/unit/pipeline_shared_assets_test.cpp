@@ -147,6 +147,28 @@ TEST_P(SharedAssets, TexturesKeepTheSourceImageFiles) {
   }
 }
 
+// The file stores no keyframe list: the reader derives it from the tracks, and gets exactly the
+// list the compiler built.
+TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
+  const AssetFacts& facts = GetParam();
+  content_test::TempDir dir;
+  const engine::ModelData compiled = pipeline::CompileModel(AssetPath(facts.file));
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / "m.model");
+  const engine::ModelData loaded = engine::ReadModelFile(dir / "m.model");
+  ASSERT_EQ(loaded.skeleton.animations.size(), compiled.skeleton.animations.size());
+  for (size_t c = 0; c < compiled.skeleton.animations.size(); ++c) {
+    const std::vector<engine::Keyframe>& a = compiled.skeleton.animations[c].keyframes;
+    const std::vector<engine::Keyframe>& b = loaded.skeleton.animations[c].keyframes;
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(b.empty());
+    for (size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].time, b[k].time) << k;
+      ASSERT_EQ(a[k].bone, b[k].bone) << k;
+      ASSERT_TRUE(content_test::SameTransform(a[k].transform, b[k].transform)) << k;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, SharedAssets, ::testing::ValuesIn(Facts()),
                          [](const auto& info) { return std::string(info.param.file); });
 

@@ -6,8 +6,8 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/graphics/palette_limit.h"
-#include "tools/pipeline/track_sampler.h"
 
 namespace pipeline {
 
@@ -142,44 +142,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
     }
 
     // The chapter's keyframes: each animated bone's full local pose at each of its key times.
-    size_t first = 0;
-    while (first < clip.tracks.size()) {
-      size_t last = first;
-      while (last < clip.tracks.size() && clip.tracks[last].bone == clip.tracks[first].bone) ++last;
-      const uint32_t bone = clip.tracks[first].bone;
-      std::vector<float> times;
-      for (size_t t = first; t < last; ++t) {
-        const float* run = clip.Times(clip.tracks[t]);
-        times.insert(times.end(), run, run + clip.tracks[t].KeyCount());
-      }
-      std::sort(times.begin(), times.end());
-      times.erase(std::unique(times.begin(), times.end()), times.end());
-      for (float time : times) {
-        engine::Keyframe key;
-        key.time = time;
-        key.bone = bone;
-        key.transform = skeleton.bonesBindPose[bone];
-        for (size_t t = first; t < last; ++t) {
-          glm::vec4 v = SampleTrack(clip, clip.tracks[t], time);
-          switch (clip.tracks[t].target) {
-            case engine::TrackTarget::kTranslation:
-              key.transform.translation = glm::vec3(v);
-              break;
-            case engine::TrackTarget::kRotation:
-              key.transform.rotation = v;
-              break;
-            case engine::TrackTarget::kScale:
-              key.transform.scale = glm::vec3(v);
-              break;
-          }
-        }
-        clip.keyframes.push_back(key);
-      }
-      first = last;
-    }
-    std::stable_sort(
-        clip.keyframes.begin(), clip.keyframes.end(),
-        [](const engine::Keyframe& a, const engine::Keyframe& b) { return a.time < b.time; });
+    engine::BuildKeyframes(clip, skeleton.bonesBindPose);
     skeleton.animations.push_back(std::move(clip));
   }
 }

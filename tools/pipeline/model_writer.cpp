@@ -130,12 +130,6 @@ void WriteAnimations(ByteWriter& out, const engine::AnimatedModelData& skeleton)
       out.U32(uint32_t(times->size()));
       for (float t : *times) out.F32(t);
     }
-    out.U32(uint32_t(clip.keyframes.size()));
-    for (const engine::Keyframe& key : clip.keyframes) {
-      out.F32(key.time);
-      out.U32(key.bone);
-      WriteTransform(out, key.transform);
-    }
     out.U32(uint32_t(clip.tracks.size()));
     for (size_t t = 0; t < clip.tracks.size(); ++t) {
       const engine::AnimationTrack& track = clip.tracks[t];
