@@ -37,13 +37,18 @@ with tempfile.TemporaryDirectory() as out:
                        check=True, stderr=subprocess.DEVNULL)
         sizes[name] = (os.path.getsize(source), os.path.getsize(compiled))
 
-bench = subprocess.run(
-    [os.path.join(build, "bin", "bench_content_load"),
-     "--benchmark_filter=BM_(ContentManagerLoad|TinyGltfLoadBinary)/",
-     "--benchmark_repetitions=" + repetitions, "--benchmark_format=json"],
-    check=True, capture_output=True, text=True).stdout
+with tempfile.TemporaryDirectory() as out:
+    results = os.path.join(out, "bench.json")
+    subprocess.run(
+        [os.path.join(build, "bin", "bench_content_load"),
+         "--benchmark_filter=BM_(ContentManagerLoad|TinyGltfLoadBinary)/",
+         "--benchmark_repetitions=" + repetitions, "--benchmark_out=" + results,
+         "--benchmark_out_format=json"],
+        check=True, stdout=subprocess.DEVNULL)
+    with open(results) as f:
+        bench = json.load(f)
 best = {}
-for run in json.loads(bench)["benchmarks"]:
+for run in bench["benchmarks"]:
     if run.get("run_type") != "iteration" or run.get("error_occurred"):
         continue
     name = run["run_name"]

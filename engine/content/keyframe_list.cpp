@@ -23,11 +23,12 @@ struct BoneGroup {
   size_t timeCount;
 };
 
-// The keyframe of `group` at `time`. `cursors` holds, per track, the last key at or before the
-// previous time asked of that group; times only grow, so each cursor only moves forward.
+// The keyframe of `group` at its `index`th time. `cursors` holds, per track, the last key at or
+// before the previous time asked of that group; times only grow, so each cursor only moves forward.
 Keyframe KeyAt(const AnimationData& clip, const BoneGroup& group,
-               const std::vector<BoneTransform>& bindPose, float time,
+               const std::vector<BoneTransform>& bindPose, size_t index,
                std::vector<uint32_t>& cursors) {
+  const float time = group.times[index];
   Keyframe key;
   key.time = time;
   key.bone = clip.tracks[group.first].bone;
@@ -35,10 +36,15 @@ Keyframe KeyAt(const AnimationData& clip, const BoneGroup& group,
   for (size_t t = group.first; t < group.last; ++t) {
     const AnimationTrack& track = clip.tracks[t];
     const float* times = clip.Times(track);
-    uint32_t& k = cursors[t];
-    while (k + 1 < track.keyCount && times[k + 1] <= time) ++k;
     // At one of the track's own key times (the usual case) the value is that key, exactly as
-    // SampleTrack gives it, without its search.
+    // SampleTrack gives it, without its search; a track keyed at the group's times is at key
+    // `index` without looking.
+    uint32_t k = uint32_t(index);
+    if (times != group.times || track.keyCount != group.timeCount) {
+      uint32_t& cursor = cursors[t];
+      while (cursor + 1 < track.keyCount && times[cursor + 1] <= time) ++cursor;
+      k = cursor;
+    }
     glm::vec4 v;
     if (times[k] == time) {
       v = Value(track, clip.Values(track), k);
@@ -157,7 +163,7 @@ void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindP
   Keyframe* out = clip.keyframes.data();
   if (sameTimes) {
     for (size_t k = 0; k < groups[0].timeCount; ++k) {
-      for (const BoneGroup& g : groups) *out++ = KeyAt(clip, g, bindPose, g.times[k], cursors);
+      for (const BoneGroup& g : groups) *out++ = KeyAt(clip, g, bindPose, k, cursors);
     }
     return;
   }
@@ -179,7 +185,7 @@ void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindP
       for (size_t i = 0; i < groups.size(); ++i) {
         const BoneGroup& g = groups[i];
         if (next[i] < g.timeCount && g.times[next[i]] == time) {
-          *out++ = KeyAt(clip, g, bindPose, time, cursors);
+          *out++ = KeyAt(clip, g, bindPose, next[i], cursors);
           ++next[i];
         }
       }
@@ -187,7 +193,7 @@ void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindP
     return;
   }
   for (const BoneGroup& g : groups) {
-    for (size_t k = 0; k < g.timeCount; ++k) *out++ = KeyAt(clip, g, bindPose, g.times[k], cursors);
+    for (size_t k = 0; k < g.timeCount; ++k) *out++ = KeyAt(clip, g, bindPose, k, cursors);
   }
   std::stable_sort(clip.keyframes.begin(), clip.keyframes.end(),
                    [](const Keyframe& a, const Keyframe& b) { return a.time < b.time; });
