@@ -46,7 +46,8 @@ Keyframe KeyAt(const AnimationData& clip, const BoneGroup& group,
       k = cursor;
     }
     glm::vec4 v;
-    if (times[k] == time) {
+    // Past either end the track holds its end key, as SampleTrack clamps.
+    if (times[k] == time || k + 1 == track.keyCount || time < times[0]) {
       v = Value(track, clip.Values(track), k);
       if (track.target == TrackTarget::kRotation) v = Normalized(v);
     } else {

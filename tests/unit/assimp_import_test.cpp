@@ -120,7 +120,8 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
     const aiAnimation& clip = *ai.mAnimations[a];
     const engine::AnimationData& compiled = s.animations[a];
     EXPECT_EQ(compiled.name, clip.mName.C_Str());
-    // Every key, per track, at ticks / ticks-per-second: tracks keep their own key counts.
+    // Every key, per track, at ticks / ticks-per-second: tracks keep their own key counts, except
+    // that a constant track keeps its first key alone.
     double lastTick = 0.0;
     for (unsigned c = 0; c < clip.mNumChannels; ++c) {
       const aiNodeAnim& channel = *clip.mChannels[c];
@@ -136,16 +137,23 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
       const engine::AnimationTrack* translation = track(engine::TrackTarget::kTranslation);
       ASSERT_NE(rotation, nullptr) << channel.mNodeName.C_Str();
       ASSERT_NE(translation, nullptr) << channel.mNodeName.C_Str();
-      ASSERT_EQ(rotation->KeyCount(), channel.mNumRotationKeys);
-      ASSERT_EQ(translation->KeyCount(), channel.mNumPositionKeys);
+      const bool rotationCollapsed = rotation->KeyCount() == 1 && channel.mNumRotationKeys > 1;
+      if (!rotationCollapsed) ASSERT_EQ(rotation->KeyCount(), channel.mNumRotationKeys);
+      if (translation->KeyCount() != 1) {
+        ASSERT_EQ(translation->KeyCount(), channel.mNumPositionKeys);
+      }
       ASSERT_TRUE(compiled.RunsInRange(*rotation));
       const float* rotationTimes = compiled.Times(*rotation);
       const glm::vec4* rotationValues = compiled.Values(*rotation);
       for (unsigned k = 0; k < channel.mNumRotationKeys; ++k) {
-        EXPECT_NEAR(rotationTimes[k], channel.mRotationKeys[k].mTime / clip.mTicksPerSecond, 1e-5);
+        const unsigned stored = rotationCollapsed ? 0 : k;
+        if (!rotationCollapsed) {
+          EXPECT_NEAR(rotationTimes[k], channel.mRotationKeys[k].mTime / clip.mTicksPerSecond,
+                      1e-5);
+        }
         const aiQuaternion& q = channel.mRotationKeys[k].mValue;
-        EXPECT_NEAR(rotationValues[k].w, q.w, 1e-6f);
-        EXPECT_NEAR(rotationValues[k].x, q.x, 1e-6f);
+        EXPECT_NEAR(rotationValues[stored].w, q.w, 1e-6f);
+        EXPECT_NEAR(rotationValues[stored].x, q.x, 1e-6f);
       }
       for (unsigned k = 0; k < channel.mNumPositionKeys; ++k)
         lastTick = std::max(lastTick, channel.mPositionKeys[k].mTime);

@@ -9,6 +9,7 @@
 #include "content_test_model.h"
 #include "engine/content/content_manager.h"
 #include "engine/content/model_reader.h"
+#include "tools/pipeline/gltf_importer.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -102,9 +103,13 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
     for (const tinygltf::Primitive& p : mesh.primitives)
       indices += gltf.accessors[size_t(p.indices)].count;
   }
-  for (const tinygltf::Animation& a : gltf.animations) {
-    for (const tinygltf::AnimationChannel& c : a.channels) {
-      keys += gltf.accessors[size_t(a.samplers[size_t(c.sampler)].input)].count;
+  // A channel whose values never change is compiled to one key (all these are LINEAR or STEP).
+  const pipeline::RawScene raw = pipeline::ImportGltf(AssetPath(facts.file));
+  for (const pipeline::RawClip& clip : raw.clips) {
+    for (const pipeline::RawChannel& c : clip.channels) {
+      bool constant = true;
+      for (const glm::vec4& v : c.values) constant = constant && v == c.values[0];
+      keys += constant ? 1 : c.times.size();
       ++channels;
     }
   }

@@ -93,6 +93,39 @@ void AnimatedModelProcessor::ExtractSkeletonAndAnimations(AnimatedModelData& ske
   ExtractAnimations(skeleton);
 }
 
+namespace {
+
+// A track whose keys all hold the same value (with flat tangents, for cubic splines) poses the
+// same at every time; it is kept as its first key alone, so the file stores one value.
+void CollapseConstantTracks(engine::AnimationData& clip) {
+  engine::AnimationData collapsed;
+  bool any = false;
+  for (const engine::AnimationTrack& track : clip.tracks) {
+    const size_t per = track.ValuesPerKey(), keys = track.KeyCount();
+    const float* times = clip.Times(track);
+    const glm::vec4* values = clip.Values(track);
+    const size_t at = per == 3 ? 1 : 0;
+    bool constant = keys > 1;
+    for (size_t k = 0; k < keys && constant; ++k) {
+      constant = values[k * per + at] == values[at];
+      if (per == 3)
+        constant =
+            constant && values[k * 3] == glm::vec4(0.0f) && values[k * 3 + 2] == glm::vec4(0.0f);
+    }
+    any = any || constant;
+    const size_t kept = constant ? 1 : keys;
+    engine::AddTrack(collapsed, track.bone, track.target, track.interpolation,
+                     std::vector<float>(times, times + kept),
+                     std::vector<glm::vec4>(values, values + kept * per));
+  }
+  if (!any) return;
+  clip.tracks = std::move(collapsed.tracks);
+  clip.keyTimes = std::move(collapsed.keyTimes);
+  clip.keyValues = std::move(collapsed.keyValues);
+}
+
+}  // namespace
+
 void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
   for (size_t c = 0; c < scene_.clips.size(); ++c) {
     const RawClip& raw = scene_.clips[c];
@@ -141,6 +174,7 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
            std::to_string(engine::content_format::kMaxKeyframesPerClip));
     }
 
+    CollapseConstantTracks(clip);
     // The chapter's keyframes: each animated bone's full local pose at each of its key times.
     engine::BuildKeyframes(clip, skeleton.bonesBindPose);
     skeleton.animations.push_back(std::move(clip));
