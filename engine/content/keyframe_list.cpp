@@ -35,6 +35,7 @@ Keyframe KeyAt(const AnimationData& clip, const BoneGroup& group,
   key.transform = bindPose[key.bone];
   for (size_t t = group.first; t < group.last; ++t) {
     const AnimationTrack& track = clip.tracks[t];
+    if (track.keyCount == 0) continue;  // nothing to pose; readers refuse such tracks anyway
     const float* times = clip.Times(track);
     // At one of the track's own key times (the usual case) the value is that key, exactly as
     // SampleTrack gives it, without its search; a track keyed at the group's times is at key
