@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "content_test_model.h"
 #include "engine/content/content_manager.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/content/model_reader.h"
 #include "tools/pipeline/gltf_importer.h"
 #include "tools/pipeline/pipeline.h"
@@ -172,6 +175,47 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
       ASSERT_TRUE(content_test::SameTransform(a[k].transform, b[k].transform)) << k;
     }
   }
+}
+
+// Every compiled track, constant ones collapsed to one key included, gives the source channel's
+// value at 30 samples per second over its clip (to float rounding: the compiled clip's pooled key
+// times interpolate a last bit differently).
+TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
+  const AssetFacts& facts = GetParam();
+  const pipeline::RawScene raw = pipeline::ImportGltf(AssetPath(facts.file));
+  const engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
+  const engine::AnimatedModelData& s = model.skeleton;
+  ASSERT_EQ(raw.clips.size(), s.animations.size());
+  size_t collapsed = 0, compared = 0;
+  for (size_t c = 0; c < raw.clips.size(); ++c) {
+    const engine::AnimationData& clip = s.animations[c];
+    for (const pipeline::RawChannel& channel : raw.clips[c].channels) {
+      const std::string& node = raw.nodes[size_t(channel.node)].name;
+      const auto named = std::find(s.boneNames.begin(), s.boneNames.end(), node);
+      ASSERT_NE(named, s.boneNames.end()) << node;
+      const uint32_t bone = uint32_t(named - s.boneNames.begin());
+      const engine::AnimationTrack* track = nullptr;
+      for (const engine::AnimationTrack& t : clip.tracks)
+        if (t.bone == bone && t.target == channel.target) track = &t;
+      ASSERT_NE(track, nullptr) << node;
+      engine::AnimationData source;
+      const engine::AnimationTrack& original = engine::AddTrack(
+          source, bone, channel.target, channel.interpolation, channel.times, channel.values);
+      if (track->KeyCount() < original.KeyCount()) ++collapsed;
+      for (int i = 0; i <= int(clip.duration * 30.0f) + 1; ++i) {
+        const float time = float(i) / 30.0f;
+        const glm::vec4 want = engine::SampleTrack(source, original, time);
+        const glm::vec4 got = engine::SampleTrack(clip, *track, time);
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_NEAR(got[k], want[k], 1e-6f * (1.0f + std::abs(want[k])))
+              << clip.name << " " << node << " at " << time;
+        }
+        ++compared;
+      }
+    }
+  }
+  if (!facts.clips.empty()) EXPECT_GT(compared, 0u);
+  if (std::string(facts.file) == "robot") EXPECT_EQ(collapsed, 431u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedAssets, ::testing::ValuesIn(Facts()),
