@@ -12,10 +12,15 @@
 // unknown tags (after checking their checksum) and refuse trailing bytes. The limits bound every
 // count read from a file so that a hostile count cannot trigger a huge allocation.
 //
-// The animation section stores, per clip, the distinct key time arrays once, the keyframe records,
-// then each track with the index of its time array and its values: 4 floats per rotation value,
-// 3 per translation or scale value (read back with w = 0). Fixed-size records match the in-memory
-// structs on little-endian hosts, so readers copy them in bulk and then validate every field.
+// The texture section keeps each image as its PNG or JPEG file (the source's own bytes where it had
+// one, otherwise PNG-encoded offline), with the size and encoding in front so that both are checked
+// before anything is decoded.
+//
+// The animation section stores, per clip, the distinct key time arrays once, then each track with
+// the index of its time array and its values: 4 floats per rotation value, 3 per translation or
+// scale value (read back with w = 0). The chapter's keyframe list is not stored: the reader derives
+// it from the tracks (keyframe_list.h). Fixed-size records match the in-memory structs on
+// little-endian hosts, so readers copy them in bulk and then validate every field.
 
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +33,7 @@ constexpr uint32_t FourCC(char a, char b, char c, char d) {
 }
 
 constexpr uint32_t kMagic = FourCC('W', 'K', 'C', 'F');
-constexpr uint16_t kFormatVersion = 1;
+constexpr uint16_t kFormatVersion = 2;       // 2: textures hold their PNG/JPEG file
 constexpr uint16_t kByteOrderMark = 0xFEFF;  // reads back as 0xFFFE if the byte order is wrong
 constexpr size_t kHeaderSize = 16;
 constexpr size_t kSectionHeaderSize = 16;
@@ -44,11 +49,14 @@ constexpr uint16_t kMeshVersion = 1;
 constexpr uint32_t kMaterialSection = FourCC('M', 'A', 'T', 'L');
 constexpr uint16_t kMaterialVersion = 1;
 constexpr uint32_t kTextureSection = FourCC('T', 'E', 'X', 'R');
-constexpr uint16_t kTextureVersion = 1;
+constexpr uint16_t kTextureVersion = 2;
+// How a texture's image is stored in the texture section (v2), decoded to RGBA8 at load.
+constexpr uint32_t kPngEncoding = FourCC('P', 'N', 'G', ' ');
+constexpr uint32_t kJpegEncoding = FourCC('J', 'P', 'E', 'G');
 constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedModelData bones
 constexpr uint16_t kSkeletonVersion = 1;
 constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
-constexpr uint16_t kAnimationVersion = 1;
+constexpr uint16_t kAnimationVersion = 2;                           // 2: no keyframe records
 // Optional: where the content came from (the importer's name). Older files lack it; old readers
 // skip it as an unknown tag.
 constexpr uint32_t kSourceSection = FourCC('S', 'R', 'C', 'E');
@@ -64,6 +72,7 @@ constexpr uint32_t kMaxMeshes = 1u << 16;
 constexpr uint32_t kMaxMaterials = 1u << 12;
 constexpr uint32_t kMaxTextures = 1u << 10;
 constexpr uint32_t kMaxTextureSize = 16384;
+constexpr uint64_t kMaxTexturePixels = uint64_t(1) << 26;  // 8192 x 8192: 256 MiB decoded
 constexpr uint32_t kMaxClips = 1u << 12;
 constexpr uint32_t kMaxTracksPerClip = 1u << 16;
 constexpr uint32_t kMaxKeysPerTrack = 1u << 22;
@@ -71,7 +80,6 @@ constexpr uint32_t kMaxKeyframesPerClip = 1u << 24;
 
 // Fixed record sizes in bytes, as written.
 constexpr size_t kVertexRecordSize = 56;  // 3f position, 3f normal, 2f uv, 4 u16 joints, 4f weights
-constexpr size_t kKeyframeRecordSize = 48;  // f32 time, u32 bone, 3f T, 4f R, 3f S
-constexpr size_t kPartRecordSize = 20;      // 5 u32
+constexpr size_t kPartRecordSize = 20;    // 5 u32
 
 }  // namespace engine::content_format

@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "content_test_model.h"
 #include "engine/content/content_manager.h"
+#include "engine/content/keyframe_list.h"
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/gltf_importer.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -101,9 +106,13 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
     for (const tinygltf::Primitive& p : mesh.primitives)
       indices += gltf.accessors[size_t(p.indices)].count;
   }
-  for (const tinygltf::Animation& a : gltf.animations) {
-    for (const tinygltf::AnimationChannel& c : a.channels) {
-      keys += gltf.accessors[size_t(a.samplers[size_t(c.sampler)].input)].count;
+  // A channel whose values never change is compiled to one key (all these are LINEAR or STEP).
+  const pipeline::RawScene raw = pipeline::ImportGltf(AssetPath(facts.file));
+  for (const pipeline::RawClip& clip : raw.clips) {
+    for (const pipeline::RawChannel& c : clip.channels) {
+      bool constant = true;
+      for (const glm::vec4& v : c.values) constant = constant && v == c.values[0];
+      keys += constant ? 1 : c.times.size();
       ++channels;
     }
   }
@@ -119,6 +128,94 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
   EXPECT_EQ(model.materials.size(), gltf.materials.empty() ? 1u : gltf.materials.size());
   size_t skinJoints = gltf.skins.empty() ? 0 : gltf.skins[0].joints.size();
   EXPECT_EQ(skinJoints, facts.joints);
+}
+
+// Textures are stored as the source's own image files (no re-encoding, no raw pixels) and load
+// back to exactly the pixels tinygltf decodes from the .glb.
+TEST_P(SharedAssets, TexturesKeepTheSourceImageFiles) {
+  const AssetFacts& facts = GetParam();
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model gltf;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&gltf, &err, &warn, AssetPath(facts.file))) << err;
+  content_test::TempDir dir;
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / "m.model");
+  const engine::ModelData model = engine::ReadModelFile(dir / "m.model");
+  ASSERT_EQ(model.textures.size(), gltf.images.size());
+  for (size_t i = 0; i < gltf.images.size(); ++i) {
+    const tinygltf::Image& image = gltf.images[i];
+    const tinygltf::BufferView& view = gltf.bufferViews[size_t(image.bufferView)];
+    const uint8_t* source = gltf.buffers[size_t(view.buffer)].data.data() + view.byteOffset;
+    const engine::TextureData& t = model.textures[i];
+    EXPECT_EQ(t.encoded, std::vector<uint8_t>(source, source + view.byteLength)) << t.name;
+    ASSERT_EQ(image.component, 4);
+    EXPECT_EQ(t.width, uint32_t(image.width));
+    EXPECT_EQ(t.height, uint32_t(image.height));
+    EXPECT_TRUE(t.rgba == image.image) << t.name << ": decoded pixels differ from tinygltf's";
+  }
+}
+
+// The file stores no keyframe list: the reader derives it from the tracks, and gets exactly the
+// list the compiler built.
+TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
+  const AssetFacts& facts = GetParam();
+  content_test::TempDir dir;
+  const engine::ModelData compiled = pipeline::CompileModel(AssetPath(facts.file));
+  pipeline::BuildModelFile(AssetPath(facts.file), dir / "m.model");
+  const engine::ModelData loaded = engine::ReadModelFile(dir / "m.model");
+  ASSERT_EQ(loaded.skeleton.animations.size(), compiled.skeleton.animations.size());
+  for (size_t c = 0; c < compiled.skeleton.animations.size(); ++c) {
+    const std::vector<engine::Keyframe>& a = compiled.skeleton.animations[c].keyframes;
+    const std::vector<engine::Keyframe>& b = loaded.skeleton.animations[c].keyframes;
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_FALSE(b.empty());
+    for (size_t k = 0; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].time, b[k].time) << k;
+      ASSERT_EQ(a[k].bone, b[k].bone) << k;
+      ASSERT_TRUE(content_test::SameTransform(a[k].transform, b[k].transform)) << k;
+    }
+  }
+}
+
+// Every compiled track, constant ones collapsed to one key included, gives the source channel's
+// value at 30 samples per second over its clip (to float rounding: the compiled clip's pooled key
+// times interpolate a last bit differently).
+TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
+  const AssetFacts& facts = GetParam();
+  const pipeline::RawScene raw = pipeline::ImportGltf(AssetPath(facts.file));
+  const engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
+  const engine::AnimatedModelData& s = model.skeleton;
+  ASSERT_EQ(raw.clips.size(), s.animations.size());
+  size_t collapsed = 0, compared = 0;
+  for (size_t c = 0; c < raw.clips.size(); ++c) {
+    const engine::AnimationData& clip = s.animations[c];
+    for (const pipeline::RawChannel& channel : raw.clips[c].channels) {
+      const std::string& node = raw.nodes[size_t(channel.node)].name;
+      const auto named = std::find(s.boneNames.begin(), s.boneNames.end(), node);
+      ASSERT_NE(named, s.boneNames.end()) << node;
+      const uint32_t bone = uint32_t(named - s.boneNames.begin());
+      const engine::AnimationTrack* track = nullptr;
+      for (const engine::AnimationTrack& t : clip.tracks)
+        if (t.bone == bone && t.target == channel.target) track = &t;
+      ASSERT_NE(track, nullptr) << node;
+      engine::AnimationData source;
+      const engine::AnimationTrack& original = engine::AddTrack(
+          source, bone, channel.target, channel.interpolation, channel.times, channel.values);
+      if (track->KeyCount() < original.KeyCount()) ++collapsed;
+      for (int i = 0; i <= int(clip.duration * 30.0f) + 1; ++i) {
+        const float time = float(i) / 30.0f;
+        const glm::vec4 want = engine::SampleTrack(source, original, time);
+        const glm::vec4 got = engine::SampleTrack(clip, *track, time);
+        for (int k = 0; k < 4; ++k) {
+          ASSERT_NEAR(got[k], want[k], 1e-6f * (1.0f + std::abs(want[k])))
+              << clip.name << " " << node << " at " << time;
+        }
+        ++compared;
+      }
+    }
+  }
+  if (!facts.clips.empty()) EXPECT_GT(compared, 0u);
+  if (std::string(facts.file) == "robot") EXPECT_EQ(collapsed, 431u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SharedAssets, ::testing::ValuesIn(Facts()),

@@ -6,8 +6,8 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/graphics/palette_limit.h"
-#include "tools/pipeline/track_sampler.h"
 
 namespace pipeline {
 
@@ -93,6 +93,39 @@ void AnimatedModelProcessor::ExtractSkeletonAndAnimations(AnimatedModelData& ske
   ExtractAnimations(skeleton);
 }
 
+namespace {
+
+// A track whose keys all hold the same value (with flat tangents, for cubic splines) poses the
+// same at every time; it is kept as its first key alone, so the file stores one value.
+void CollapseConstantTracks(engine::AnimationData& clip) {
+  engine::AnimationData collapsed;
+  bool any = false;
+  for (const engine::AnimationTrack& track : clip.tracks) {
+    const size_t per = track.ValuesPerKey(), keys = track.KeyCount();
+    const float* times = clip.Times(track);
+    const glm::vec4* values = clip.Values(track);
+    const size_t at = per == 3 ? 1 : 0;
+    bool constant = keys > 1;
+    for (size_t k = 0; k < keys && constant; ++k) {
+      constant = values[k * per + at] == values[at];
+      if (per == 3)
+        constant =
+            constant && values[k * 3] == glm::vec4(0.0f) && values[k * 3 + 2] == glm::vec4(0.0f);
+    }
+    any = any || constant;
+    const size_t kept = constant ? 1 : keys;
+    engine::AddTrack(collapsed, track.bone, track.target, track.interpolation,
+                     std::vector<float>(times, times + kept),
+                     std::vector<glm::vec4>(values, values + kept * per));
+  }
+  if (!any) return;
+  clip.tracks = std::move(collapsed.tracks);
+  clip.keyTimes = std::move(collapsed.keyTimes);
+  clip.keyValues = std::move(collapsed.keyValues);
+}
+
+}  // namespace
+
 void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
   for (size_t c = 0; c < scene_.clips.size(); ++c) {
     const RawClip& raw = scene_.clips[c];
@@ -141,45 +174,9 @@ void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
            std::to_string(engine::content_format::kMaxKeyframesPerClip));
     }
 
+    CollapseConstantTracks(clip);
     // The chapter's keyframes: each animated bone's full local pose at each of its key times.
-    size_t first = 0;
-    while (first < clip.tracks.size()) {
-      size_t last = first;
-      while (last < clip.tracks.size() && clip.tracks[last].bone == clip.tracks[first].bone) ++last;
-      const uint32_t bone = clip.tracks[first].bone;
-      std::vector<float> times;
-      for (size_t t = first; t < last; ++t) {
-        const float* run = clip.Times(clip.tracks[t]);
-        times.insert(times.end(), run, run + clip.tracks[t].KeyCount());
-      }
-      std::sort(times.begin(), times.end());
-      times.erase(std::unique(times.begin(), times.end()), times.end());
-      for (float time : times) {
-        engine::Keyframe key;
-        key.time = time;
-        key.bone = bone;
-        key.transform = skeleton.bonesBindPose[bone];
-        for (size_t t = first; t < last; ++t) {
-          glm::vec4 v = SampleTrack(clip, clip.tracks[t], time);
-          switch (clip.tracks[t].target) {
-            case engine::TrackTarget::kTranslation:
-              key.transform.translation = glm::vec3(v);
-              break;
-            case engine::TrackTarget::kRotation:
-              key.transform.rotation = v;
-              break;
-            case engine::TrackTarget::kScale:
-              key.transform.scale = glm::vec3(v);
-              break;
-          }
-        }
-        clip.keyframes.push_back(key);
-      }
-      first = last;
-    }
-    std::stable_sort(
-        clip.keyframes.begin(), clip.keyframes.end(),
-        [](const engine::Keyframe& a, const engine::Keyframe& b) { return a.time < b.time; });
+    engine::BuildKeyframes(clip, skeleton.bonesBindPose);
     skeleton.animations.push_back(std::move(clip));
   }
 }
@@ -197,7 +194,7 @@ engine::MaterialData AnimatedModelProcessor::ConvertMaterial(const RawMaterial& 
       texture = int(model.textures.size());
       // A stand-in checker says so in its name, so `contentc dump` shows the problem too.
       const std::string name = image.isPlaceholder ? "missing: " + image.name : image.name;
-      model.textures.push_back({name, image.width, image.height, image.rgba});
+      model.textures.push_back({name, image.width, image.height, image.rgba, image.encoded});
     }
     material.texture = texture;
   }
