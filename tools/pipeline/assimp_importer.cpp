@@ -22,6 +22,8 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "tools/pipeline/nesting_guard.h"
+#include "tools/pipeline/raw_scene_codec.h"
 
 namespace pipeline {
 namespace {
@@ -77,7 +79,7 @@ class SceneBuilder {
   void Build() {
     if (!ai_.mRootNode) Fail("the scene has no root node");
     CollectAnimatedNodeNames();
-    AddNodes(ai_.mRootNode, -1, glm::mat4(1.0f), glm::mat4(1.0f), 0);
+    AddNodes(ai_.mRootNode);
     for (size_t i = 0; i < scene_.nodes.size(); ++i) {
       if (scene_.nodes[i].parent == -1) scene_.roots.push_back(int(i));
     }
@@ -139,38 +141,58 @@ class SceneBuilder {
     return index;
   }
 
-  // `carried` is the product of pivot helpers folded away above this node; `parentGlobal` is the
-  // source's global transform of the parent, for moving skinned vertices into model space.
-  void AddNodes(const aiNode* node, int parent, const glm::mat4& carried,
-                const glm::mat4& parentGlobal, int depth) {
-    if (depth > kMaxNodeDepth)
+  // Depth-first over the source tree with an explicit stack (children pushed in reverse keep the
+  // recursive order), so a deep legal tree never depends on the thread's stack size. `carried` is
+  // the product of pivot helpers folded away above a node; `parentGlobal` is the source's global
+  // transform of the parent, for moving skinned vertices into model space.
+  struct PendingNode {
+    const aiNode* node;
+    int parent;
+    glm::mat4 carried;
+    glm::mat4 parentGlobal;
+    int depth;
+  };
+
+  void AddNodes(const aiNode* root) {
+    std::vector<PendingNode> stack{{root, -1, glm::mat4(1.0f), glm::mat4(1.0f), 0}};
+    while (!stack.empty()) {
+      const PendingNode pending = stack.back();
+      stack.pop_back();
+      VisitNode(pending, stack);
+    }
+  }
+
+  void VisitNode(const PendingNode& pending, std::vector<PendingNode>& stack) {
+    const aiNode* node = pending.node;
+    if (pending.depth > kMaxNodeDepth)
       Fail("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth) + " levels");
     const std::string name = node->mName.C_Str();
     const glm::mat4 own = ToGlm(node->mTransformation);
-    const glm::mat4 global = parentGlobal * own;
+    const glm::mat4 global = pending.parentGlobal * own;
     const bool animated = animated_.count(name) != 0;
     // Assimp's FBX reader splits a node with pivots into a chain of helpers above it. A helper that
     // nothing animates and that only leads to the next node folds into that node's transform.
     if (name.find(kPivotMarker) != std::string::npos && !animated && node->mNumMeshes == 0 &&
         node->mNumChildren == 1 && node->mChildren && node->mChildren[0]) {
-      AddNodes(node->mChildren[0], parent, carried * own, global, depth + 1);
+      stack.push_back(
+          {node->mChildren[0], pending.parent, pending.carried * own, global, pending.depth + 1});
       return;
     }
     int self;
-    if (animated && !IsIdentity(carried)) {
+    if (animated && !IsIdentity(pending.carried)) {
       // Clips replace this node's local transform, so folded pivots must stay a separate parent.
-      self = AddNode(name, AddNode(name + "_pivot", parent, carried), own);
+      self = AddNode(name, AddNode(name + "_pivot", pending.parent, pending.carried), own);
     } else {
-      self = AddNode(name, parent, carried * own);
+      self = AddNode(name, pending.parent, pending.carried * own);
     }
     if (node->mNumMeshes > 0) {
       if (!node->mMeshes) Fail("node '" + name + "' lists meshes it does not hold");
       meshNodes_.push_back({self, node, global});
     }
     if (node->mNumChildren > 0 && !node->mChildren) Fail("node '" + name + "' has no children");
-    for (unsigned c = 0; c < node->mNumChildren; ++c) {
+    for (unsigned c = node->mNumChildren; c-- > 0;) {
       if (!node->mChildren[c]) Fail("node '" + name + "' has a missing child");
-      AddNodes(node->mChildren[c], self, glm::mat4(1.0f), global, depth + 1);
+      stack.push_back({node->mChildren[c], self, glm::mat4(1.0f), global, pending.depth + 1});
     }
   }
 
@@ -625,11 +647,9 @@ RawScene ImportWithAssimp(const std::string& path) {
   return ImportWithAssimp(path, {});
 }
 
-RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& options) {
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw ContentError(path, "cannot open the file");
-  }
+namespace {
+
+RawScene ImportInThisProcess(const std::string& path, const AssimpImportOptions& options) {
   Assimp::Importer importer;
   // Evaluate FBX pivots into plain transforms wherever Assimp can; the rest are folded below.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.keepFbxPivotHelpers);
@@ -655,6 +675,20 @@ RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& op
   scene.sourcePath = path;
   SceneBuilder(*ai, path, scene).Build();
   return scene;
+}
+
+}  // namespace
+
+RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& options) {
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw ContentError(path, "cannot open the file");
+  }
+  CheckSourceFileNesting(path);
+  if (!options.isolate) return ImportInThisProcess(path, options);
+  const std::vector<uint8_t> bytes = RunInChildProcess(
+      path, options.limits, [&] { return EncodeRawScene(ImportInThisProcess(path, options)); });
+  return DecodeRawScene(bytes.data(), bytes.size(), path);
 }
 
 }  // namespace pipeline

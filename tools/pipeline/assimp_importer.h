@@ -15,9 +15,14 @@
 // the root. UVs are flipped to the glTF convention (origin top-left) that the rest of the pipeline
 // uses. Assimp's own validation runs on every file, and every index is checked again here, so bad
 // input gives a ContentError naming the file and the problem.
+//
+// Guards: a text file nested deeper than kMaxNestingDepth is refused before Assimp sees it
+// (nesting_guard.h), and Assimp itself runs in a child process under time and memory limits
+// (isolated_import.h), which hands the RawScene back; a crash or hang there is an error here.
 
 #include <string>
 
+#include "tools/pipeline/isolated_import.h"
 #include "tools/pipeline/raw_scene.h"
 
 namespace pipeline {
@@ -26,6 +31,10 @@ struct AssimpImportOptions {
   // Ask Assimp to keep FBX pivots as helper nodes (they are then folded here); off by default,
   // where Assimp evaluates them itself whenever it can. Tests turn it on to exercise the folding.
   bool keepFbxPivotHelpers = false;
+  // Run Assimp in a child process under `limits`; off only where in-process coverage matters
+  // (the fuzz target) or for measuring what the child costs.
+  bool isolate = true;
+  ChildLimits limits;
 };
 
 RawScene ImportWithAssimp(const std::string& path);

@@ -13,6 +13,7 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "tools/pipeline/nesting_guard.h"
 
 namespace pipeline {
 namespace {
@@ -638,6 +639,8 @@ RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::stri
   std::string err, warn;
   const std::string base = baseDir ? *baseDir : std::string();
   const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
+  // tinygltf converts JSON to its values recursively, one stack frame per level.
+  CheckSourceNesting(bytes, size, name, kMaxNestingDepth, binary ? ".glb" : ".gltf");
   bool ok =
       binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, unsigned(size), base)
              : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),

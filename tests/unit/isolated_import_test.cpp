@@ -1,0 +1,117 @@
+// The Assimp importer's child process: a crash, a hang or runaway allocation in the child must
+// come back as a ContentError naming the file, never take the test process down; answers larger
+// than a pipe's buffer must arrive whole; and a scene imported in the child must be exactly the
+// scene imported in this process.
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include "engine/content/content_error.h"
+#include "tools/pipeline/assimp_importer.h"
+#include "tools/pipeline/isolated_import.h"
+#include "tools/pipeline/raw_scene_codec.h"
+
+namespace {
+
+const std::string kModels = "/usr/share/assimp/models/";
+const std::string kFile = "hostile.x";
+
+// Runs `work` in the child and returns the ContentError it turned into.
+engine::ContentError Refusal(const std::function<std::vector<uint8_t>()>& work,
+                             pipeline::ChildLimits limits = {}) {
+  try {
+    pipeline::RunInChildProcess(kFile, limits, work);
+  } catch (const engine::ContentError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the child's work did not fail";
+  return engine::ContentError("", "");
+}
+
+TEST(IsolatedImport, CrashesInTheChildAreErrors) {
+  for (int signal : {SIGSEGV, SIGABRT, SIGBUS}) {
+    const engine::ContentError e = Refusal([signal]() -> std::vector<uint8_t> {
+      std::raise(signal);
+      return {};
+    });
+    EXPECT_EQ(e.File(), kFile);
+    // Under AddressSanitizer a SIGSEGV is reported by the sanitizer, which exits instead.
+    EXPECT_TRUE(e.Problem().find("crashed on this file") != std::string::npos ||
+                e.Problem().find("stopped without an answer") != std::string::npos)
+        << e.what();
+    EXPECT_NE(e.Problem().find("refused"), std::string::npos) << e.what();
+  }
+}
+
+TEST(IsolatedImport, AHangIsStoppedAtTheTimeLimit) {
+  pipeline::ChildLimits limits;
+  limits.seconds = 0.5;
+  const auto start = std::chrono::steady_clock::now();
+  const engine::ContentError e = Refusal(
+      []() -> std::vector<uint8_t> {
+        for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+      },
+      limits);
+  EXPECT_EQ(e.File(), kFile);
+  EXPECT_NE(e.Problem().find("still reading the file after 0.5 s"), std::string::npos) << e.what();
+  // Not a timing test: only that the hang did not run on for the default minute.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+}
+
+TEST(IsolatedImport, RunawayAllocationHitsTheMemoryLimit) {
+  if (!pipeline::ChildMemoryLimitApplies())
+    GTEST_SKIP() << "the address-space limit does not apply under AddressSanitizer";
+  pipeline::ChildLimits limits;
+  limits.memoryBytes = uint64_t(256) << 20;
+  const engine::ContentError e = Refusal(
+      []() -> std::vector<uint8_t> {
+        std::vector<std::vector<uint8_t>> hoard;
+        for (;;) hoard.emplace_back(size_t(16) << 20, uint8_t(1));
+      },
+      limits);
+  EXPECT_EQ(e.File(), kFile);
+  EXPECT_NE(e.Problem().find("256 MiB memory limit"), std::string::npos) << e.what();
+}
+
+TEST(IsolatedImport, ErrorsAndLargeAnswersCrossWhole) {
+  const engine::ContentError e =
+      Refusal([]() -> std::vector<uint8_t> { throw engine::ContentError("a.dae", "bad node"); });
+  EXPECT_EQ(e.File(), "a.dae");
+  EXPECT_EQ(e.Problem(), "bad node");
+
+  std::vector<uint8_t> big(size_t(5) << 20);
+  for (size_t i = 0; i < big.size(); ++i) big[i] = uint8_t(i * 2654435761u >> 24);
+  EXPECT_EQ(pipeline::RunInChildProcess(kFile, {}, [&] { return big; }), big);
+}
+
+class IsolatedAssimp : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(IsolatedAssimp, ChildSceneEqualsInProcessScene) {
+  const std::string path = kModels + GetParam();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+  pipeline::AssimpImportOptions inProcess;
+  inProcess.isolate = false;
+  const std::vector<uint8_t> direct =
+      pipeline::EncodeRawScene(pipeline::ImportWithAssimp(path, inProcess));
+  const std::vector<uint8_t> isolated = pipeline::EncodeRawScene(pipeline::ImportWithAssimp(path));
+  EXPECT_GT(direct.size(), 1000u);
+  EXPECT_EQ(direct, isolated);
+  // Every truncation of the answer is refused by the decoder, never over-read.
+  for (size_t size : {size_t(0), size_t(7), direct.size() / 2, direct.size() - 1}) {
+    EXPECT_THROW(pipeline::DecodeRawScene(direct.data(), size, path), engine::ContentError);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TestModels, IsolatedAssimp,
+                         ::testing::Values("X/BCN_Epileptic.X", "X/Testwuson.X",
+                                           "FBX/animation_with_skeleton.fbx", "FBX/huesitos.fbx",
+                                           "Collada/teapot_instancenodes.DAE"),
+                         [](const auto& info) {
+                           return std::filesystem::path(info.param).stem().string();
+                         });
+
+}  // namespace
