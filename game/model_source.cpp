@@ -41,7 +41,7 @@ CharacterModel LoadCharacterModel(const std::string& path) {
     std::vector<std::string> warnings;
     model.data = std::make_shared<const engine::ModelData>(pipeline::CompileModel(path, &warnings));
     for (const std::string& warning : warnings)
-      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+      std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
     return model;
 #else
     throw std::runtime_error(path + ": this build has no content pipeline to compile sources; " +

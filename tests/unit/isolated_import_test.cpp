@@ -11,8 +11,10 @@
 #include <thread>
 
 #include "engine/content/content_error.h"
+#include "tools/pipeline/animated_model_processor.h"
 #include "tools/pipeline/assimp_importer.h"
 #include "tools/pipeline/isolated_import.h"
+#include "tools/pipeline/model_writer.h"
 #include "tools/pipeline/raw_scene_codec.h"
 
 namespace {
@@ -95,11 +97,17 @@ TEST_P(IsolatedAssimp, ChildSceneEqualsInProcessScene) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
   pipeline::AssimpImportOptions inProcess;
   inProcess.isolate = false;
-  const std::vector<uint8_t> direct =
-      pipeline::EncodeRawScene(pipeline::ImportWithAssimp(path, inProcess));
-  const std::vector<uint8_t> isolated = pipeline::EncodeRawScene(pipeline::ImportWithAssimp(path));
+  const pipeline::RawScene directScene = pipeline::ImportWithAssimp(path, inProcess);
+  const pipeline::RawScene isolatedScene = pipeline::ImportWithAssimp(path);
+  const std::vector<uint8_t> direct = pipeline::EncodeRawScene(directScene);
   EXPECT_GT(direct.size(), 1000u);
-  EXPECT_EQ(direct, isolated);
+  EXPECT_EQ(direct, pipeline::EncodeRawScene(isolatedScene));
+  // The compiled files match too, so no field was lost on the way (the codec on both sides
+  // above could drop one symmetrically).
+  EXPECT_EQ(pipeline::WriteModel(pipeline::AnimatedModelProcessor(directScene).Process()),
+            pipeline::WriteModel(pipeline::AnimatedModelProcessor(isolatedScene).Process()));
+  EXPECT_EQ(isolatedScene.warnings, directScene.warnings);
+  EXPECT_EQ(isolatedScene.nodes.size(), directScene.nodes.size());
   // Every truncation of the answer is refused by the decoder, never over-read.
   for (size_t size : {size_t(0), size_t(7), direct.size() / 2, direct.size() - 1}) {
     EXPECT_THROW(pipeline::DecodeRawScene(direct.data(), size, path), engine::ContentError);

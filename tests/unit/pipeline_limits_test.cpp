@@ -283,3 +283,61 @@ TEST(PipelineLimits, CompileFromMemoryMatchesTheFileAndRefusesExternalFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+// tinygltf's own warnings arrive one line each, marked as the reader's, so that contentc prints
+// each as "FILE: warning: glTF reader: ..." beside the pipeline's.
+TEST(PipelineMessages, TinyGltfWarningsAreOneLineEach) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddTexturedTriangle(b, {{"uri", "textures/lost.png"}});
+  b.Write(dir / "model.gltf");
+  std::vector<std::string> warnings;
+  pipeline::CompileModel(dir / "model.gltf", &warnings);
+  size_t fromReader = 0;
+  for (const std::string& w : warnings) {
+    EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    EXPECT_FALSE(w.empty());
+    if (w.rfind("glTF reader: ", 0) == 0) ++fromReader;
+  }
+  EXPECT_GE(fromReader, 1u) << "tinygltf warns about the missing external image";
+}
+
+TEST(PipelineMessages, NothingDrawableWarns) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddAnimatedBox(b, b.Floats({0, 1}, "SCALAR"), b.Floats({0, 0, 0, 1, 0, 0}, "VEC3"));
+  b.doc.erase("meshes");
+  for (json& node : b.doc["nodes"]) node.erase("mesh");
+  b.Write(dir / "empty.gltf");
+  std::vector<std::string> warnings;
+  pipeline::CompileModel(dir / "empty.gltf", &warnings);
+  bool warned = false;
+  for (const std::string& w : warnings) warned |= w.find("nothing to draw") != std::string::npos;
+  EXPECT_TRUE(warned);
+
+  // A model with a triangle gets no such warning.
+  GltfBuilder drawable;
+  AddAnimatedBox(drawable, drawable.Floats({0, 1}, "SCALAR"),
+                 drawable.Floats({0, 0, 0, 1, 0, 0}, "VEC3"));
+  drawable.Write(dir / "box.gltf");
+  warnings.clear();
+  pipeline::CompileModel(dir / "box.gltf", &warnings);
+  for (const std::string& w : warnings) EXPECT_EQ(w.find("nothing to draw"), std::string::npos);
+}
+
+TEST(PipelineMessages, IndexAccessorWithoutABufferViewIsUnsupported) {
+  content_test::TempDir dir;
+  GltfBuilder b;
+  AddTexturedTriangle(b, {{"uri", "lost.png"}});
+  json& primitive = b.doc["meshes"][0]["primitives"][0];
+  primitive["indices"] = b.Add(std::vector<uint16_t>{0, 1, 2}, GltfBuilder::kU16, "SCALAR");
+  b.doc["accessors"].back().erase("bufferView");
+  const std::string problem = ErrorOf(b, dir);
+  EXPECT_NE(problem.find("index accessor (2) without a buffer view"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("valid glTF"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("unsupported"), std::string::npos) << problem;
+}
+
+}  // namespace

@@ -27,6 +27,13 @@ engine::ModelData AnimatedModelProcessor::Process() {
   }
   ProcessMeshes(model);
   ComputeBounds(model);
+  if (model.indices.empty()) {
+    const size_t nodes = scene_.nodes.size(), clips = scene_.clips.size();
+    warnings_.push_back("the model has nothing to draw: no mesh with triangles (" +
+                        std::to_string(nodes) + (nodes == 1 ? " node, " : " nodes, ") +
+                        std::to_string(clips) + (clips == 1 ? " clip" : " clips") +
+                        "); it compiles empty");
+  }
   return model;
 }
 

@@ -1,5 +1,7 @@
 #include "tools/pipeline/gltf_importer.h"
 
+#include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -10,6 +12,7 @@
 #include <tiny_gltf.h>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
+#include <nlohmann/json.hpp>
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
@@ -627,6 +630,62 @@ bool NoWrite(std::string*, const std::string&, const std::vector<unsigned char>&
   return false;
 }
 
+// The non-empty lines of tinygltf's message text, trimmed.
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    size_t first = 0;
+    while (first < line.size() && std::isspace(static_cast<unsigned char>(line[first]))) ++first;
+    if (first < line.size()) lines.push_back(line.substr(first));
+    start = end + 1;
+  }
+  return lines;
+}
+
+// glTF lets an accessor without a buffer view stand for zeros; tinygltf 2.7 loads that for vertex
+// attributes but refuses it for indices ("invalid bufferView"). Called after tinygltf failed, to
+// say so plainly; an empty result when the document has no such index accessor.
+std::string UnsupportedIndexAccessor(const uint8_t* bytes, size_t size, bool binary) {
+  const uint8_t* text = bytes;
+  size_t length = size;
+  if (binary) {
+    if (size < 20 || std::memcmp(bytes + 16, "JSON", 4) != 0) return "";
+    uint32_t chunk = 0;
+    std::memcpy(&chunk, bytes + 12, 4);
+    text = bytes + 20;
+    length = std::min<size_t>(chunk, size - 20);
+  }
+  // The nesting guard has bounded the depth, so this parse stays shallow.
+  const nlohmann::json doc = nlohmann::json::parse(text, text + length, nullptr, false);
+  if (!doc.is_object() || !doc.contains("meshes") || !doc.contains("accessors")) return "";
+  const nlohmann::json& meshes = doc["meshes"];
+  const nlohmann::json& accessors = doc["accessors"];
+  if (!meshes.is_array() || !accessors.is_array()) return "";
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    if (!meshes[m].is_object() || !meshes[m].contains("primitives")) continue;
+    const nlohmann::json& primitives = meshes[m]["primitives"];
+    if (!primitives.is_array()) continue;
+    for (size_t p = 0; p < primitives.size(); ++p) {
+      if (!primitives[p].is_object() || !primitives[p].contains("indices")) continue;
+      const nlohmann::json& index = primitives[p]["indices"];
+      if (!index.is_number_unsigned() || index.get<size_t>() >= accessors.size()) continue;
+      const nlohmann::json& accessor = accessors[index.get<size_t>()];
+      if (accessor.is_object() && !accessor.contains("bufferView")) {
+        return "mesh " + std::to_string(m) + " primitive " + std::to_string(p) +
+               " has an index accessor (" + std::to_string(index.get<size_t>()) +
+               ") without a buffer view, meaning all indices are 0; that is valid glTF, but the "
+               "glTF reader used here cannot load it, so this file is unsupported";
+      }
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
@@ -646,14 +705,17 @@ RawScene ImportGltfFromMemory(const uint8_t* bytes, size_t size, const std::stri
              : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
                                           unsigned(size), base);
   if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    throw ContentError(
-        name, "not a readable glTF file: " + (err.empty() ? std::string("unknown error") : err));
+    const std::string unsupported = UnsupportedIndexAccessor(bytes, size, binary);
+    if (!unsupported.empty()) throw ContentError(name, unsupported);
+    const std::vector<std::string> lines = Lines(err);
+    std::string reason = lines.empty() ? std::string("unknown error") : lines[0];
+    for (size_t i = 1; i < lines.size(); ++i) reason += "; " + lines[i];
+    throw ContentError(name, "not a readable glTF file: " + reason);
   }
   RawScene scene;
   scene.sourcePath = name;
-  while (!warn.empty() && warn.back() == '\n') warn.pop_back();
-  if (!warn.empty()) scene.warnings.push_back(warn);
+  // One warning per line of tinygltf's text, so each is printed as "FILE: warning: ...".
+  for (const std::string& line : Lines(warn)) scene.warnings.push_back("glTF reader: " + line);
   AccessorDecoder decoder(model, name);
   ImportNodes(model, name, scene);
   ImportMeshes(model, decoder, scene);
