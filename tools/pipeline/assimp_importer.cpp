@@ -667,6 +667,12 @@ RawScene ImportInThisProcess(const std::string& path, const AssimpImportOptions&
   if (!ai) {
     std::string error = importer.GetErrorString();
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
+    // Assimp quotes the text it could not read, which on hostile input can be the whole file.
+    constexpr size_t kMaxErrorLength = 300;
+    if (error.size() > kMaxErrorLength) {
+      error = error.substr(0, kMaxErrorLength) + "... (" +
+              std::to_string(error.size() - kMaxErrorLength) + " more characters)";
+    }
     throw ContentError(path, "not a readable model: " + (error.empty() ? "unknown error" : error));
   }
   if ((ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || ai->mNumMeshes == 0)
