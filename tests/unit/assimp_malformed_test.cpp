@@ -90,3 +90,26 @@ TEST(AssimpMalformedInput, JunkAndMissingFilesAreErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// Assimp quotes the text it cannot convert, which on hostile input can be most of the file; the
+// message is cut to a readable length.
+TEST(AssimpMalformedInput, LongParserMessagesAreCut) {
+  content_test::TempDir dir;
+  const std::string path = dir / "long.fbx";
+  std::ofstream(path, std::ios::binary)
+      << "; FBX 7.4.0 project file\nFBXHeaderExtension: { FBXVersion: 7400 }\n"
+         "Objects: {\nModel: \"" +
+             std::string(100000, 'm') + "\", \"Null\" {\n}\n}\n";
+  try {
+    pipeline::CompileModel(path);
+    ADD_FAILURE() << "compiled";
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), path);
+    EXPECT_LT(e.Problem().size(), 500u);
+    EXPECT_NE(e.Problem().find("more characters)"), std::string::npos) << e.Problem();
+  }
+}
+
+}  // namespace

@@ -8,13 +8,16 @@
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
+#include "content_test_model.h"
 #include "engine/content/content_error.h"
 #include "tools/pipeline/animated_model_processor.h"
 #include "tools/pipeline/assimp_importer.h"
 #include "tools/pipeline/isolated_import.h"
 #include "tools/pipeline/model_writer.h"
+#include "tools/pipeline/pipeline.h"
 #include "tools/pipeline/raw_scene_codec.h"
 
 namespace {
@@ -88,6 +91,32 @@ TEST(IsolatedImport, ErrorsAndLargeAnswersCrossWhole) {
   std::vector<uint8_t> big(size_t(5) << 20);
   for (size_t i = 0; i < big.size(); ++i) big[i] = uint8_t(i * 2654435761u >> 24);
   EXPECT_EQ(pipeline::RunInChildProcess(kFile, {}, [&] { return big; }), big);
+}
+
+// A binary .x file is not text, so the nesting guard passes it; 200,000 nested frames overflow
+// Assimp's recursive frame reader, which only the child process feels.
+TEST(IsolatedImport, DeepBinaryXCrashesOnlyTheChild) {
+  std::string bytes = "xof 0303bin 0032";
+  auto token = [&](uint16_t t) { bytes.append(reinterpret_cast<const char*>(&t), 2); };
+  auto name = [&](const std::string& n) {
+    token(1);  // TOKEN_NAME, then a u32 length and the characters
+    const uint32_t length = uint32_t(n.size());
+    bytes.append(reinterpret_cast<const char*>(&length), 4);
+    bytes += n;
+  };
+  const int depth = 200000;
+  for (int i = 0; i < depth; ++i) name("Frame"), name("f"), token(10);  // 10: '{'
+  for (int i = 0; i < depth; ++i) token(11);                            // 11: '}'
+  content_test::TempDir dir;
+  const std::string path = dir / "deep_binary.x";
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    pipeline::CompileModel(path);
+    ADD_FAILURE() << "compiled";
+  } catch (const engine::ContentError& e) {
+    EXPECT_EQ(e.File(), path);
+    EXPECT_NE(e.Problem().find("the file is refused"), std::string::npos) << e.what();
+  }
 }
 
 class IsolatedAssimp : public ::testing::TestWithParam<const char*> {};
