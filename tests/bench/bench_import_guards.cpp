@@ -2,8 +2,9 @@
 // chunk against the whole compile of the same file (tinygltf, importer, processor), alternating
 // in every iteration so both see the same machine. BM_AssimpChildCost: each Assimp test model
 // imported in this process and in the child process (fork, import, encode, pipe, decode),
-// alternating likewise. Counters are milliseconds per run and the ratio; run with repetitions and
-// read min and median across them. Skips when a model is absent.
+// alternating likewise; BM_ChildProcessAlone is the fork, pipe and reaping with no work. Counters
+// are milliseconds per run and the ratio; run with repetitions and read min and median across them.
+// Skips when a model is absent.
 //
 //   build/bin/bench_import_guards --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include <iterator>
 
 #include "tools/pipeline/assimp_importer.h"
+#include "tools/pipeline/isolated_import.h"
 #include "tools/pipeline/nesting_guard.h"
 #include "tools/pipeline/pipeline.h"
 
@@ -80,6 +82,15 @@ void BM_AssimpChildCost(benchmark::State& state) {
   state.counters["ratio"] = child / direct;
 }
 BENCHMARK(BM_AssimpChildCost)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The child process alone: fork, an empty answer through the pipe, reaping.
+void BM_ChildProcessAlone(benchmark::State& state) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        pipeline::RunInChildProcess("empty", {}, [] { return std::vector<uint8_t>(1, 0); }));
+  }
+}
+BENCHMARK(BM_ChildProcessAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
