@@ -2,11 +2,12 @@
 // scene (SceneBuilder -> RawScene -> AnimatedModelProcessor -> type writers -> reader).
 //
 // The first byte picks the format, the rest is the file. It is written to a private temporary
-// folder and imported through pipeline::ImportWithAssimp with the same nesting guard as contentc,
-// but in this process: a child's coverage would be lost to the fuzzer. Assimp itself is not
-// instrumented, so coverage lives in the project's code. External textures resolve inside the
-// empty private folder. The only acceptable outcome is a model or a ContentError; hangs inside
-// Assimp are the child process's business in contentc (see tests/fuzz/run.sh).
+// folder. Assimp first reads it in a child process (pipeline::AssimpSurvives): a crash or hang
+// inside Assimp, which contentc's child contains, ends the input there. A file Assimp survives is
+// imported through pipeline::ImportWithAssimp with the same nesting guard as contentc, but in
+// this process, since a child's coverage would be lost to the fuzzer. Assimp is not instrumented,
+// so coverage lives in the project's code. External textures resolve inside the empty private
+// folder. The only acceptable outcome is a model or a ContentError.
 #include <unistd.h>
 
 #include <cstddef>
@@ -46,6 +47,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   pipeline::AssimpImportOptions options;
+  options.limits.seconds = 5.0;
+  // Debian's Assimp has crashes of its own on hostile files (see docs/reliability.md), which
+  // contentc's child process contains. Only files Assimp survives in a child are imported here.
+  if (!pipeline::AssimpSurvives(path, options)) return 0;
   options.isolate = false;
   try {
     const pipeline::RawScene scene = pipeline::ImportWithAssimp(path, options);

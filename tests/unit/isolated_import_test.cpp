@@ -119,6 +119,40 @@ TEST(IsolatedImport, DeepBinaryXCrashesOnlyTheChild) {
   }
 }
 
+// Two crashes of Debian's Assimp found by the fuzz target's structure-aware seeds: a Collada
+// float_array whose count says 0 but which holds values (SIGSEGV), and a .x frame name of 64 KiB
+// (a fixed-size buffer overrun, stopped by the C library's fortify check). Both are refused.
+TEST(IsolatedImport, AssimpCrashesFoundByFuzzingAreRefused) {
+  content_test::TempDir dir;
+  const std::string dae = dir / "count_zero.dae";
+  std::ofstream(dae, std::ios::binary) << R"(<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<library_geometries><geometry id="g"><mesh>
+<source id="p"><float_array id="pa" count="0">0 0 0 1 0 0 0 1 0</float_array>
+<technique_common><accessor source="#pa" count="3" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node>
+</visual_scene></library_visual_scenes><scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+  const std::string x = dir / "long_name.x";
+  std::ofstream(x, std::ios::binary)
+      << "xof 0303txt 0032\nFrame " + std::string(65536, 'n') +
+             " {\nMesh {\n3;\n0.0;0.0;0.0;,\n1.0;0.0;0.0;,\n0.0;1.0;0.0;;\n1;\n3;0,1,2;;\n}\n}\n";
+  for (const std::string& path : {dae, x}) {
+    try {
+      pipeline::CompileModel(path);
+      ADD_FAILURE() << path << " compiled";
+    } catch (const engine::ContentError& e) {
+      EXPECT_EQ(e.File(), path);
+      EXPECT_NE(e.Problem().find("the file is refused"), std::string::npos) << e.what();
+    }
+  }
+}
+
 class IsolatedAssimp : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(IsolatedAssimp, ChildSceneEqualsInProcessScene) {

@@ -649,8 +649,9 @@ RawScene ImportWithAssimp(const std::string& path) {
 
 namespace {
 
-RawScene ImportInThisProcess(const std::string& path, const AssimpImportOptions& options) {
-  Assimp::Importer importer;
+// Reads the file with Assimp as every import does; the scene belongs to `importer`.
+const aiScene* ReadWithAssimp(Assimp::Importer& importer, const std::string& path,
+                              const AssimpImportOptions& options) {
   // Evaluate FBX pivots into plain transforms wherever Assimp can; the rest are folded below.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.keepFbxPivotHelpers);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -658,12 +659,16 @@ RawScene ImportInThisProcess(const std::string& path, const AssimpImportOptions&
   const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                          aiProcess_SortByPType | aiProcess_JoinIdenticalVertices |
                          aiProcess_FlipUVs;
-  const aiScene* ai = nullptr;
   try {
-    ai = importer.ReadFile(path, flags);
+    return importer.ReadFile(path, flags);
   } catch (const std::exception& e) {
     throw ContentError(path, std::string("not a readable model: ") + e.what());
   }
+}
+
+RawScene ImportInThisProcess(const std::string& path, const AssimpImportOptions& options) {
+  Assimp::Importer importer;
+  const aiScene* ai = ReadWithAssimp(importer, path, options);
   if (!ai) {
     std::string error = importer.GetErrorString();
     while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
@@ -695,6 +700,24 @@ RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& op
   const std::vector<uint8_t> bytes = RunInChildProcess(
       path, options.limits, [&] { return EncodeRawScene(ImportInThisProcess(path, options)); });
   return DecodeRawScene(bytes.data(), bytes.size(), path);
+}
+
+bool AssimpSurvives(const std::string& path, const AssimpImportOptions& options) {
+  try {
+    CheckSourceFileNesting(path);
+  } catch (const ContentError&) {
+    return true;  // refused before Assimp would see it
+  }
+  try {
+    RunInChildProcess(path, options.limits, [&] {
+      Assimp::Importer importer;
+      ReadWithAssimp(importer, path, options);
+      return std::vector<uint8_t>();
+    });
+    return true;
+  } catch (const ContentError&) {
+    return false;
+  }
 }
 
 }  // namespace pipeline

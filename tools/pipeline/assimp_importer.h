@@ -40,4 +40,11 @@ struct AssimpImportOptions {
 RawScene ImportWithAssimp(const std::string& path);
 RawScene ImportWithAssimp(const std::string& path, const AssimpImportOptions& options);
 
+// Whether Assimp itself gets through the file: it is read and dropped in a child process under
+// options.limits; false for a crash, hang or runaway allocation there (or a ContentError), true
+// also for a file the nesting guard refuses, which Assimp never reads. For
+// the fuzz target, which then imports in process only what Assimp survives, so that the
+// fuzzer's findings are in the project's code.
+bool AssimpSurvives(const std::string& path, const AssimpImportOptions& options);
+
 }  // namespace pipeline
