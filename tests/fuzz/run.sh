@@ -4,9 +4,7 @@
 # for fuzz_assimp_import seeds written at run time by make_assimp_seeds.py from Debian's
 # assimp-testmodels, with each format's dictionary (tests/fuzz/dict/). New inputs go to a scratch
 # corpus under build-fuzz/, never into the repository. Exits non-zero on any crash, leak, timeout
-# or out-of-memory, except a timeout of fuzz_assimp_import, which is inside Assimp (not
-# instrumented) and is what contentc's child-process time limit refuses; it is reported and kept.
-# The failing input is kept as build-fuzz/artifacts/<target>-*.
+# or out-of-memory; the failing input is kept as build-fuzz/artifacts/<target>-*.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds="${FUZZ_SECONDS:-60}"
@@ -31,17 +29,10 @@ for target in "${targets[@]}"; do
       extra=(-max_len=262144 -dict="tests/fuzz/dict/$target.dict") ;;
   esac
   echo "== $target for ${seconds}s"
-  set +e
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "build-fuzz/bin/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-    -timeout_exitcode=70 "${extra[@]}" -print_final_stats=1 \
-    -artifact_prefix="build-fuzz/artifacts/$target-" "$work" "$seeds" 2>"build-fuzz/$target.log"
-  rc=$?
-  set -e
-  if [[ $rc -eq 70 && $target == fuzz_assimp_import ]]; then
-    echo "$target: an input kept Assimp busy past 10 s (contentc refuses it at its time limit):"
-    ls build-fuzz/artifacts/"$target"-timeout-* 2>/dev/null || true
-  elif [[ $rc -ne 0 ]]; then
+    "${extra[@]}" -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target-" \
+    "$work" "$seeds" 2>"build-fuzz/$target.log"; then
     status=1
     tail -n 60 "build-fuzz/$target.log"
   fi
