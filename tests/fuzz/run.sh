@@ -29,7 +29,9 @@ for target in "${targets[@]}"; do
       extra=(-max_len=262144 -dict="tests/fuzz/dict/$target.dict") ;;
   esac
   echo "== $target for ${seconds}s"
+  # Leaks inside Assimp itself (its parsers' partial scenes) are suppressed as in the CI's run.
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" \
     "build-fuzz/bin/$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
     "${extra[@]}" -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target-" \
     "$work" "$seeds" 2>"build-fuzz/$target.log"; then
