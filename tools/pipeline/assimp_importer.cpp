@@ -33,7 +33,7 @@ namespace cf = engine::content_format;
 
 constexpr const char* kPivotMarker = "_$AssimpFbx$_";
 constexpr double kFallbackTicksPerSecond = 25.0;  // what Assimp's own tools assume
-constexpr int kMaxNodeDepth = 512;                // deeper trees are refused, not recursed into
+constexpr int kMaxNodeDepth = 512;                // deeper trees are refused
 constexpr size_t kMaxWeightsPerVertex = 4;
 
 glm::mat4 ToGlm(const aiMatrix4x4& m) {
