@@ -23,34 +23,12 @@ if [ -f "$CONTENT/hero.model" ]; then
   hero=hero.png
 fi
 python3 - lower.png upper.png "$hero" <<'PY' || fail "plot pictures"
-import struct, sys, zlib
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "cli"))
+from png_pixels import read_png
 def load(path):
-    data = open(path, "rb").read()
-    pos, idat = 8, b""
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            channels = 4 if colour == 6 else 3
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw, stride, pixels, prev = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
-    for y in range(height):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - channels] if i >= channels else 0
-            b, c = prev[i], prev[i - channels] if i >= channels else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        pixels += [tuple(line[x * channels:x * channels + 3]) for x in range(width)]
-        prev = line
-    return width, height, pixels
+    width, height, rows = read_png(path)
+    return width, height, [p for row in rows for p in row]
 def count(pixels, rgb):
     return sum(1 for p in pixels if all(abs(p[k] - rgb[k]) < 12 for k in range(3)))
 w, h, lower = load(sys.argv[1])

@@ -43,34 +43,12 @@ run thinned 60 "T:0-0.05,W:0-0.5" --size 480x270 --screenshot thinned.png --teac
 run helped 60 "F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped.png
 run helped_taught 60 "T:0-0.05,F1:0-0.05,W:0-0.5" --size 480x270 --screenshot helped_taught.png
 python3 - plain.png taught.png helped.png helped_taught.png thinned.png <<'PY' || fail "teaching view pictures"
-import struct, sys, zlib
+import os, sys
+sys.path.insert(0, os.path.join(os.environ["SRC"], "tests", "cli"))
+from png_pixels import read_png
 def load(path):
-    data = open(path, "rb").read()
-    pos, idat, width, height = 8, b"", 0, 0
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            assert depth == 8 and colour in (2, 6), (depth, colour)
-            channels = 4 if colour == 6 else 3
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw, stride, rows, prev = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
-    for y in range(height):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - channels] if i >= channels else 0
-            b, c = prev[i], prev[i - channels] if i >= channels else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line); prev = line
-    return width, height, channels, rows
+    width, height, rows = read_png(path)
+    return width, height, 3, rows
 w, h, ch, plain = load(sys.argv[1])
 _, _, _, taught = load(sys.argv[2])
 _, _, _, helped = load(sys.argv[3])
@@ -80,7 +58,7 @@ def changed(x0, x1, y0, y1, a=plain, b=taught):
     n = 0
     for y in range(y0, y1):
         for x in range(x0, x1):
-            if sum(abs(a[y][x * ch + k] - b[y][x * ch + k]) for k in range(3)) > 40: n += 1
+            if sum(abs(a[y][x][k] - b[y][x][k]) for k in range(3)) > 40: n += 1
     return n
 left, right = changed(0, w // 2 - 30, 0, h), changed(w - 150, w, 0, h // 2)
 assert left > 300, "no twin drawn left of the character: %d pixels changed" % left
@@ -92,7 +70,7 @@ assert overlap < 50, "the teaching panel is drawn over the help: %d pixels chang
 twin = changed(0, w // 2 - 30, 0, h, taught, thinned)
 assert twin > 100, "--teach-keys left the snapped twin unchanged: %d pixels changed" % twin
 # The panel is opaque: the same dark colour everywhere between its text, whatever is behind it.
-panel = [taught[y][x * ch:(x + 1) * ch][:3] for y in range(h // 4, h // 2) for x in range(w - 60, w - 12)]
+panel = [taught[y][x] for y in range(h // 4, h // 2) for x in range(w - 60, w - 12)]
 dark = sum(1 for p in panel if max(p) < 20)
 assert dark > 0.5 * len(panel), "the panel is not an opaque dark background: %d of %d" % (dark, len(panel))
 PY

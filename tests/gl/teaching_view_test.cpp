@@ -32,7 +32,10 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   const int walk = ClipIndex(*hero, "walk"), wave = ClipIndex(*hero, "wave");
   ASSERT_GE(walk, 0);
   ASSERT_GE(wave, 0);
-  // Give the wave clip's tracks other key times than the walk's: thinned, they share 4 new times.
+  // Every walk track on the same 31 times (the compiler keeps a constant track as one held key,
+  // which would be a key-time set of its own), and the wave's tracks on 4 other shared times.
+  hero->skeleton.animations[walk] =
+      engine::ThinKeys(hero->skeleton.animations[walk], hero->skeleton, 31);
   hero->skeleton.animations[wave] =
       engine::ThinKeys(hero->skeleton.animations[wave], hero->skeleton, 4);
   engine::AnimatedModel character(nullptr);
@@ -55,7 +58,7 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
     animated += view.Group(b) == 0;
   EXPECT_EQ(animated, 5);  // the wave moves five bones of the right arm and chest
 
-  // Two sets of key times: half of the walk's tracks thinned to 3 keys, the rest as authored.
+  // Two sets of key times: half of the walk's tracks thinned to 3 keys, the rest at the 31.
   engine::AnimationData& clip = hero->skeleton.animations[walk];
   const engine::AnimationData thin = engine::ThinKeys(clip, hero->skeleton, 3);
   engine::AnimationData mixed;
