@@ -64,15 +64,17 @@ void TeachingView::ChooseTracks(int clip) {
           ? &model_->skeleton.animations[clip]
           : nullptr;
   if (!data) return;
+  // A keyed track says more than a held one (a constant track is compiled to one key), and
+  // rotation says the most about a bone's motion; ties keep the first channel.
+  auto rank = [](const engine::AnimationTrack& track) {
+    return (track.KeyCount() > 1 ? 2 : 0) +
+           (track.target == engine::TrackTarget::kRotation ? 1 : 0);
+  };
   for (size_t t = 0; t < data->tracks.size(); ++t) {
     const engine::AnimationTrack& track = data->tracks[t];
     if (track.bone >= track_.size() || track.KeyCount() == 0) continue;
     int32_t& chosen = track_[track.bone];
-    // Rotation says the most about a bone's motion; otherwise the first animated channel.
-    if (chosen < 0 || (track.target == engine::TrackTarget::kRotation &&
-                       data->tracks[chosen].target != engine::TrackTarget::kRotation)) {
-      chosen = static_cast<int32_t>(t);
-    }
+    if (chosen < 0 || rank(track) > rank(data->tracks[chosen])) chosen = static_cast<int32_t>(t);
   }
   // Bones whose shown tracks have the same key times always show the same key, time and u.
   for (size_t b = 0; b < track_.size(); ++b) {

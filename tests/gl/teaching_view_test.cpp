@@ -83,6 +83,33 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   EXPECT_EQ(view2.GroupCount(), 2);
   EXPECT_NE(view2.Group(0), view2.Group(1));
   EXPECT_EQ(view2.Group(1), view2.Group(3));
+
+  // A bone whose rotation is held (one key) but whose translation is keyed shows the keyed track,
+  // so it joins the bones keyed at the same times instead of a row of its own.
+  const engine::AnimationData even = engine::ThinKeys(clip, hero->skeleton, 3);
+  engine::AnimationData held;
+  held.name = "held";
+  held.duration = even.duration;
+  bool heldOne = false;
+  for (const engine::AnimationTrack& track : even.tracks) {
+    const bool hold = track.bone == 0 && track.target == engine::TrackTarget::kRotation;
+    heldOne |= hold;
+    const uint32_t keys = hold ? 1u : track.KeyCount();
+    engine::AddTrack(held, track.bone, track.target, track.interpolation,
+                     std::vector<float>(even.Times(track), even.Times(track) + keys),
+                     std::vector<glm::vec4>(even.Values(track),
+                                            even.Values(track) + keys * track.ValuesPerKey()));
+  }
+  ASSERT_TRUE(heldOne);
+  hero->skeleton.animations.push_back(held);
+  engine::AnimatedModel third(nullptr);
+  third.Load(hero);
+  walker::TeachingView view3;
+  view3.Load(hero);
+  third.Play(static_cast<int>(hero->skeleton.animations.size()) - 1);
+  view3.Update(third);
+  EXPECT_EQ(view3.GroupCount(), 1);
+  EXPECT_EQ(view3.Group(0), view3.Group(1));
 }
 
 }  // namespace
