@@ -86,7 +86,9 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
 
   // A bone whose rotation is held (one key) but whose translation is keyed shows the keyed track,
   // so it joins the bones keyed at the same times instead of a row of its own.
-  const engine::AnimationData even = engine::ThinKeys(clip, hero->skeleton, 3);
+  // (The push_back above may have moved the clips: look the walk up again.)
+  const engine::AnimationData even =
+      engine::ThinKeys(hero->skeleton.animations[walk], hero->skeleton, 3);
   engine::AnimationData held;
   held.name = "held";
   held.duration = even.duration;
