@@ -64,6 +64,8 @@ std::string UsageText() {
       "  --dt S                 fixed step in seconds (default 1/60)\n"
       "  --variable-step        one update per frame with the measured frame time\n"
       "  --no-vsync             do not wait for the display's refresh\n"
+      "  --msaa N               window samples per pixel: 0 (off), 2, 4 or 8; default 4 on a GPU\n"
+      "                         and 0 on a software renderer\n"
       "  --screenshot FILE.png  write the last frame as PNG\n"
       "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero)\n"
       "  --clip NAME            the clip to play or pose\n"
@@ -143,6 +145,14 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
       options.game.timing.fixedTimeStep = false;
     } else if (flag == "--no-vsync") {
       options.game.device.vsync = false;
+    } else if (flag == "--msaa") {
+      if (!value(&text)) return std::nullopt;
+      if (!ParseNumber(text, &number) ||
+          (number != 0 && number != 2 && number != 4 && number != 8)) {
+        *error = std::string("bad --msaa '") + text + "' (expected 0, 2, 4 or 8)";
+        return std::nullopt;
+      }
+      options.game.device.msaaSamples = static_cast<int>(number);
     } else if (flag == "--screenshot") {
       if (!value(&text)) return std::nullopt;
       options.game.screenshotPath = text;

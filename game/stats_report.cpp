@@ -36,7 +36,12 @@ std::string StatsJson(const StatsReport& report) {
       {"game_time", report.gameTime},
       {"grounded", report.grounded},
       {"max_penetration", report.maxPenetration},
-      {"capsule", {{"radius", report.capsuleRadius}, {"height", report.capsuleHeight}}}};
+      {"capsule", {{"radius", report.capsuleRadius}, {"height", report.capsuleHeight}}},
+      {"renderer",
+       {{"name", report.renderer},
+        {"backend", report.backend},
+        {"software", report.softwareRenderer},
+        {"msaa_samples", report.msaaSamples}}}};
   if (report.crowd > 0) {
     json["crowd"] = {{"count", report.crowd},
                      {"threads", report.crowdThreads},

@@ -7,8 +7,9 @@
 // the layer), "frame_ms" and "update_ms" ({"mean", "median", "max", "count"}), "updates",
 // "game_time", "grounded", "max_penetration" (the deepest the hero's capsule was inside any
 // collider after a step, metres), "capsule" ({"radius", "height"}: the hero's collision shape,
-// metres), and with --crowd "crowd": {"count", "threads", "update_ms"} (the
-// crowd's multithreaded pose update per step)}. Written atomically.
+// metres), "renderer" ({"name": GL_RENDERER and GL_VERSION, "backend", "software": a CPU
+// rasteriser, "msaa_samples": the frame's samples per pixel}), and with --crowd "crowd": {"count",
+// "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written atomically.
 
 #include <string>
 #include <utility>
@@ -37,6 +38,9 @@ struct StatsReport {
   bool grounded = true;
   float maxPenetration = 0.0f;
   float capsuleRadius = 0.0f, capsuleHeight = 0.0f;
+  std::string renderer, backend;
+  bool softwareRenderer = false;
+  int msaaSamples = 0;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -547,10 +547,12 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
   const bool wireframe = debugView_ == DebugView::kWireframe;
-  sky_->Draw(view, projection);
+  // Occluders before what they hide: the depth test then rejects hidden ground and sky pixels
+  // before they are shaded, which is most of a software renderer's frame. Props come first, the
+  // costly ground next, and the sky last, at the far plane, fills only what is left.
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
   world_.DrawProps(*staticEffect_, camera_, lights_);
+  world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
   // Soft contact shadows under everything, also beyond the shadow map's reach.
@@ -576,6 +578,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   DrawCharacters(camera_);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
+  sky_->Draw(view, projection);
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
     DrawSkeleton(*animation_, world);
   }
@@ -653,6 +656,10 @@ void WalkerGame::WriteStatsFile() {
   report.maxPenetration = controller_.MaxPenetration();
   report.capsuleRadius = controller_.CollisionCapsule().radius;
   report.capsuleHeight = controller_.CollisionCapsule().height;
+  report.renderer = Device().Renderer();
+  report.backend = engine::BackendName(Device().GetBackend());
+  report.softwareRenderer = Device().IsSoftwareRenderer();
+  report.msaaSamples = Device().Samples();
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());
 }

@@ -25,15 +25,21 @@ vec3 OmniLight(vec3 lightPosition, vec3 lightColor, vec3 position, vec3 normal, 
   return lightColor * (albedo * diffuse + specularColor * specular);
 }
 
-// The lit colour of a surface point. `uv` is the untiled texture coordinate.
-vec4 ShadeSurface(vec3 position, vec3 normal, vec3 eyePosition, vec2 uv) {
+// The lit colour of a surface point, with the key light (light 1) scaled by `keyLight`: 1 where
+// it reaches the point, less where a shadow blocks it. `uv` is the untiled texture coordinate.
+vec4 ShadeSurfaceWithKey(vec3 position, vec3 normal, vec3 eyePosition, vec2 uv, float keyLight) {
   vec4 albedo = diffuseColor;
   if (diffuseTextureEnabled) albedo *= texture(diffuseTexture, uv * uvTile);
   vec3 n = normalize(normal);
   vec3 toEye = normalize(eyePosition - position);
   if (dot(n, toEye) < 0.0) n = -n;  // light both sides of thin, open meshes
   vec3 color = ambientLightColor * albedo.rgb;
-  color += OmniLight(light1Position, light1Color, position, n, toEye, albedo.rgb);
+  color += keyLight * OmniLight(light1Position, light1Color, position, n, toEye, albedo.rgb);
   color += OmniLight(light2Position, light2Color, position, n, toEye, albedo.rgb);
   return vec4(color, albedo.a);
+}
+
+// The lit colour of a surface point that nothing shadows.
+vec4 ShadeSurface(vec3 position, vec3 normal, vec3 eyePosition, vec2 uv) {
+  return ShadeSurfaceWithKey(position, normal, eyePosition, uv, 1.0);
 }

@@ -1,4 +1,7 @@
-// The windowed backend: a resizable GLFW window with a GL 3.3 core context.
+// The windowed backend: a resizable GLFW window with a GL 3.3 core context. The window's own
+// framebuffer is single-sampled; when multisampling is chosen (DeviceSettings::msaaSamples, by
+// default only on a GPU) frames draw into a multisampled target that Present resolves into it.
+// The choice needs GL_RENDERER, which is known only once the context exists.
 
 #include <cstdlib>
 #include <stdexcept>
@@ -9,6 +12,7 @@
 
 #include "engine/graphics/gl.h"
 #include "engine/graphics/graphics_backends.h"
+#include "engine/graphics/offscreen_target.h"
 
 namespace engine {
 namespace {
@@ -44,7 +48,7 @@ class GlfwDevice final : public GraphicsDevice {
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, settings.debugContext ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_RESIZABLE, settings.resizable ? GLFW_TRUE : GLFW_FALSE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    glfwWindowHint(GLFW_SAMPLES, 0);
     window_ =
         glfwCreateWindow(settings.width, settings.height, settings.title.c_str(), nullptr, nullptr);
     if (!window_) {
@@ -55,21 +59,37 @@ class GlfwDevice final : public GraphicsDevice {
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(settings.vsync ? 1 : 0);
     InitializeGl(GlfwProc, settings.debugContext);
+    samples_ = settings.msaaSamples >= 0 ? settings.msaaSamples : (IsSoftwareRenderer() ? 0 : 4);
+    GLint maxSamples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    if (samples_ > maxSamples) samples_ = maxSamples;
+    if (samples_ == 1) samples_ = 0;
     UpdateSize();
   }
 
   ~GlfwDevice() override {
+    multisampled_.reset();  // while the context is current
     glfwDestroyWindow(window_);
     glfwTerminate();
   }
 
   void BeginFrame() override {
     UpdateSize();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (samples_ > 0 && (!multisampled_ || multisampled_->Width() != Width() ||
+                         multisampled_->Height() != Height())) {
+      if (!multisampled_) multisampled_ = std::make_unique<OffscreenTarget>();
+      multisampled_->Resize(Width(), Height(), samples_);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, multisampled_ ? multisampled_->Framebuffer() : 0);
     glViewport(0, 0, Width(), Height());
   }
 
-  void Present() override { glfwSwapBuffers(window_); }
+  void Present() override {
+    PrepareRead();
+    glfwSwapBuffers(window_);
+  }
+
+  int Samples() const override { return samples_; }
 
   bool PollEvents() override {
     glfwPollEvents();
@@ -85,7 +105,13 @@ class GlfwDevice final : public GraphicsDevice {
     SetSize(width, height);
   }
 
+  void PrepareRead() const override {
+    if (multisampled_) multisampled_->BlitColorTo(0);
+  }
+
   GLFWwindow* window_ = nullptr;
+  int samples_ = 0;
+  std::unique_ptr<OffscreenTarget> multisampled_;
 };
 
 }  // namespace

@@ -104,11 +104,21 @@ std::string GraphicsDevice::Renderer() const {
   return std::string(renderer ? renderer : "?") + " (" + (version ? version : "?") + ")";
 }
 
+bool GraphicsDevice::IsSoftwareRenderer() const {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (!renderer) return false;
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"}) {
+    if (std::strstr(renderer, name)) return true;
+  }
+  return false;
+}
+
 Image GraphicsDevice::ReadPixels() const {
   Image image;
   image.width = width_ > 0 ? width_ : 1;
   image.height = height_ > 0 ? height_ : 1;
   image.rgba.resize(static_cast<size_t>(image.width) * image.height * 4);
+  PrepareRead();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, ReadFramebuffer());
   if (ReadFramebuffer() == 0) glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -30,6 +30,10 @@ struct DeviceSettings {
   bool vsync = true;
   bool resizable = true;
   bool debugContext = false;  // KHR_debug output; errors are reported on stderr
+  // Samples per pixel of a window's frame. Negative picks per renderer: 4 on a GPU, where
+  // multisampling is nearly free, and none on a software renderer, where it multiplies the cost
+  // of every covered pixel. Headless frames are never multisampled, so screenshots stay stable.
+  int msaaSamples = -1;
 };
 
 class GraphicsDevice {
@@ -46,6 +50,10 @@ class GraphicsDevice {
   int Width() const { return width_; }
   int Height() const { return height_; }
   std::string Renderer() const;  // GL_RENDERER and GL_VERSION
+  // True when GL_RENDERER names one of Mesa's CPU rasterisers (llvmpipe, softpipe, swrast).
+  bool IsSoftwareRenderer() const;
+  // Samples per pixel of the frame's target (0: single-sampled).
+  virtual int Samples() const { return 0; }
 
   // Binds the frame's target framebuffer and sets the viewport to the drawable size.
   virtual void BeginFrame() = 0;
@@ -69,6 +77,8 @@ class GraphicsDevice {
   // Loads GL functions through `loader` and checks the context is at least GL 3.3.
   void InitializeGl(void* (*loader)(const char*), bool debugOutput);
   virtual unsigned ReadFramebuffer() const { return 0; }
+  // Makes the frame readable from ReadFramebuffer(): a multisampled frame is resolved first.
+  virtual void PrepareRead() const {}
 
  private:
   Backend backend_;

@@ -18,27 +18,36 @@ void OffscreenTarget::Release() {
   framebuffer_ = color_ = depth_ = 0;
 }
 
-void OffscreenTarget::Resize(int width, int height) {
+void OffscreenTarget::Resize(int width, int height, int samples) {
   Release();
   // Zero-sized attachments are incomplete; a 1x1 target stands in for a minimised surface.
-  width = width > 0 ? width : 1;
-  height = height > 0 ? height : 1;
+  width_ = width > 0 ? width : 1;
+  height_ = height > 0 ? height : 1;
+  samples_ = samples > 0 ? samples : 0;
   glGenFramebuffers(1, &framebuffer_);
   glGenRenderbuffers(1, &color_);
   glGenRenderbuffers(1, &depth_);
   glBindRenderbuffer(GL_RENDERBUFFER, color_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width_,
+                                   height_);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("offscreen framebuffer " + std::to_string(width) + "x" +
-                             std::to_string(height) + " is incomplete (status " +
-                             std::to_string(status) + ")");
+    throw std::runtime_error("offscreen framebuffer " + std::to_string(width_) + "x" +
+                             std::to_string(height_) + " with " + std::to_string(samples_) +
+                             " samples is incomplete (status " + std::to_string(status) + ")");
   }
+}
+
+void OffscreenTarget::BlitColorTo(unsigned target) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
 }
 
 void OffscreenDevice::BeginFrame() {
@@ -47,7 +56,9 @@ void OffscreenDevice::BeginFrame() {
 }
 
 void OffscreenDevice::Present() {
-  glFlush();
+  // Waiting here keeps a headless frame's time honest: a software renderer otherwise queues whole
+  // frames and makes a later frame pay for them, so most frames look cheap and a few very costly.
+  glFinish();
 }
 
 void OffscreenDevice::ResizeOffscreen(int width, int height) {

@@ -28,13 +28,16 @@ void SkyGradient::Draw(const glm::mat4& view, const glm::mat4& projection) {
   glUniform3fv(zenith_, 1, glm::value_ptr(zenith));
   glUniform3fv(horizon_, 1, glm::value_ptr(horizon));
   glUniform3fv(ground_, 1, glm::value_ptr(ground));
-  glDisable(GL_DEPTH_TEST);
+  // At the far plane with LEQUAL: only pixels nothing else covered pass, so drawn after the
+  // scene the gradient is shaded once per visible sky pixel instead of once per screen pixel.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
 }
 
 }  // namespace engine

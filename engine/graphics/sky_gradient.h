@@ -1,6 +1,7 @@
 #pragma once
 // SkyGradient: the background, a vertical colour gradient from the horizon to the zenith (and a
-// darker band below the horizon), drawn as one full-screen triangle before the scene.
+// darker band below the horizon), drawn as one full-screen triangle at the far
+// plane after the opaque scene, so the depth test leaves it only the pixels nothing else covered.
 
 #include <glm/glm.hpp>
 
