@@ -25,6 +25,7 @@ struct Options {
   std::string walkClip;            // --walk-clip NAME
   std::string runClip;             // --run-clip NAME
   int crowd = 0;                   // --crowd N
+  bool culling = true;             // --no-cull draws every prop and crowd member in every pass
   std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
   std::string debugBone;           // --bone NAME: the weight heatmap's bone
   std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit

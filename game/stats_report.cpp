@@ -41,7 +41,14 @@ std::string StatsJson(const StatsReport& report) {
        {{"name", report.renderer},
         {"backend", report.backend},
         {"software", report.softwareRenderer},
-        {"msaa_samples", report.msaaSamples}}}};
+        {"msaa_samples", report.msaaSamples}}},
+      {"culling",
+       {{"enabled", report.culling},
+        {"props", report.propCount},
+        {"props_main", report.propsDrawnMain},
+        {"props_shadow", report.propsDrawnShadow},
+        {"crowd_main", report.crowdDrawnMain},
+        {"crowd_shadow", report.crowdDrawnShadow}}}};
   if (report.crowd > 0) {
     json["crowd"] = {{"count", report.crowd},
                      {"threads", report.crowdThreads},

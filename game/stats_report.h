@@ -8,7 +8,9 @@
 // "game_time", "grounded", "max_penetration" (the deepest the hero's capsule was inside any
 // collider after a step, metres), "capsule" ({"radius", "height"}: the hero's collision shape,
 // metres), "renderer" ({"name": GL_RENDERER and GL_VERSION, "backend", "software": a CPU
-// rasteriser, "msaa_samples": the frame's samples per pixel}), and with --crowd "crowd": {"count",
+// rasteriser, "msaa_samples": the frame's samples per pixel}), "culling" ({"enabled", and what the
+// last frame drew: "props_main", "props_shadow" out of "props", "crowd_main", "crowd_shadow"}),
+// and with --crowd "crowd": {"count",
 // "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written atomically.
 
 #include <string>
@@ -41,6 +43,9 @@ struct StatsReport {
   std::string renderer, backend;
   bool softwareRenderer = false;
   int msaaSamples = 0;
+  bool culling = true;
+  size_t crowdDrawnShadow = 0, crowdDrawnMain = 0, propsDrawnShadow = 0, propsDrawnMain = 0;
+  size_t propCount = 0;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -177,7 +177,12 @@ void WalkerGame::LoadContent() {
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
   gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
-  if (crowd_) crowdEffect_ = std::make_unique<engine::InstancedModelEffect>();
+  if (crowd_) {
+    crowdEffect_ = std::make_unique<engine::InstancedModelEffect>();
+    clipBounds_ = std::make_unique<engine::ClipBounds>(model_.data);
+    crowdCulling_.Bind(*crowd_);
+  }
+  world_.SetCulling(options_.culling);
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
   shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
@@ -379,15 +384,16 @@ engine::Camera WalkerGame::LightCamera() const {
   return light;
 }
 
-void WalkerGame::DrawCharacters(const engine::Camera& camera) {
+void WalkerGame::DrawCharacters(const engine::Camera& camera, size_t crowdFirst,
+                                size_t crowdCount) {
   DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
-  if (crowd_ && crowd_->Count() > 0) {
-    // One instanced draw per part for the whole crowd; the palettes went up once this frame.
+  if (crowd_ && crowdCount > 0) {
+    // One instanced draw per part for the pass's range; the palettes went up once this frame.
     crowdEffect_->SetView(camera.View());
     crowdEffect_->SetProjection(camera.Projection());
     crowdEffect_->Apply();
     crowdEffect_->SetLights(lights_, camera.position);
-    crowdEffect_->Draw(*gpuModel_);
+    crowdEffect_->Draw(*gpuModel_, crowdFirst, crowdCount);
   }
   if (teaching_.Active()) {
     const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
@@ -532,13 +538,17 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const engine::Camera lightCamera = LightCamera();
   const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
   if (crowd_) {
-    crowdEffect_->SetInstances(crowd_->Palettes(), crowd_->BoneCount(), crowd_->Worlds(),
-                               crowd_->Count());
+    crowdCulling_.Partition(*crowd_, *clipBounds_, engine::Frustum(lightViewProjection),
+                            engine::Frustum(viewProjection), options_.culling);
+    crowdEffect_->SetInstances(crowdCulling_.Palettes(), crowd_->BoneCount(),
+                               crowdCulling_.Worlds(), crowdCulling_.Count());
+    drawCounts_.crowdShadow = crowdCulling_.ShadowCount();
+    drawCounts_.crowdMain = crowdCulling_.ViewCount();
   }
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
-  world_.DrawProps(*staticEffect_, lightCamera, lights_);
-  DrawCharacters(lightCamera);
+  drawCounts_.propsShadow = world_.DrawProps(*staticEffect_, lightCamera, lights_);
+  DrawCharacters(lightCamera, 0, crowdCulling_.ShadowCount());
   shadowMap_->End();
   device.BeginFrame();  // back to the frame's own target and viewport
 
@@ -551,7 +561,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // before they are shaded, which is most of a software renderer's frame. Props come first, the
   // costly ground next, and the sky last, at the far plane, fills only what is left.
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  world_.DrawProps(*staticEffect_, camera_, lights_);
+  drawCounts_.propsMain = world_.DrawProps(*staticEffect_, camera_, lights_);
   world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
@@ -569,13 +579,14 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
                 0.4f * shrink);
   for (size_t i = 0; i < crowdPositions_.size(); ++i) {
+    if (!crowdCulling_.InView(i)) continue;
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
   }
 
   // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  DrawCharacters(camera_);
+  DrawCharacters(camera_, crowdCulling_.ViewFirst(), crowdCulling_.ViewCount());
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
   sky_->Draw(view, projection);
@@ -660,6 +671,12 @@ void WalkerGame::WriteStatsFile() {
   report.backend = engine::BackendName(Device().GetBackend());
   report.softwareRenderer = Device().IsSoftwareRenderer();
   report.msaaSamples = Device().Samples();
+  report.culling = options_.culling;
+  report.crowdDrawnShadow = drawCounts_.crowdShadow;
+  report.crowdDrawnMain = drawCounts_.crowdMain;
+  report.propsDrawnShadow = drawCounts_.propsShadow;
+  report.propsDrawnMain = drawCounts_.propsMain;
+  report.propCount = world_.PropCount();
   WriteStats(report, options_.statsPath);
   std::printf("wrote %s\n", options_.statsPath.c_str());
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/animation/animated_model.h"
+#include "engine/animation/clip_bounds.h"
 #include "engine/animation/crowd.h"
 #include "engine/animation/crowd_workers.h"
 #include "engine/core/frame_stats.h"
@@ -38,6 +39,7 @@
 #include "game/imgui_layer.h"
 #endif
 #include "game/collision_world.h"
+#include "game/crowd_culling.h"
 #include "game/locomotion.h"
 #include "game/model_source.h"
 #include "game/options.h"
@@ -70,7 +72,9 @@ class WalkerGame : public engine::Game {
   void UpdateCamera(float dt);
   void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
                      const engine::Camera& camera);
-  void DrawCharacters(const engine::Camera& camera);
+  // The hero, its teaching twin, and the crowd members [crowdFirst, crowdFirst + crowdCount) of
+  // this frame's culled upload.
+  void DrawCharacters(const engine::Camera& camera, size_t crowdFirst, size_t crowdCount);
   // The key light's view of the scene, centred on the character.
   engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
@@ -100,6 +104,12 @@ class WalkerGame : public engine::Game {
   std::unique_ptr<engine::CrowdWorkers> crowdWorkers_;
   std::unique_ptr<engine::InstancedModelEffect> crowdEffect_;
   std::vector<glm::vec3> crowdPositions_;
+  std::unique_ptr<engine::ClipBounds> clipBounds_;  // each clip's box, for culling the crowd
+  CrowdCulling crowdCulling_;
+  // What the last frame drew, for --stats: crowd members and props per pass.
+  struct DrawCounts {
+    size_t crowdShadow = 0, crowdMain = 0, propsShadow = 0, propsMain = 0;
+  } drawCounts_;
   engine::FrameStats crowdUpdateTimes_;
   CharacterController controller_;
   MovementTuning tuning_;

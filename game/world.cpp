@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/graphics/frustum.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/primitives.h"
 
@@ -101,6 +102,13 @@ std::vector<uint8_t> PaintBark(int size) {
 
 const engine::MeshBuffer* World::AddMesh(const engine::MeshGeometry& geometry) {
   meshes_.push_back(std::make_unique<engine::MeshBuffer>(geometry.vertices, geometry.indices));
+  engine::Box bounds{glm::vec3(0.0f), glm::vec3(0.0f)};
+  if (!geometry.vertices.empty()) bounds.min = bounds.max = geometry.vertices[0].position;
+  for (const engine::SkinnedVertex& vertex : geometry.vertices) {
+    bounds.min = glm::min(bounds.min, vertex.position);
+    bounds.max = glm::max(bounds.max, vertex.position);
+  }
+  meshBounds_.push_back(bounds);
   return meshes_.back().get();
 }
 
@@ -114,6 +122,9 @@ void World::AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, cons
   prop.material.specularPower = 24.0f;
   prop.texture = texture;
   prop.uvTile = uvTile;
+  for (size_t i = 0; i < meshes_.size(); ++i) {
+    if (meshes_[i].get() == mesh) prop.bounds = engine::TransformBox(world, meshBounds_[i]);
+  }
   props_.push_back(prop);
 }
 
@@ -171,16 +182,21 @@ void World::DrawGround(const engine::Camera& camera, const engine::SceneLights& 
   groundProp_.mesh->DrawAll();
 }
 
-void World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
-                      const engine::SceneLights& lights) const {
+size_t World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                        const engine::SceneLights& lights) const {
+  const engine::Frustum frustum(camera.Projection() * camera.View());
+  size_t drawn = 0;
   effect.Begin(camera, lights);
   for (const Prop& prop : props_) {
+    if (culling_ && !frustum.Intersects(prop.bounds)) continue;
+    ++drawn;
     effect.SetWorld(prop.world);
     effect.Lighting().SetMaterial(prop.material);
     effect.Lighting().SetTexture(prop.texture, prop.uvTile);
     prop.mesh->Bind();
     prop.mesh->DrawAll();
   }
+  return drawn;
 }
 
 void World::Unload() {
@@ -189,6 +205,7 @@ void World::Unload() {
   props_.clear();
   layout_ = WorldLayout{};
   meshes_.clear();
+  meshBounds_.clear();
   textures_.clear();
 }
 

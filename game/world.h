@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/content/bounding_box.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/light_material.h"
 #include "engine/graphics/lighting_uniforms.h"
@@ -32,9 +33,12 @@ class World {
  public:
   void Load();
   // The props, through the static-model effect (also used for the shadow pass: give it the
-  // light's camera).
-  void DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
-                 const engine::SceneLights& lights) const;
+  // light's camera). With culling on, props whose box lies outside `camera`'s frustum are
+  // skipped. Returns how many were drawn.
+  size_t DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                   const engine::SceneLights& lights) const;
+  void SetCulling(bool enabled) { culling_ = enabled; }
+  size_t PropCount() const { return props_.size(); }
   // The ground, receiving the key light's shadow from `shadow` (rendered with
   // `lightViewProjection`).
   void DrawGround(const engine::Camera& camera, const engine::SceneLights& lights,
@@ -54,6 +58,7 @@ class World {
     engine::LightMaterial material;
     const engine::Texture2D* texture = nullptr;
     glm::vec2 uvTile{1.0f};
+    engine::Box bounds;  // world space, for culling
   };
   const engine::MeshBuffer* AddMesh(const engine::MeshGeometry& geometry);
   void AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, const glm::vec3& color,
@@ -71,6 +76,8 @@ class World {
   std::unique_ptr<GroundProgram> ground_;
   Prop groundProp_;
   std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
+  std::vector<engine::Box> meshBounds_;  // model space, one per mesh in meshes_
+  bool culling_ = true;
   std::vector<std::unique_ptr<engine::Texture2D>> textures_;
   std::vector<Prop> props_;
   WorldLayout layout_;

@@ -1,9 +1,10 @@
 #version 330 core
 // The instanced skinned effect's vertex stage: one draw covers every character of a crowd.
 //
-// gl_InstanceID picks the character. Its palette is bonesPerInstance matrices starting at matrix
-// gl_InstanceID * bonesPerInstance of the bonePalette texture buffer, and its world matrix is
-// matrix gl_InstanceID of the instanceWorlds texture buffer; each matrix is three RGBA32F texels,
+// gl_InstanceID + firstInstance picks the character (a pass draws a range of the frame's
+// instances). Its palette is bonesPerInstance matrices starting at matrix
+// instance * bonesPerInstance of the bonePalette texture buffer, and its world matrix is
+// matrix instance of the instanceWorlds texture buffer; each matrix is three RGBA32F texels,
 // its top three rows (the last row of an affine transform is 0, 0, 0, 1).
 //
 // SKIN_INFLUENCES (1, 2 or 4) is the blend width of the variant, chosen per mesh part by the effect
@@ -26,6 +27,7 @@ uniform mat4 matVI;  // view inverse: its last column is the eye position
 uniform samplerBuffer bonePalette;
 uniform samplerBuffer instanceWorlds;
 uniform int bonesPerInstance;
+uniform int firstInstance;
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -40,7 +42,8 @@ out float debugWeight;
 flat out vec3 eyePosition;
 
 void main() {
-  int worldRow = gl_InstanceID * 3;
+  int instance = gl_InstanceID + firstInstance;
+  int worldRow = instance * 3;
   vec4 world0 = texelFetch(instanceWorlds, worldRow);
   vec4 world1 = texelFetch(instanceWorlds, worldRow + 1);
   vec4 world2 = texelFetch(instanceWorlds, worldRow + 2);
@@ -48,7 +51,7 @@ void main() {
   vec4 skinnedPosition = vec4(inPosition, 1.0);
   vec3 skinnedNormal = inNormal;
 #else
-  int base = gl_InstanceID * bonesPerInstance;
+  int base = instance * bonesPerInstance;
   int last = bonesPerInstance - 1;
   ivec4 firstRows = (ivec4(base) + clamp(inBoneIndices, ivec4(0), ivec4(last))) * 3;
 #if SKIN_INFLUENCES == 1

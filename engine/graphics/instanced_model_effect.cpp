@@ -46,7 +46,8 @@ InstancedModelEffect::Variant::Variant(InstancedSkinning skinning, int variant)
       lighting(program),
       viewProjection(program.Location("matVP")),
       viewInverse(program.Location("matVI")),
-      bonesPerInstance(program.Location("bonesPerInstance")) {
+      bonesPerInstance(program.Location("bonesPerInstance")),
+      firstInstance(program.Location("firstInstance")) {
   program.Use();
   glUniform1i(program.Location("bonePalette"), kPaletteTextureUnit);
   glUniform1i(program.Location("instanceWorlds"), kWorldTextureUnit);
@@ -164,30 +165,38 @@ void InstancedModelEffect::SetInstances(const glm::mat4* palettes, size_t bonesP
   if (uploaded_) UploadBatch(0, count);
 }
 
-void InstancedModelEffect::DrawParts(const GpuModel& model, size_t instances) {
+void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances) {
   for (const auto& variant : variants_) {
     if (variant->skinVariant != 0 && model.PartsWithSkinVariant(variant->skinVariant) == 0)
       continue;
     variant->program.Use();
     glUniform1i(variant->bonesPerInstance, static_cast<GLint>(bonesPerInstanceValue_));
+    glUniform1i(variant->firstInstance, static_cast<GLint>(first));
     drawCalls_ += model.DrawInstanced(variant->lighting, static_cast<uint32_t>(instances),
                                       variant->skinVariant);
   }
 }
 
 void InstancedModelEffect::Draw(const GpuModel& model) {
-  if (count_ == 0) return;
+  Draw(model, 0, count_);
+}
+
+void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count) {
+  if (first >= count_) return;
+  const size_t end = count > count_ - first ? count_ : first + count;
+  if (end == first) return;
   BindBuffers();
   if (uploaded_) {
-    DrawParts(model, count_);
+    DrawParts(model, first, end - first);
     return;
   }
+  // Too large for one texture buffer: upload and draw the range batch by batch.
   const size_t perBatch = MaxInstancesPerBatch(bonesPerInstanceValue_);
-  for (size_t first = 0; first < count_; first += perBatch) {
-    const size_t batch = count_ - first < perBatch ? count_ - first : perBatch;
-    UploadBatch(first, batch);
+  for (size_t begin = first; begin < end; begin += perBatch) {
+    const size_t batch = end - begin < perBatch ? end - begin : perBatch;
+    UploadBatch(begin, batch);
     BindBuffers();
-    DrawParts(model, batch);
+    DrawParts(model, 0, batch);
   }
 }
 
