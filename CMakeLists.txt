@@ -45,6 +45,7 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(Threads REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
+find_package(meshoptimizer REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

@@ -9,4 +9,4 @@ target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(engine PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(engine
   PUBLIC glm::glm Threads::Threads
-  PRIVATE glfw OpenGL::EGL PkgConfig::STB ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  PRIVATE glfw OpenGL::EGL PkgConfig::STB ZLIB::ZLIB meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})

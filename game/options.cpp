@@ -78,6 +78,7 @@ std::string UsageText() {
       "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
       "  --crowd N              N independently animated characters\n"
       "  --no-cull              draw every prop and crowd member, in view or not (for comparison)\n"
+      "  --no-lod               draw every crowd member with its full mesh, however far\n"
       "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
       "  --bone NAME            the bone the weights view shows\n"
       "  --teach-keys N         thin every clip to N evenly spaced keys at load, so the\n"
@@ -204,6 +205,8 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
       options.teachKeys = static_cast<int>(number);
     } else if (flag == "--no-cull") {
       options.culling = false;
+    } else if (flag == "--no-lod") {
+      options.levelsOfDetail = false;
     } else if (flag == "--crowd") {
       if (!value(&text)) return std::nullopt;
       if (!ParseNumber(text, &number) || number < 1 || number > 100000) {

@@ -26,6 +26,7 @@ struct Options {
   std::string runClip;             // --run-clip NAME
   int crowd = 0;                   // --crowd N
   bool culling = true;             // --no-cull draws every prop and crowd member in every pass
+  bool levelsOfDetail = true;      // --no-lod draws every crowd member with its full mesh
   std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
   std::string debugBone;           // --bone NAME: the weight heatmap's bone
   std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit

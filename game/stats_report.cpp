@@ -48,7 +48,11 @@ std::string StatsJson(const StatsReport& report) {
         {"props_main", report.propsDrawnMain},
         {"props_shadow", report.propsDrawnShadow},
         {"crowd_main", report.crowdDrawnMain},
-        {"crowd_shadow", report.crowdDrawnShadow}}}};
+        {"crowd_shadow", report.crowdDrawnShadow}}},
+      {"lod",
+       {{"enabled", report.levelsOfDetail},
+        {"crowd_main", report.crowdMainPerLod},
+        {"triangles", report.trianglesPerLod}}}};
   if (report.crowd > 0) {
     json["crowd"] = {{"count", report.crowd},
                      {"threads", report.crowdThreads},

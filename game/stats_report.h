@@ -10,6 +10,8 @@
 // metres), "renderer" ({"name": GL_RENDERER and GL_VERSION, "backend", "software": a CPU
 // rasteriser, "msaa_samples": the frame's samples per pixel}), "culling" ({"enabled", and what the
 // last frame drew: "props_main", "props_shadow" out of "props", "crowd_main", "crowd_shadow"}),
+// "lod" ({"enabled", "crowd_main": members the main pass drew at each level, "triangles": the
+// model's triangles at each level}),
 // and with --crowd "crowd": {"count",
 // "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written atomically.
 
@@ -46,6 +48,8 @@ struct StatsReport {
   bool culling = true;
   size_t crowdDrawnShadow = 0, crowdDrawnMain = 0, propsDrawnShadow = 0, propsDrawnMain = 0;
   size_t propCount = 0;
+  bool levelsOfDetail = true;
+  std::vector<size_t> crowdMainPerLod, trianglesPerLod;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -384,16 +384,21 @@ engine::Camera WalkerGame::LightCamera() const {
   return light;
 }
 
-void WalkerGame::DrawCharacters(const engine::Camera& camera, size_t crowdFirst,
-                                size_t crowdCount) {
+void WalkerGame::DrawCharacters(const engine::Camera& camera, bool shadowPass) {
   DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
-  if (crowd_ && crowdCount > 0) {
-    // One instanced draw per part for the pass's range; the palettes went up once this frame.
+  if (crowd_ && crowdCulling_.Count() > 0) {
+    // One instanced draw per part and level for the pass's ranges; the palettes went up once.
     crowdEffect_->SetView(camera.View());
     crowdEffect_->SetProjection(camera.Projection());
     crowdEffect_->Apply();
     crowdEffect_->SetLights(lights_, camera.position);
-    crowdEffect_->Draw(*gpuModel_, crowdFirst, crowdCount);
+    for (int lod = 0; lod < engine::kLodLevels; ++lod) {
+      const size_t first =
+          shadowPass ? crowdCulling_.ShadowFirst(lod) : crowdCulling_.ViewFirst(lod);
+      const size_t count =
+          shadowPass ? crowdCulling_.ShadowCount(lod) : crowdCulling_.ViewCount(lod);
+      if (count > 0) crowdEffect_->Draw(*gpuModel_, first, count, lod);
+    }
   }
   if (teaching_.Active()) {
     const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
@@ -538,17 +543,23 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const engine::Camera lightCamera = LightCamera();
   const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
   if (crowd_) {
+    const LodView lodView{camera_.position,
+                          device.Height() / (2.0f * std::tan(0.5f * camera_.fovY))};
     crowdCulling_.Partition(*crowd_, *clipBounds_, engine::Frustum(lightViewProjection),
-                            engine::Frustum(viewProjection), options_.culling);
+                            engine::Frustum(viewProjection), lodView, options_.culling,
+                            options_.levelsOfDetail);
     crowdEffect_->SetInstances(crowdCulling_.Palettes(), crowd_->BoneCount(),
                                crowdCulling_.Worlds(), crowdCulling_.Count());
-    drawCounts_.crowdShadow = crowdCulling_.ShadowCount();
-    drawCounts_.crowdMain = crowdCulling_.ViewCount();
+    drawCounts_.crowdShadow = crowdCulling_.ShadowTotal();
+    drawCounts_.crowdMain = crowdCulling_.ViewTotal();
+    for (int lod = 0; lod < engine::kLodLevels; ++lod) {
+      drawCounts_.crowdMainPerLod[lod] = crowdCulling_.ViewCount(lod);
+    }
   }
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
   drawCounts_.propsShadow = world_.DrawProps(*staticEffect_, lightCamera, lights_);
-  DrawCharacters(lightCamera, 0, crowdCulling_.ShadowCount());
+  DrawCharacters(lightCamera, true);
   shadowMap_->End();
   device.BeginFrame();  // back to the frame's own target and viewport
 
@@ -586,7 +597,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Open meshes and mirrored parts are common in downloaded characters: draw both faces.
   glDisable(GL_CULL_FACE);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  DrawCharacters(camera_, crowdCulling_.ViewFirst(), crowdCulling_.ViewCount());
+  DrawCharacters(camera_, false);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   glEnable(GL_CULL_FACE);
   sky_->Draw(view, projection);
@@ -672,6 +683,11 @@ void WalkerGame::WriteStatsFile() {
   report.softwareRenderer = Device().IsSoftwareRenderer();
   report.msaaSamples = Device().Samples();
   report.culling = options_.culling;
+  report.levelsOfDetail = options_.levelsOfDetail;
+  for (int lod = 0; lod < engine::kLodLevels; ++lod) {
+    report.crowdMainPerLod.push_back(drawCounts_.crowdMainPerLod[lod]);
+    if (gpuModel_) report.trianglesPerLod.push_back(gpuModel_->TrianglesAtLod(lod));
+  }
   report.crowdDrawnShadow = drawCounts_.crowdShadow;
   report.crowdDrawnMain = drawCounts_.crowdMain;
   report.propsDrawnShadow = drawCounts_.propsShadow;

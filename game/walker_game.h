@@ -72,9 +72,9 @@ class WalkerGame : public engine::Game {
   void UpdateCamera(float dt);
   void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
                      const engine::Camera& camera);
-  // The hero, its teaching twin, and the crowd members [crowdFirst, crowdFirst + crowdCount) of
-  // this frame's culled upload.
-  void DrawCharacters(const engine::Camera& camera, size_t crowdFirst, size_t crowdCount);
+  // The hero, its teaching twin, and the crowd members this pass draws (CrowdCulling's ranges of
+  // this frame's upload, one per level of detail).
+  void DrawCharacters(const engine::Camera& camera, bool shadowPass);
   // The key light's view of the scene, centred on the character.
   engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
@@ -109,6 +109,7 @@ class WalkerGame : public engine::Game {
   // What the last frame drew, for --stats: crowd members and props per pass.
   struct DrawCounts {
     size_t crowdShadow = 0, crowdMain = 0, propsShadow = 0, propsMain = 0;
+    size_t crowdMainPerLod[engine::kLodLevels] = {};
   } drawCounts_;
   engine::FrameStats crowdUpdateTimes_;
   CharacterController controller_;

@@ -14,7 +14,7 @@ packages=(
   glslang-tools xvfb xauth clang-format
   clang-14 libclang-rt-14-dev
   libassimp-dev assimp-testmodels
-  libimgui-dev
+  libimgui-dev libmeshoptimizer-dev
   python3
 )
 # The glTF validator test needs npm; a machine that already has one (for example Node.js from

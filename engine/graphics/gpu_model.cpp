@@ -7,8 +7,40 @@
 
 namespace engine {
 
+namespace {
+
+// Whether a part's index range and indices lie inside the model, so it can be simplified.
+bool PartInRange(const ModelData& model, const MeshPart& part) {
+  if (static_cast<size_t>(part.firstIndex) + part.indexCount > model.indices.size()) return false;
+  if (static_cast<size_t>(part.firstVertex) + part.vertexCount > model.vertices.size())
+    return false;
+  for (uint32_t i = 0; i < part.indexCount; ++i) {
+    if (model.indices[part.firstIndex + i] >= part.vertexCount) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
-  mesh_ = std::make_unique<MeshBuffer>(model.vertices, model.indices);
+  // The coarser levels' indices follow the model's own in one index buffer.
+  std::vector<uint32_t> indices = model.indices;
+  std::vector<std::array<IndexRange, kLodLevels>> lods;
+  for (const MeshPart& part : model.parts) {
+    std::array<IndexRange, kLodLevels> levels;
+    levels.fill({part.firstIndex, part.indexCount});
+    if (PartInRange(model, part)) {
+      for (int level = 1; level < kLodLevels; ++level) {
+        const std::vector<uint32_t> simplified =
+            SimplifyPart(model, part, kLodTriangleRatio[level], kLodKeepsBoneRegions[level]);
+        levels[level] = {static_cast<uint32_t>(indices.size()),
+                         static_cast<uint32_t>(simplified.size())};
+        indices.insert(indices.end(), simplified.begin(), simplified.end());
+      }
+    }
+    lods.push_back(levels);
+  }
+  mesh_ = std::make_unique<MeshBuffer>(model.vertices, indices);
   std::unique_ptr<Texture2D> missing;
   for (const TextureData& texture : model.textures) {
     const bool valid =
@@ -44,10 +76,12 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
   }
   if (missing) textures_.push_back(std::move(missing));
   if (materials_.empty()) materials_.push_back(Material{});
-  for (const MeshPart& part : model.parts) {
+  for (size_t i = 0; i < model.parts.size(); ++i) {
+    const MeshPart& part = model.parts[i];
     const uint32_t material = part.material < materials_.size() ? part.material : 0;
     const int skinVariant = PartSkinVariant(model, part);
-    parts_.push_back({part.firstIndex, part.indexCount, part.firstVertex, material, skinVariant});
+    parts_.push_back(
+        {part.firstIndex, part.indexCount, part.firstVertex, material, skinVariant, lods[i]});
     ++partsPerSkinVariant_[skinVariant];
   }
 }
@@ -64,7 +98,8 @@ void GpuModel::Draw(AnimatedModelEffect& effect) const {
 }
 
 size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instances,
-                               int skinVariant) const {
+                               int skinVariant, int lod) const {
+  lod = lod < 0 ? 0 : (lod >= kLodLevels ? kLodLevels - 1 : lod);
   mesh_->Bind();
   size_t draws = 0;
   for (const Part& part : parts_) {
@@ -72,13 +107,21 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
     const Material& material = materials_[part.material];
     lighting.SetMaterial(material.light);
     lighting.SetTexture(material.texture, material.uvTile);
+    const IndexRange& range = part.lods[lod];
     glDrawElementsInstancedBaseVertex(
-        GL_TRIANGLES, static_cast<GLsizei>(part.indexCount), GL_UNSIGNED_INT,
-        reinterpret_cast<const void*>(static_cast<size_t>(part.firstIndex) * sizeof(uint32_t)),
+        GL_TRIANGLES, static_cast<GLsizei>(range.count), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<size_t>(range.first) * sizeof(uint32_t)),
         static_cast<GLsizei>(instances), static_cast<GLint>(part.firstVertex));
     ++draws;
   }
   return draws;
+}
+
+size_t GpuModel::TrianglesAtLod(int lod) const {
+  lod = lod < 0 ? 0 : (lod >= kLodLevels ? kLodLevels - 1 : lod);
+  size_t triangles = 0;
+  for (const Part& part : parts_) triangles += part.lods[lod].count / 3;
+  return triangles;
 }
 
 size_t GpuModel::PartsWithSkinVariant(int skinVariant) const {

@@ -5,9 +5,11 @@
 // material's LightMaterial values and texture. A material whose texture is missing or undecodable
 // gets the engine's magenta checker and a warning naming it, so the problem shows instead of
 // hiding. Each part also records its skin variant (skin_influences.h), the blend width the
-// instanced effect draws it with. The bone palette is the caller's business: set it on the effect
-// before Draw().
+// instanced effect draws it with, and kLodLevels index ranges (mesh_lod.h): level 0 is the part
+// as authored, the coarser levels are built at load and appended to the same index buffer. The
+// bone palette is the caller's business: set it on the effect before Draw().
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "engine/graphics/light_material.h"
 #include "engine/graphics/lighting_uniforms.h"
 #include "engine/graphics/mesh_buffer.h"
+#include "engine/graphics/mesh_lod.h"
 #include "engine/graphics/texture2d.h"
 
 namespace engine {
@@ -30,9 +33,11 @@ class GpuModel {
   void Draw(AnimatedModelEffect& effect) const;
   // Draws every part whose skin variant is `skinVariant` (0: every part) `instances` times, one
   // instanced draw per part, setting each part's material through `lighting` (the instanced crowd
-  // effect's, whose program is current). Returns the draws.
-  size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances,
-                       int skinVariant = 0) const;
+  // effect's, whose program is current), at level of detail `lod` (0: full). Returns the draws.
+  size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances, int skinVariant = 0,
+                       int lod = 0) const;
+  // Triangles drawn per instance at `lod`, summed over the parts.
+  size_t TrianglesAtLod(int lod) const;
   // How many parts use each skin variant: PartsWithSkinVariant(1) are the rigid ones.
   size_t PartsWithSkinVariant(int skinVariant) const;
   // Draws the parts with whatever program and material are current (debug passes).
@@ -46,9 +51,13 @@ class GpuModel {
     const Texture2D* texture = nullptr;
     glm::vec2 uvTile{1.0f};
   };
+  struct IndexRange {
+    uint32_t first, count;
+  };
   struct Part {
     uint32_t firstIndex, indexCount, firstVertex, material;
     int skinVariant;  // 1, 2 or 4 bones blended per vertex
+    std::array<IndexRange, kLodLevels> lods;
   };
   std::unique_ptr<MeshBuffer> mesh_;
   std::vector<std::unique_ptr<Texture2D>> textures_;

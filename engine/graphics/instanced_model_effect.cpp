@@ -165,7 +165,8 @@ void InstancedModelEffect::SetInstances(const glm::mat4* palettes, size_t bonesP
   if (uploaded_) UploadBatch(0, count);
 }
 
-void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances) {
+void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances,
+                                     int lod) {
   for (const auto& variant : variants_) {
     if (variant->skinVariant != 0 && model.PartsWithSkinVariant(variant->skinVariant) == 0)
       continue;
@@ -173,7 +174,7 @@ void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t
     glUniform1i(variant->bonesPerInstance, static_cast<GLint>(bonesPerInstanceValue_));
     glUniform1i(variant->firstInstance, static_cast<GLint>(first));
     drawCalls_ += model.DrawInstanced(variant->lighting, static_cast<uint32_t>(instances),
-                                      variant->skinVariant);
+                                      variant->skinVariant, lod);
   }
 }
 
@@ -181,13 +182,13 @@ void InstancedModelEffect::Draw(const GpuModel& model) {
   Draw(model, 0, count_);
 }
 
-void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count) {
+void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count, int lod) {
   if (first >= count_) return;
   const size_t end = count > count_ - first ? count_ : first + count;
   if (end == first) return;
   BindBuffers();
   if (uploaded_) {
-    DrawParts(model, first, end - first);
+    DrawParts(model, first, end - first, lod);
     return;
   }
   // Too large for one texture buffer: upload and draw the range batch by batch.
@@ -196,7 +197,7 @@ void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t coun
     const size_t batch = end - begin < perBatch ? end - begin : perBatch;
     UploadBatch(begin, batch);
     BindBuffers();
-    DrawParts(model, 0, batch);
+    DrawParts(model, 0, batch, lod);
   }
 }
 

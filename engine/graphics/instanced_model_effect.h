@@ -62,9 +62,10 @@ class InstancedModelEffect {
   // Draws every instance of `model`, one instanced draw per part (per batch). Several passes of a
   // frame (a shadow pass, the main pass) reuse one upload.
   void Draw(const GpuModel& model);
-  // Draws instances first .. first + count - 1 (clamped to the frame's instances): a pass that
-  // culls draws the range its visible instances were ordered into, from the same upload.
-  void Draw(const GpuModel& model, size_t first, size_t count);
+  // Draws instances first .. first + count - 1 (clamped to the frame's instances) at level of
+  // detail `lod`: a pass that culls draws the ranges its visible instances were ordered into,
+  // from the same upload.
+  void Draw(const GpuModel& model, size_t first, size_t count, int lod = 0);
   // SetInstances() then Draw().
   void DrawInstances(const GpuModel& model, const glm::mat4* palettes, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
@@ -87,7 +88,7 @@ class InstancedModelEffect {
     LightingUniforms lighting;
     int viewProjection, viewInverse, bonesPerInstance, firstInstance;
   };
-  void DrawParts(const GpuModel& model, size_t first, size_t instances);
+  void DrawParts(const GpuModel& model, size_t first, size_t instances, int lod);
 
   std::vector<std::unique_ptr<Variant>> variants_;
   unsigned paletteBuffer_ = 0, paletteTexture_ = 0;

@@ -36,4 +36,29 @@ assert facing["crowd_main"] > 30, facing
 assert 0 < facing["crowd_shadow"] < 60, facing
 print("culling: away", away, "facing", facing)
 PY
+# Levels of detail: the same crowd with and without them differs only in the far members' shape.
+"$BIN/walker" --headless --frames 10 --size 1280x720 --crowd 200 --spawn 0,0,180 \
+  --screenshot lod.png --stats lod.json >/dev/null
+"$BIN/walker" --headless --frames 10 --size 1280x720 --crowd 200 --spawn 0,0,180 --no-lod \
+  --screenshot full.png --stats full.json >/dev/null
+python3 - "$SRC" <<'PY'
+import json, os, sys
+sys.path.insert(0, os.path.join(sys.argv[1], "tests", "cli"))
+from png_pixels import read_png
+lod, full = json.load(open("lod.json"))["lod"], json.load(open("full.json"))["lod"]
+assert lod["enabled"] and not full["enabled"], (lod, full)
+assert full["crowd_main"][1:] == [0] * (len(full["crowd_main"]) - 1), full
+assert sum(lod["crowd_main"]) == sum(full["crowd_main"]) > 100, (lod, full)
+assert lod["crowd_main"][0] > 0 and lod["crowd_main"][-1] > 0, lod  # near ones full, far ones coarse
+t = lod["triangles"]
+assert t[0] > t[1] > t[2] > 0, t
+_, _, a = read_png("lod.png")
+_, _, b = read_png("full.png")
+differ = sum(p != q for ra, rb in zip(a, b) for p, q in zip(ra, rb))
+assert 0 < differ < 0.05 * 1280 * 720, differ
+# The bottom third of the frame holds the hero and the nearest rows: drawn at full detail there.
+near = sum(p != q for ra, rb in zip(a[480:], b[480:]) for p, q in zip(ra, rb))
+assert near < 0.002 * 1280 * 240, near
+print("lod:", lod, "pixels differing", differ, "in the near third", near)
+PY
 echo "crowd_culling: ok"
