@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(walker LANGUAGES C CXX)
 
 # A compact OpenGL 3.3 engine mirroring XNA's skeletal-animation chapter, and its demo game.
-# Layout: engine/ (runtime library, never links tinygltf), tools/ (offline content pipeline),
-# game/ (the walker demo), shaders/ (GLSL, embedded into the engine), tests/.
+# Layout: engine/ (runtime libraries, one per module, never linking tinygltf), tools/ (offline
+# content pipeline, inspection), game/ (the walker demo), shaders/ (GLSL, embedded), tests/.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -55,6 +55,13 @@ add_subdirectory(engine)
 add_subdirectory(tools)
 add_subdirectory(content)
 add_subdirectory(game)
+
+include(cmake/ModuleLayers.cmake)
+walker_write_module_layers(OUTPUT ${CMAKE_BINARY_DIR}/module_layers.json FOLDERS
+  engine/core walker_core engine/content walker_content engine/animation walker_animation
+  engine/input walker_input engine/graphics walker_graphics engine/app walker_app
+  tools/pipeline pipeline tools/inspect inspect tools/contentc contentc tools/herogen herogen
+  game walker_game game/main.cpp walker)
 if(WALKER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -10,7 +10,8 @@ if(NOT IMGUI_FOUND)
 endif()
 add_library(walker_game STATIC ${GAME_SOURCES})
 # glfw: window title and input; stb: the procedural textures' noise.
-target_link_libraries(walker_game PUBLIC engine glfw PkgConfig::STB nlohmann_json::nlohmann_json)
+target_link_libraries(walker_game PUBLIC walker_core walker_content walker_animation walker_input
+                                         walker_graphics walker_app glfw PkgConfig::STB nlohmann_json::nlohmann_json)
 if(IMGUI_FOUND)
   target_link_libraries(walker_game PUBLIC PkgConfig::IMGUI)
   target_compile_definitions(walker_game PUBLIC WALKER_HAS_IMGUI=1)

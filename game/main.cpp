@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
+#include "engine/content/image.h"
 #include "engine/core/steady_heap.h"
-#include "engine/graphics/image.h"
 #include "game/collision_world.h"
 #include "game/options.h"
 #include "game/walker_game.h"

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/core/game.h"
+#include "engine/app/game.h"
 
 namespace walker {
 

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/graphics/image.h"
+#include "engine/content/image.h"
 
 namespace walker {
 namespace {

@@ -14,11 +14,11 @@
 
 #include "engine/animation/key_thinning.h"
 #include "engine/animation/pose_blend.h"
+#include "engine/content/image.h"
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/heatmap_palette.h"
-#include "engine/graphics/image.h"
 #include "engine/graphics/model_framing.h"
-#include "engine/graphics/palette_limit.h"
 #include "game/key_help.h"
 #include "game/stats_report.h"
 #ifdef WALKER_HAS_IMGUI

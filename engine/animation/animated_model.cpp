@@ -8,11 +8,10 @@
 #include "engine/animation/pose_blend.h"
 #include "engine/animation/skeleton_validation.h"
 #include "engine/content/content_manager.h"
-#include "engine/core/game.h"
 
 namespace engine {
 
-AnimatedModel::AnimatedModel(Game* game) : DrawableGameComponent(game) {}
+AnimatedModel::AnimatedModel(GameHost* game) : DrawableGameComponent(game) {}
 
 void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   if (!model) throw std::invalid_argument("AnimatedModel::Load: no model");

@@ -37,7 +37,7 @@ enum class SamplerKind { kInterpolating, kReference };
 
 class AnimatedModel : public DrawableGameComponent {
  public:
-  explicit AnimatedModel(Game* game);
+  explicit AnimatedModel(GameHost* game);
 
   // Takes the model and resets playback to the bind pose. Throws std::invalid_argument naming the
   // problem when the skeleton or its clips are inconsistent.

@@ -2,8 +2,8 @@
 #include <cmath>
 
 #include "engine/content/content_format.h"
+#include "engine/content/palette_limit.h"
 #include "engine/content/type_readers.h"
-#include "engine/graphics/palette_limit.h"
 
 namespace engine {
 

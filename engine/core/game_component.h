@@ -3,17 +3,16 @@
 //
 // A Game updates its enabled components in ascending UpdateOrder and draws its visible drawable
 // components in ascending DrawOrder; equal orders keep the order in which they were added.
-// Components hold a non-owning pointer back to their Game for services and the graphics device.
+// Components hold a non-owning pointer back to their game (a GameHost) for its services.
 
+#include "engine/core/game_host.h"
 #include "engine/core/game_time.h"
 
 namespace engine {
 
-class Game;
-
 class GameComponent {
  public:
-  explicit GameComponent(Game* game) : game_(game) {}
+  explicit GameComponent(GameHost* game) : game_(game) {}
   virtual ~GameComponent() = default;
   GameComponent(const GameComponent&) = delete;
   GameComponent& operator=(const GameComponent&) = delete;
@@ -26,11 +25,11 @@ class GameComponent {
   int UpdateOrder() const { return updateOrder_; }
   void SetUpdateOrder(int order) { updateOrder_ = order; }
 
-  Game* GetGame() const { return game_; }
+  GameHost* GetGame() const { return game_; }
   virtual bool IsDrawable() const { return false; }
 
  private:
-  Game* game_;
+  GameHost* game_;
   bool enabled_ = true;
   int updateOrder_ = 0;
 };

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "engine/graphics/image.h"
+#include "engine/content/image.h"
 
 struct GLFWwindow;
 

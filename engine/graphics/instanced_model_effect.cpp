@@ -6,10 +6,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/affine_rows.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
-#include "engine/graphics/palette_limit.h"
 #include "engine/graphics/skin_influences.h"
 
 namespace engine {

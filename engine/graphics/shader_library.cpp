@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/heatmap_palette.h"
-#include "engine/graphics/palette_limit.h"
 
 namespace engine {
 namespace {

@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "engine/animation/cpu_skinning.h"
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/mesh_buffer.h"
-#include "engine/graphics/palette_limit.h"
 #include "engine/graphics/static_model_effect.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"

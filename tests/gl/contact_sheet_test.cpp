@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "engine/content/content_manager.h"
-#include "engine/graphics/contact_sheet.h"
+#include "tools/inspect/contact_sheet.h"
 
 namespace {
 

@@ -11,13 +11,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/animation/crowd.h"
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/instanced_model_effect.h"
-#include "engine/graphics/palette_limit.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/synthetic_models.h"

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "engine/content/image.h"
 #include "engine/graphics/graphics_device.h"
-#include "engine/graphics/image.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "engine/graphics/image.h"
+#include "engine/content/image.h"
 
 namespace testing_support {
 

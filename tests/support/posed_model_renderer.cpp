@@ -6,9 +6,9 @@
 #include "engine/animation/bone_attachment.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
-#include "engine/graphics/posed_model_renderer.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
+#include "tools/inspect/posed_model_renderer.h"
 
 namespace testing_support {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/animation/pose_report.h"
+#include "tools/inspect/pose_report.h"
 #include "unit/animation_rig.h"
 
 namespace {

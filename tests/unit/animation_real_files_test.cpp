@@ -16,8 +16,8 @@
 #include "engine/animation/bone_attachment.h"
 #include "engine/animation/cpu_skinning.h"
 #include "engine/animation/ground_speed.h"
+#include "engine/app/game.h"
 #include "engine/content/content_manager.h"
-#include "engine/core/game.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {

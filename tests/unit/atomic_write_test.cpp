@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "content_test_model.h"
-#include "engine/graphics/image.h"
+#include "engine/content/image.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/game.h"
+#include "engine/app/game.h"
 #include "engine/core/game_services.h"
 #include "engine/core/step_timer.h"
 

@@ -10,7 +10,7 @@
 #include "content_test_model.h"
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
-#include "engine/graphics/palette_limit.h"
+#include "engine/content/palette_limit.h"
 #include "pipeline_test_gltf.h"
 #include "tools/pipeline/pipeline.h"
 

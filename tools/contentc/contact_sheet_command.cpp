@@ -1,5 +1,5 @@
 // contentc contact-sheet FILE [--clip NAME] [--frames N | --time T ...] [--bind] -o OUT.png:
-// poses of a model rendered headless into one labelled PNG (engine/graphics/contact_sheet.h).
+// poses of a model rendered headless into one labelled PNG (tools/inspect/contact_sheet.h).
 // FILE is a .gltf/.glb (compiled in memory) or a compiled .model. --skeleton draws the bones on
 // top, --heatmap BONE shades the mesh by that bone's weight, --view picks the camera direction.
 #include <cctype>
@@ -11,9 +11,9 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/model_reader.h"
-#include "engine/graphics/contact_sheet.h"
 #include "engine/graphics/graphics_device.h"
 #include "tools/contentc/commands.h"
+#include "tools/inspect/contact_sheet.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace contentc {

@@ -23,8 +23,8 @@
 #include "engine/animation/reference_sampler.h"
 #include "engine/animation/track_sampler.h"
 #include "engine/content/content_error.h"
+#include "engine/content/image.h"
 #include "engine/content/model_reader.h"
-#include "engine/graphics/image.h"
 #include "tools/contentc/commands.h"
 #include "tools/pipeline/pipeline.h"
 

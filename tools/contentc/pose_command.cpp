@@ -1,5 +1,5 @@
 // contentc pose FILE --clip NAME --time T [--time T ...]: the runtime's pose of one clip at the
-// given times, as JSON on stdout (see engine/animation/pose_report.h for the layout). FILE is a
+// given times, as JSON on stdout (see tools/inspect/pose_report.h for the layout). FILE is a
 // .gltf/.glb (compiled in memory through the pipeline) or a compiled .model.
 // With --explain-vertex V it prints instead, as text, the skinning of that one vertex worked
 // through: its bind position, and per influencing bone B^-1, A, the palette matrix P = A B^-1, the
@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "engine/animation/cpu_skinning.h"
-#include "engine/animation/pose_report.h"
 #include "engine/content/content_error.h"
 #include "engine/content/model_reader.h"
 #include "tools/contentc/commands.h"
+#include "tools/inspect/pose_report.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace contentc {

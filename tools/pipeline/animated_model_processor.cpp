@@ -7,7 +7,7 @@
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
 #include "engine/content/keyframe_list.h"
-#include "engine/graphics/palette_limit.h"
+#include "engine/content/palette_limit.h"
 
 namespace pipeline {
 

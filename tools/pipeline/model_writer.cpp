@@ -11,8 +11,8 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "engine/content/image.h"
 #include "engine/content/texture_codec.h"
-#include "engine/graphics/image.h"
 #include "tools/pipeline/byte_writer.h"
 
 namespace pipeline {

@@ -14,7 +14,7 @@
 
 #include "engine/core/frame_stats.h"
 #include "engine/core/game_component.h"
-#include "engine/core/game_services.h"
+#include "engine/core/game_host.h"
 #include "engine/core/game_time.h"
 #include "engine/core/step_timer.h"
 #include "engine/graphics/graphics_device.h"
@@ -29,7 +29,7 @@ struct GameSettings {
   std::string screenshotPath;  // if set, the last frame is written here as PNG
 };
 
-class Game {
+class Game : public GameHost {
  public:
   explicit Game(GameSettings settings);
   virtual ~Game();
@@ -51,7 +51,6 @@ class Game {
   void AddComponent(std::unique_ptr<GameComponent> component);
   const std::vector<GameComponent*>& Components() const { return updateList_; }
 
-  GameServices& Services() { return services_; }
   GraphicsDevice& Device() { return *device_; }
   bool HasDevice() const { return device_ != nullptr; }
   const GameSettings& Settings() const { return settings_; }
@@ -81,7 +80,6 @@ class Game {
   void SortComponents();
 
   std::unique_ptr<GraphicsDevice> device_;
-  GameServices services_;
   std::vector<std::unique_ptr<GameComponent>> owned_;
   std::vector<GameComponent*> updateList_;
   std::vector<DrawableGameComponent*> drawList_;

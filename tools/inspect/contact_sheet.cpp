@@ -1,4 +1,4 @@
-#include "engine/graphics/contact_sheet.h"
+#include "tools/inspect/contact_sheet.h"
 
 #include <algorithm>
 #include <cstdio>

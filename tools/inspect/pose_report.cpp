@@ -1,4 +1,4 @@
-#include "engine/animation/pose_report.h"
+#include "tools/inspect/pose_report.h"
 
 #include <stdexcept>
 

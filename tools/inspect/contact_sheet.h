@@ -14,7 +14,7 @@
 #include "engine/content/animation_data.h"
 #include "engine/content/model_data.h"
 #include "engine/graphics/graphics_device.h"
-#include "engine/graphics/posed_model_renderer.h"
+#include "tools/inspect/posed_model_renderer.h"
 
 namespace engine {
 

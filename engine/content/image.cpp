@@ -1,4 +1,4 @@
-#include "engine/graphics/image.h"
+#include "engine/content/image.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "engine/graphics/posed_model_renderer.h"
+#include "tools/inspect/posed_model_renderer.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "engine/core/game.h"
+#include "engine/app/game.h"
 
 #include <chrono>
 #include <cstdio>
