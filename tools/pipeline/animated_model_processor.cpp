@@ -8,6 +8,7 @@
 #include "engine/content/content_format.h"
 #include "engine/content/keyframe_list.h"
 #include "engine/content/palette_limit.h"
+#include "tools/pipeline/influence_reduction.h"
 
 namespace pipeline {
 
@@ -319,21 +320,17 @@ void AnimatedModelProcessor::ProcessMeshes(ModelData& model) {
               }
             }
           }
-          std::stable_sort(influences.begin(), influences.end(),
-                           [](auto& a, auto& b) { return a.first > b.first; });
-          if (influences.size() > 4) influences.resize(4);
-          float sum = 0.0f;
-          for (auto& i : influences) sum += i.first;
-          if (influences.empty() || !(sum > 0.0f)) {
+          const ReducedInfluences reduced = ReduceInfluences(influences);
+          if (reduced.count == 0) {
             if (!warnedEmpty)
               warnings_.push_back(label +
                                   " has vertices without weights; they follow the first joint");
             warnedEmpty = true;
           } else {
-            vertex.weights = glm::vec4(0.0f);
-            for (size_t k = 0; k < influences.size(); ++k) {
-              vertex.joints[k] = uint16_t(boneOfNode_[size_t(skin->joints[influences[k].second])]);
-              vertex.weights[int(k)] = influences[k].first / sum;
+            vertex.weights = reduced.weights;
+            for (size_t k = 0; k < reduced.count; ++k) {
+              vertex.joints[k] =
+                  uint16_t(boneOfNode_[size_t(skin->joints[reduced.joints[int(k)]])]);
             }
           }
         }

@@ -22,6 +22,7 @@
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "tools/pipeline/influence_reduction.h"
 #include "tools/pipeline/nesting_guard.h"
 #include "tools/pipeline/raw_scene_codec.h"
 
@@ -34,7 +35,6 @@ namespace cf = engine::content_format;
 constexpr const char* kPivotMarker = "_$AssimpFbx$_";
 constexpr double kFallbackTicksPerSecond = 25.0;  // what Assimp's own tools assume
 constexpr int kMaxNodeDepth = 512;                // deeper trees are refused
-constexpr size_t kMaxWeightsPerVertex = 4;
 
 glm::mat4 ToGlm(const aiMatrix4x4& m) {
   // Assimp stores rows (a1..a4 is the first row, translation in a4, b4, c4); glm stores columns.
@@ -357,20 +357,11 @@ class SceneBuilder {
     std::vector<glm::uvec4> joints(m.mNumVertices, glm::uvec4(0));
     std::vector<glm::vec4> weights(m.mNumVertices, glm::vec4(0.0f));
     for (unsigned v = 0; v < m.mNumVertices; ++v) {
-      auto& list = influences[v];
-      std::stable_sort(list.begin(), list.end(),
-                       [](const auto& a, const auto& b) { return a.first > b.first; });
-      if (list.size() > kMaxWeightsPerVertex) {
-        ++verticesOverLimit_;
-        list.resize(kMaxWeightsPerVertex);
-      }
-      float sum = 0.0f;
-      for (const auto& influence : list) sum += influence.first;
-      if (!(sum > 0.0f)) continue;  // unweighted: the processor binds it to the first joint
-      for (size_t k = 0; k < list.size(); ++k) {
-        joints[v][int(k)] = list[k].second;
-        weights[v][int(k)] = list[k].first / sum;
-      }
+      const ReducedInfluences reduced = ReduceInfluences(influences[v]);
+      if (reduced.truncated) ++verticesOverLimit_;
+      if (reduced.count == 0) continue;  // unweighted: the processor binds it to the first joint
+      joints[v] = reduced.joints;
+      weights[v] = reduced.weights;
     }
     prim.jointSets.push_back(std::move(joints));
     prim.weightSets.push_back(std::move(weights));
