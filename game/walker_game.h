@@ -24,7 +24,7 @@
 #include "engine/graphics/debug_draw.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/instanced_model_effect.h"
-#include "engine/graphics/light_material.h"
+#include "engine/graphics/scene_lights.h"
 #include "engine/graphics/shadow_map.h"
 #include "engine/graphics/sky_gradient.h"
 #include "engine/graphics/static_model_effect.h"

@@ -9,11 +9,12 @@
 #include <memory>
 #include <vector>
 
+#include "engine/content/light_material.h"
 #include "engine/graphics/camera.h"
-#include "engine/graphics/light_material.h"
 #include "engine/graphics/lighting_uniforms.h"
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/primitives.h"
+#include "engine/graphics/scene_lights.h"
 #include "engine/graphics/shader_program.h"
 #include "engine/graphics/shadow_map.h"
 #include "engine/graphics/static_model_effect.h"

@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/content/animated_model_data.h"
+#include "engine/content/light_material.h"
 
 namespace engine {
 
@@ -41,12 +42,9 @@ struct MeshData {
   uint32_t partCount = 0;
 };
 
-// The chapter's LightMaterial values plus the diffuse texture of its effect.
-struct MaterialData {
+// The chapter's LightMaterial plus the diffuse texture of its effect.
+struct MaterialData : LightMaterial {
   std::string name;
-  glm::vec4 diffuseColor{1.0f};
-  glm::vec3 specularColor{0.25f};
-  float specularPower = 32.0f;
   int32_t texture = -1;  // index into ModelData::textures, or -1 for none
   glm::vec2 uvTile{1.0f};
 };

@@ -25,9 +25,7 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
   }
   for (const MaterialData& source : model.materials) {
     Material material;
-    material.light.diffuseColor = source.diffuseColor;
-    material.light.specularColor = source.specularColor;
-    material.light.specularPower = source.specularPower;
+    material.light = source;
     material.uvTile = source.uvTile;
     if (source.texture >= 0) {
       if (static_cast<size_t>(source.texture) < textures_.size()) {

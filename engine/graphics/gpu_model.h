@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/content/light_material.h"
 #include "engine/content/model_data.h"
 #include "engine/graphics/animated_model_effect.h"
-#include "engine/graphics/light_material.h"
 #include "engine/graphics/lighting_uniforms.h"
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/texture2d.h"

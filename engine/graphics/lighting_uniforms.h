@@ -3,7 +3,8 @@
 // that fills them. Both the static and the animated-model effect embed one, so the lighting inputs
 // are set the same way everywhere. Locations are looked up once, at construction.
 
-#include "engine/graphics/light_material.h"
+#include "engine/content/light_material.h"
+#include "engine/graphics/scene_lights.h"
 
 namespace engine {
 

@@ -77,10 +77,7 @@ engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData&
   ClearFrame(device);
   effect.Begin(scene.camera, scene.lights);
   effect.SetWorld(glm::mat4(1.0f));
-  engine::LightMaterial material;
-  material.diffuseColor = model.materials[0].diffuseColor;
-  material.specularColor = model.materials[0].specularColor;
-  material.specularPower = model.materials[0].specularPower;
+  const engine::LightMaterial& material = model.materials[0];
   effect.Lighting().SetMaterial(material);
   effect.Lighting().SetTexture(nullptr, glm::vec2(1.0f));
   mesh.Bind();
