@@ -49,6 +49,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+include(GNUInstallDirs)
 include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(engine)
@@ -62,6 +63,11 @@ walker_write_module_layers(OUTPUT ${CMAKE_BINARY_DIR}/module_layers.json FOLDERS
   engine/input walker_input engine/graphics walker_graphics engine/app walker_app
   tools/pipeline pipeline tools/inspect inspect tools/contentc contentc tools/herogen herogen
   game walker_game game/main.cpp walker)
+# find_package(walker) for projects built against an installed tree: the module libraries'
+# targets, after the packages their links name.
+install(EXPORT walkerTargets NAMESPACE walker:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+install(FILES cmake/walkerConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/walker)
+
 if(WALKER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -35,3 +35,5 @@ if(TARGET contentc)
 endif()
 
 add_custom_target(content ALL DEPENDS ${CONTENT_OUTPUTS})
+# The installed walker finds these in share/walker/content beside its bin/ (game/model_source.h).
+install(FILES ${CONTENT_OUTPUTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/content)

@@ -39,3 +39,13 @@ walker_module(app PUBLIC walker_core walker_graphics)
 add_library(engine INTERFACE)
 target_link_libraries(engine INTERFACE walker_core walker_content walker_animation walker_input
                                        walker_graphics walker_app)
+
+# cmake --install: the module libraries and their headers, as walker::NAME through
+# find_package(walker) (cmake/walkerConfig.cmake).
+install(TARGETS walker_core walker_content walker_animation walker_input walker_graphics walker_app
+                engine
+        EXPORT walkerTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(module ${WALKER_MODULE_ORDER})
+  install(DIRECTORY ${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/engine/${module}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()

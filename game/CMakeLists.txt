@@ -26,3 +26,4 @@ target_compile_definitions(walker_game PUBLIC WALKER_CONTENT_DIR="${WALKER_CONTE
 add_executable(walker ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(walker PRIVATE walker_game)
 add_dependencies(walker content)
+install(TARGETS walker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,9 @@
 #include "game/model_source.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 #include <vector>
 
 #include "engine/content/content_manager.h"
@@ -25,10 +27,21 @@ bool EndsWith(const std::string& text, const char* suffix) {
 
 }  // namespace
 
+std::string DefaultContentDirectory() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / "share" / "walker" / "content";
+    if (std::filesystem::is_directory(installed, error)) return installed.string();
+  }
+  return WALKER_CONTENT_DIR;
+}
+
 CharacterModel LoadCharacterModel(const std::string& path) {
   CharacterModel model;
   if (path.empty()) {
-    engine::ContentManager content(WALKER_CONTENT_DIR);
+    engine::ContentManager content(DefaultContentDirectory());
     model.data = content.Load<engine::ModelData>("hero");
     model.sourceName = "hero";
     model.isDefaultHero = true;

@@ -61,6 +61,13 @@ set_tests_properties(layering.rejects_animation_including_graphics PROPERTIES
 set_tests_properties(layering.includes layering.rejects_content_including_animation
                      layering.rejects_animation_including_graphics PROPERTIES LABELS cli)
 
+# The installed tree: an outside project finds walker, links walker::animation and poses the
+# installed hero; the installed tools run without the build tree.
+add_test(NAME install.outside_project
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/install-test)
+set_tests_properties(install.outside_project PROPERTIES LABELS cli)
+
 if(WALKER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

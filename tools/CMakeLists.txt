@@ -18,6 +18,7 @@ file(GLOB CONTENTC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/content
 if(CONTENTC_SOURCES)
   add_executable(contentc ${CONTENTC_SOURCES})
   target_link_libraries(contentc PRIVATE pipeline inspect walker_content walker_animation walker_graphics)
+  install(TARGETS contentc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 # The generator of the project's own default character.
