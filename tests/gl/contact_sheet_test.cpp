@@ -63,8 +63,8 @@ int CellDifference(const engine::Image& image, int a, int b, int columns) {
   return differing;
 }
 
-engine::ContactSheetRequest WalkSheet(const Fixture& f, int frames, int columns) {
-  engine::ContactSheetRequest request;
+inspect::ContactSheetRequest WalkSheet(const Fixture& f, int frames, int columns) {
+  inspect::ContactSheetRequest request;
   request.model = f.hero;
   request.cellWidth = request.cellHeight = kCell;
   request.columns = columns;
@@ -74,14 +74,14 @@ engine::ContactSheetRequest WalkSheet(const Fixture& f, int frames, int columns)
     return -1;
   }();
   EXPECT_GE(walk, 0) << "the hero has no 'walk' clip";
-  if (walk >= 0) request.frames = engine::EvenFrames(f.hero->skeleton.animations[walk], frames);
+  if (walk >= 0) request.frames = inspect::EvenFrames(f.hero->skeleton.animations[walk], frames);
   return request;
 }
 
 TEST(ContactSheet, GridSizeCellsDrawnAndLabelled) {
   Fixture f = Open();
-  engine::ContactSheetRequest request = WalkSheet(f, 5, 3);
-  const engine::Image sheet = engine::RenderContactSheet(*f.device, request);
+  inspect::ContactSheetRequest request = WalkSheet(f, 5, 3);
+  const engine::Image sheet = inspect::RenderContactSheet(*f.device, request);
   ASSERT_EQ(sheet.width, 3 * kCell);
   ASSERT_EQ(sheet.height, 2 * kCell);
   const int labelHeight = 22;
@@ -98,24 +98,24 @@ TEST(ContactSheet, GridSizeCellsDrawnAndLabelled) {
   EXPECT_GT(CellDifference(sheet, 0, 2, 3), 100);
 
   request.labels = false;
-  const engine::Image bare = engine::RenderContactSheet(*f.device, request);
+  const engine::Image bare = inspect::RenderContactSheet(*f.device, request);
   EXPECT_LT(BrightPixels(bare, 0, 0, kCell, labelHeight),
             BrightPixels(sheet, 0, 0, kCell, labelHeight));
 }
 
 TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {
   Fixture f = Open();
-  engine::ContactSheetRequest request;
+  inspect::ContactSheetRequest request;
   request.model = f.hero;
   request.cellWidth = request.cellHeight = kCell;
-  request.frames = {engine::SheetFrame{}};
+  request.frames = {inspect::SheetFrame{}};
   request.labels = false;
-  const engine::Image plain = engine::RenderContactSheet(*f.device, request);
+  const engine::Image plain = inspect::RenderContactSheet(*f.device, request);
   request.picture.skeleton = true;
-  const engine::Image skeleton = engine::RenderContactSheet(*f.device, request);
+  const engine::Image skeleton = inspect::RenderContactSheet(*f.device, request);
   request.picture.skeleton = false;
   request.picture.heatmapBone = 1;
-  const engine::Image heatmap = engine::RenderContactSheet(*f.device, request);
+  const engine::Image heatmap = inspect::RenderContactSheet(*f.device, request);
   auto differing = [](const engine::Image& a, const engine::Image& b) {
     int n = 0;
     for (size_t i = 0; i < a.rgba.size(); i += 4)
@@ -128,25 +128,25 @@ TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {
 
 TEST(ContactSheet, RejectsBadRequests) {
   Fixture f = Open();
-  engine::ContactSheetRequest request;
+  inspect::ContactSheetRequest request;
   request.model = f.hero;
-  EXPECT_THROW(engine::RenderContactSheet(*f.device, request), std::runtime_error);  // no frames
-  request.frames = {engine::SheetFrame{"no such clip", 0.0f}};
-  EXPECT_THROW(engine::RenderContactSheet(*f.device, request), std::runtime_error);
-  request.frames = {engine::SheetFrame{}};
+  EXPECT_THROW(inspect::RenderContactSheet(*f.device, request), std::runtime_error);  // no frames
+  request.frames = {inspect::SheetFrame{"no such clip", 0.0f}};
+  EXPECT_THROW(inspect::RenderContactSheet(*f.device, request), std::runtime_error);
+  request.frames = {inspect::SheetFrame{}};
   request.cellWidth = 8;
-  EXPECT_THROW(engine::RenderContactSheet(*f.device, request), std::runtime_error);
+  EXPECT_THROW(inspect::RenderContactSheet(*f.device, request), std::runtime_error);
 }
 
 TEST(ContactSheet, FrameLabelsAndEvenTimes) {
   engine::AnimationData clip;
   clip.name = "walk";
   clip.duration = 1.0f;
-  const std::vector<engine::SheetFrame> frames = engine::EvenFrames(clip, 4);
+  const std::vector<inspect::SheetFrame> frames = inspect::EvenFrames(clip, 4);
   ASSERT_EQ(frames.size(), 4u);
   EXPECT_FLOAT_EQ(frames[3].time, 0.75f);
-  EXPECT_EQ(engine::FrameLabel(frames[1]), "walk  0.250 s");
-  EXPECT_EQ(engine::FrameLabel(engine::SheetFrame{}), "bind pose");
+  EXPECT_EQ(inspect::FrameLabel(frames[1]), "walk  0.250 s");
+  EXPECT_EQ(inspect::FrameLabel(inspect::SheetFrame{}), "bind pose");
 }
 
 }  // namespace

@@ -25,10 +25,10 @@ std::vector<glm::mat4> BindPalette(const engine::ModelData& model) {
 
 engine::Image RenderPosedModel(engine::GraphicsDevice& device, const PoseRequest& request) {
   // The character through the engine's renderer, framed by its own posed bounds.
-  engine::PosedModelRenderer renderer(request.model);
+  inspect::PosedModelRenderer renderer(request.model);
   const engine::Bounds bounds = renderer.Pose(request.clip, request.time);
   device.BeginFrame();
-  renderer.Draw(device.Width(), device.Height(), bounds, engine::PosePictureOptions());
+  renderer.Draw(device.Width(), device.Height(), bounds, inspect::PosePictureOptions());
 
   engine::AnimatedModelEffect& effect = renderer.Effect();
   for (const PropAttachment& attachment : request.props) {

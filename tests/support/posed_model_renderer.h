@@ -1,7 +1,7 @@
 #pragma once
 // Renders a compiled model posed at a clip time through the engine's animated-model effect, framed
 // by its posed bounds: the picture the real-model screenshot tests compare. The character is drawn
-// by engine::PosedModelRenderer; this adds props attached to bones.
+// by inspect::PosedModelRenderer; this adds props attached to bones.
 
 #include <memory>
 #include <string>

@@ -24,8 +24,8 @@ std::shared_ptr<engine::ModelData> ArmWithVertices() {
 
 TEST(AnimationPoseReport, MatricesAndVerticesAtEachTime) {
   auto model = ArmWithVertices();
-  const std::vector<engine::PoseFrame> frames =
-      engine::ComputePoseReport(*model, 0, {0.0f, 1.0f, 7.0f});
+  const std::vector<inspect::PoseFrame> frames =
+      inspect::ComputePoseReport(*model, 0, {0.0f, 1.0f, 7.0f});
   ASSERT_EQ(frames.size(), 3u);
   EXPECT_NEAR(frames[0].positions[1].x, 2.0f, 1e-5f);  // bind pose
   EXPECT_NEAR(frames[0].positions[1].y, 3.0f, 1e-5f);
@@ -35,18 +35,19 @@ TEST(AnimationPoseReport, MatricesAndVerticesAtEachTime) {
   EXPECT_NEAR(frames[2].positions[1].x, 2.0f, 1e-5f);  // past the end clamps to the last key
   EXPECT_NEAR(frames[1].positions[0].y, 2.0f, 1e-5f);  // the root never moves in "bend"
 
-  EXPECT_THROW(engine::ComputePoseReport(*model, 9, {0.0f}), std::invalid_argument);
+  EXPECT_THROW(inspect::ComputePoseReport(*model, 9, {0.0f}), std::invalid_argument);
   model->vertices[1].joints[0] = 40;
-  EXPECT_THROW(engine::ComputePoseReport(*model, 0, {0.0f}), std::invalid_argument);
+  EXPECT_THROW(inspect::ComputePoseReport(*model, 0, {0.0f}), std::invalid_argument);
 }
 
 TEST(AnimationPoseReport, JsonListsJointsByNameColumnMajor) {
   auto model = ArmWithVertices();
-  const std::vector<engine::PoseFrame> frames = engine::ComputePoseReport(*model, 0, {0.5f, 1.0f});
+  const std::vector<inspect::PoseFrame> frames =
+      inspect::ComputePoseReport(*model, 0, {0.5f, 1.0f});
   std::FILE* file = std::tmpfile();
   ASSERT_NE(file, nullptr);
   const std::vector<uint8_t> isJoint = {0, 1, 1};  // the root as a non-joint ancestor
-  engine::WritePoseReportJson(file, *model, 0, frames, &isJoint);
+  inspect::WritePoseReportJson(file, *model, 0, frames, &isJoint);
   std::rewind(file);
   std::string text;
   char buffer[4096];

@@ -52,7 +52,7 @@ bool ParseSize(const std::string& text, int* width, int* height) {
 // Directions the camera looks along (towards the model), for a model facing +Z with Y up.
 bool ParseView(const std::string& name, glm::vec3* direction) {
   if (name == "three-quarter") {
-    *direction = engine::PosePictureOptions().viewDirection;
+    *direction = inspect::PosePictureOptions().viewDirection;
   } else if (name == "side") {
     *direction = glm::vec3(-1.0f, -0.12f, 0.0f);  // from the character's left
   } else if (name == "front") {
@@ -87,7 +87,7 @@ int RunContactSheet(const Args& args) {
   bool clipGiven = false, bind = false;
   int frameCount = 8;
   std::vector<float> times;
-  engine::ContactSheetRequest request;
+  inspect::ContactSheetRequest request;
   engine::DeviceSettings settings;
   settings.headless = true;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -148,7 +148,7 @@ int RunContactSheet(const Args& args) {
     if (bind) request.frames.push_back({});
     if (clip) {
       if (times.empty()) {
-        for (const engine::SheetFrame& frame : engine::EvenFrames(*clip, frameCount))
+        for (const inspect::SheetFrame& frame : inspect::EvenFrames(*clip, frameCount))
           request.frames.push_back(frame);
       }
       for (float time : times) request.frames.push_back({clip->name, time});
@@ -166,7 +166,7 @@ int RunContactSheet(const Args& args) {
     settings.width = request.cellWidth;
     settings.height = request.cellHeight;
     std::unique_ptr<engine::GraphicsDevice> device = engine::GraphicsDevice::Create(settings);
-    const engine::Image sheet = engine::RenderContactSheet(*device, request);
+    const engine::Image sheet = inspect::RenderContactSheet(*device, request);
     engine::SavePng(sheet, output);
     std::printf("%s: %d frames, %dx%d pixels\n", output.c_str(),
                 static_cast<int>(request.frames.size()), sheet.width, sheet.height);

@@ -67,7 +67,7 @@ void PrintVector(const char* name, const glm::vec3& v) {
 
 // The worked skinning of one vertex at the first time; the final position is the pose report's.
 void ExplainVertex(const engine::ModelData& model, int clip, size_t vertexIndex,
-                   const engine::PoseFrame& frame) {
+                   const inspect::PoseFrame& frame) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const engine::SkinnedVertex& vertex = model.vertices[vertexIndex];
   std::vector<glm::mat4> palette(skeleton.BoneCount());
@@ -147,7 +147,7 @@ int RunPose(const Args& args) {
                    (clipGiven ? "no clip '" + clipName + "'" : std::string("--clip is required")) +
                    " (clips: " + ClipList(skeleton) + ")");
     }
-    const std::vector<engine::PoseFrame> frames = engine::ComputePoseReport(model, clip, times);
+    const std::vector<inspect::PoseFrame> frames = inspect::ComputePoseReport(model, clip, times);
     if (explain >= 0) {
       if (static_cast<unsigned long long>(explain) >= model.vertices.size()) {
         return Error(file + ": --explain-vertex " + std::to_string(explain) + " is out of range (" +
@@ -155,7 +155,7 @@ int RunPose(const Args& args) {
       }
       ExplainVertex(model, clip, static_cast<size_t>(explain), frames[0]);
     } else {
-      engine::WritePoseReportJson(stdout, model, clip, frames);
+      inspect::WritePoseReportJson(stdout, model, clip, frames);
     }
     return std::fflush(stdout) == 0 ? 0 : Error("cannot write to stdout");
   } catch (const engine::ContentError& e) {

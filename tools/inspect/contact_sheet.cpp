@@ -9,20 +9,20 @@
 #include "engine/graphics/heatmap_palette.h"
 #include "engine/graphics/text_overlay.h"
 
-namespace engine {
+namespace inspect {
 namespace {
 
 constexpr int kMaxCellSide = 4096;
 constexpr int kMaxSheetSide = 16384;
 constexpr float kLabelScale = 2.0f;
 
-Bounds Union(const Bounds& a, const Bounds& b) {
+engine::Bounds Union(const engine::Bounds& a, const engine::Bounds& b) {
   return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
 }
 
 }  // namespace
 
-std::vector<SheetFrame> EvenFrames(const AnimationData& clip, int count) {
+std::vector<SheetFrame> EvenFrames(const engine::AnimationData& clip, int count) {
   std::vector<SheetFrame> frames;
   for (int i = 0; i < count; ++i) {
     frames.push_back(
@@ -38,7 +38,8 @@ std::string FrameLabel(const SheetFrame& frame) {
   return frame.clip + time;
 }
 
-Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& request) {
+engine::Image RenderContactSheet(engine::GraphicsDevice& device,
+                                 const ContactSheetRequest& request) {
   if (!request.model) throw std::runtime_error("contact sheet: no model");
   if (request.frames.empty()) throw std::runtime_error("contact sheet: no frames to render");
   if (request.cellWidth < 16 || request.cellHeight < 16 || request.cellWidth > kMaxCellSide ||
@@ -58,11 +59,11 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
   }
 
   PosedModelRenderer renderer(request.model);
-  Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
+  engine::Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
   for (const SheetFrame& frame : request.frames)
     framing = Union(framing, renderer.Pose(frame.clip, frame.time));
 
-  Image sheet;
+  engine::Image sheet;
   sheet.width = columns * request.cellWidth;
   sheet.height = rows * request.cellHeight;
   sheet.rgba.resize(static_cast<size_t>(sheet.width) * sheet.height * 4);
@@ -74,7 +75,7 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
     sheet.rgba[p + 3] = 255;
   }
 
-  TextOverlay text(1024);
+  engine::TextOverlay text(1024);
   for (int i = 0; i < count; ++i) {
     const SheetFrame& frame = request.frames[i];
     renderer.Pose(frame.clip, frame.time);
@@ -84,8 +85,9 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
     if (request.picture.heatmapBone >= 0) {
       // The colour key, in the cell's right margin.
       const float barHeight = 0.4f * static_cast<float>(request.cellHeight);
-      AddHeatmapKey(text, static_cast<float>(request.cellWidth) - 22.0f,
-                    static_cast<float>(request.cellHeight) - barHeight - 14.0f, 14.0f, barHeight);
+      engine::AddHeatmapKey(text, static_cast<float>(request.cellWidth) - 22.0f,
+                            static_cast<float>(request.cellHeight) - barHeight - 14.0f, 14.0f,
+                            barHeight);
     }
     if (request.labels) {
       const std::string label = FrameLabel(frame);
@@ -94,7 +96,7 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
       text.Print(5.0f, 5.0f, label.c_str(), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), kLabelScale);
     }
     text.Draw(request.cellWidth, request.cellHeight);
-    const Image cell = device.ReadPixels();
+    const engine::Image cell = device.ReadPixels();
     const int x0 = (i % columns) * request.cellWidth;
     const int y0 = (i / columns) * request.cellHeight;
     const size_t rowBytes = static_cast<size_t>(request.cellWidth) * 4;
@@ -103,9 +105,9 @@ Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& requ
                   &cell.rgba[static_cast<size_t>(y) * rowBytes], rowBytes);
     }
   }
-  const std::string errors = GlErrorString();
+  const std::string errors = engine::GlErrorString();
   if (!errors.empty()) throw std::runtime_error("contact sheet: GL errors: " + errors);
   return sheet;
 }
 
-}  // namespace engine
+}  // namespace inspect

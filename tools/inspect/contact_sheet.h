@@ -16,7 +16,7 @@
 #include "engine/graphics/graphics_device.h"
 #include "tools/inspect/posed_model_renderer.h"
 
-namespace engine {
+namespace inspect {
 
 struct SheetFrame {
   std::string clip;  // empty: the bind pose
@@ -24,7 +24,7 @@ struct SheetFrame {
 };
 
 struct ContactSheetRequest {
-  std::shared_ptr<const ModelData> model;
+  std::shared_ptr<const engine::ModelData> model;
   std::vector<SheetFrame> frames;
   int cellWidth = 256;
   int cellHeight = 256;
@@ -34,13 +34,14 @@ struct ContactSheetRequest {
 };
 
 // `count` frames spread evenly over one loop of `clip`: times duration * i / count.
-std::vector<SheetFrame> EvenFrames(const AnimationData& clip, int count);
+std::vector<SheetFrame> EvenFrames(const engine::AnimationData& clip, int count);
 
 // "walk  0.250 s", or "bind pose".
 std::string FrameLabel(const SheetFrame& frame);
 
 // Renders through `device` (resized to one cell when headless). Throws std::runtime_error naming
 // the problem: no frames, a cell size out of range, an unknown clip.
-Image RenderContactSheet(GraphicsDevice& device, const ContactSheetRequest& request);
+engine::Image RenderContactSheet(engine::GraphicsDevice& device,
+                                 const ContactSheetRequest& request);
 
-}  // namespace engine
+}  // namespace inspect

@@ -6,7 +6,7 @@
 #include "engine/animation/cpu_skinning.h"
 #include "engine/animation/skeleton_validation.h"
 
-namespace engine {
+namespace inspect {
 
 namespace {
 
@@ -26,16 +26,16 @@ void WriteJsonString(std::FILE* out, const std::string& text) {
 
 }  // namespace
 
-std::vector<PoseFrame> ComputePoseReport(const ModelData& model, int clip,
+std::vector<PoseFrame> ComputePoseReport(const engine::ModelData& model, int clip,
                                          const std::vector<float>& times) {
-  const std::string error = ValidateModel(model);
+  const std::string error = engine::ValidateModel(model);
   if (!error.empty()) throw std::invalid_argument(error);
   if (clip < 0 || static_cast<size_t>(clip) >= model.skeleton.animations.size()) {
     throw std::invalid_argument("no clip " + std::to_string(clip));
   }
   // The report borrows the model: a non-owning shared_ptr keeps AnimatedModel's interface.
-  AnimatedModel animated(nullptr);
-  animated.Load(std::shared_ptr<const ModelData>(&model, [](const ModelData*) {}));
+  engine::AnimatedModel animated(nullptr);
+  animated.Load(std::shared_ptr<const engine::ModelData>(&model, [](const engine::ModelData*) {}));
   animated.Play(clip, false);
 
   std::vector<PoseFrame> frames;
@@ -47,17 +47,18 @@ std::vector<PoseFrame> ComputePoseReport(const ModelData& model, int clip,
     frame.time = time;
     frame.absolute = animated.BonesAbsolute();
     frame.positions.resize(model.vertices.size());
-    SkinVertices(model.vertices.data(), model.vertices.size(), animated.BonesAnimation().data(),
-                 animated.BoneCount(), frame.positions.data(), nullptr);
+    engine::SkinVertices(model.vertices.data(), model.vertices.size(),
+                         animated.BonesAnimation().data(), animated.BoneCount(),
+                         frame.positions.data(), nullptr);
     frames.push_back(std::move(frame));
   }
   return frames;
 }
 
-void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
+void WritePoseReportJson(std::FILE* out, const engine::ModelData& model, int clip,
                          const std::vector<PoseFrame>& frames,
                          const std::vector<uint8_t>* isJoint) {
-  const AnimatedModelData& skeleton = model.skeleton;
+  const engine::AnimatedModelData& skeleton = model.skeleton;
   const size_t boneCount = skeleton.BoneCount();
   if (!isJoint) isJoint = &skeleton.bonesIsJoint;
   bool filter = isJoint->size() == boneCount;
@@ -93,4 +94,4 @@ void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
   std::fprintf(out, "\n]}\n");
 }
 
-}  // namespace engine
+}  // namespace inspect

@@ -18,7 +18,7 @@
 
 #include "engine/content/model_data.h"
 
-namespace engine {
+namespace inspect {
 
 struct PoseFrame {
   float time = 0.0f;
@@ -27,13 +27,13 @@ struct PoseFrame {
 };
 
 // Throws std::invalid_argument when the model is inconsistent or the clip index is out of range.
-std::vector<PoseFrame> ComputePoseReport(const ModelData& model, int clip,
+std::vector<PoseFrame> ComputePoseReport(const engine::ModelData& model, int clip,
                                          const std::vector<float>& times);
 
 // `isJoint` (one flag per bone) selects the bones listed; when null the skeleton's bonesIsJoint is
 // used. Flags of the wrong size, or none set (a model without a skin), list every bone.
-void WritePoseReportJson(std::FILE* out, const ModelData& model, int clip,
+void WritePoseReportJson(std::FILE* out, const engine::ModelData& model, int clip,
                          const std::vector<PoseFrame>& frames,
                          const std::vector<uint8_t>* isJoint = nullptr);
 
-}  // namespace engine
+}  // namespace inspect

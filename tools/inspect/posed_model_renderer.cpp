@@ -5,9 +5,9 @@
 #include "engine/animation/cpu_skinning.h"
 #include "engine/graphics/gl.h"
 
-namespace engine {
+namespace inspect {
 
-PosedModelRenderer::PosedModelRenderer(std::shared_ptr<const ModelData> model)
+PosedModelRenderer::PosedModelRenderer(std::shared_ptr<const engine::ModelData> model)
     : model_(std::move(model)),
       character_(nullptr),
       gpuModel_(*model_, "posed model"),
@@ -15,7 +15,7 @@ PosedModelRenderer::PosedModelRenderer(std::shared_ptr<const ModelData> model)
   character_.Load(model_);
 }
 
-Bounds PosedModelRenderer::Pose(const std::string& clip, float time) {
+engine::Bounds PosedModelRenderer::Pose(const std::string& clip, float time) {
   if (clip.empty()) {
     character_.Stop();
   } else {
@@ -24,17 +24,17 @@ Bounds PosedModelRenderer::Pose(const std::string& clip, float time) {
   }
   character_.UpdateAnimation();
   const std::vector<glm::mat4>& palette = character_.BonesAnimation();
-  SkinVertices(model_->vertices.data(), skinned_.size(), palette.data(), palette.size(),
-               skinned_.data(), nullptr);
-  return BoundsOf(skinned_.data(), skinned_.size());
+  engine::SkinVertices(model_->vertices.data(), skinned_.size(), palette.data(), palette.size(),
+                       skinned_.data(), nullptr);
+  return engine::BoundsOf(skinned_.data(), skinned_.size());
 }
 
-void PosedModelRenderer::Draw(int width, int height, const Bounds& framing,
+void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& framing,
                               const PosePictureOptions& options) {
   camera_.aspect = static_cast<float>(width) / static_cast<float>(height);
-  FrameBounds(framing, options.viewDirection, &camera_);
+  engine::FrameBounds(framing, options.viewDirection, &camera_);
   const float radius = framing.Radius();
-  SceneLights lights;
+  engine::SceneLights lights;
   lights.ambient = glm::vec3(0.25f);
   lights.lights[0] = {framing.Center() + radius * glm::vec3(2.0f, 3.0f, 4.0f),
                       glm::vec3(0.85f, 0.8f, 0.7f)};
@@ -57,14 +57,14 @@ void PosedModelRenderer::Draw(int width, int height, const Bounds& framing,
   gpuModel_.Draw(effect_);
 
   if (options.skeleton) {
-    const AnimatedModelData& skeleton = model_->skeleton;
+    const engine::AnimatedModelData& skeleton = model_->skeleton;
     debugDraw_.Skeleton(character_.BonesAbsolute().data(), skeleton.bonesParent.data(),
                         skeleton.BoneCount(), glm::mat4(1.0f), glm::vec4(1.0f, 0.85f, 0.2f, 1.0f),
                         glm::vec4(1.0f, 0.3f, 0.2f, 1.0f));
     debugDraw_.Flush(camera_.Projection() * camera_.View(), 9.0f, 4.0f);
   }
-  const std::string errors = GlErrorString();
+  const std::string errors = engine::GlErrorString();
   if (!errors.empty()) throw std::runtime_error("GL errors while drawing a pose: " + errors);
 }
 
-}  // namespace engine
+}  // namespace inspect

@@ -21,7 +21,7 @@
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/model_framing.h"
 
-namespace engine {
+namespace inspect {
 
 struct PosePictureOptions {
   bool skeleton = false;  // bone lines and joint points over the mesh
@@ -33,30 +33,31 @@ struct PosePictureOptions {
 class PosedModelRenderer {
  public:
   // Needs a current GL 3.3 context. Throws std::invalid_argument for an inconsistent skeleton.
-  explicit PosedModelRenderer(std::shared_ptr<const ModelData> model);
+  explicit PosedModelRenderer(std::shared_ptr<const engine::ModelData> model);
 
   // Poses the model: `clip` empty means the bind pose. Throws std::runtime_error naming an
   // unknown clip. Returns the bounds of the skinned vertices.
-  Bounds Pose(const std::string& clip, float time);
+  engine::Bounds Pose(const std::string& clip, float time);
 
   // Draws the last pose, framed so that `framing` fills the view, at the device's size.
-  void Draw(int width, int height, const Bounds& framing, const PosePictureOptions& options);
+  void Draw(int width, int height, const engine::Bounds& framing,
+            const PosePictureOptions& options);
 
-  const AnimatedModel& Character() const { return character_; }
+  const engine::AnimatedModel& Character() const { return character_; }
   // The effect as the last Draw() left it (camera and lights set), for drawing more models, such
   // as props attached to bones, into the same picture.
-  AnimatedModelEffect& Effect() { return effect_; }
+  engine::AnimatedModelEffect& Effect() { return effect_; }
   // The camera of the last Draw().
-  const Camera& LastCamera() const { return camera_; }
+  const engine::Camera& LastCamera() const { return camera_; }
 
  private:
-  std::shared_ptr<const ModelData> model_;
-  AnimatedModel character_;
-  AnimatedModelEffect effect_;
-  GpuModel gpuModel_;
-  DebugDraw debugDraw_;
-  Camera camera_;
+  std::shared_ptr<const engine::ModelData> model_;
+  engine::AnimatedModel character_;
+  engine::AnimatedModelEffect effect_;
+  engine::GpuModel gpuModel_;
+  engine::DebugDraw debugDraw_;
+  engine::Camera camera_;
   std::vector<glm::vec3> skinned_;
 };
 
-}  // namespace engine
+}  // namespace inspect
