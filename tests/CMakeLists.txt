@@ -62,10 +62,16 @@ set_tests_properties(layering.includes layering.rejects_content_including_animat
                      layering.rejects_animation_including_graphics PROPERTIES LABELS cli)
 
 # The installed tree: an outside project finds walker, links walker::animation and poses the
-# installed hero; the installed tools run without the build tree.
+# installed hero; the installed tools run without the build tree. The outside project uses this
+# build's compiler, and its sanitizer flags, since it links these static libraries.
+set(CONSUMER_FLAGS "")
+if(WALKER_SANITIZE)
+  set(CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME install.outside_project
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/install-test)
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/install-test ${CMAKE_CXX_COMPILER}
+                 "${CONSUMER_FLAGS}")
 set_tests_properties(install.outside_project PROPERTIES LABELS cli)
 
 if(WALKER_BUILD_BENCHMARKS)

@@ -4,13 +4,14 @@
 # outside project (consumer/) then configures against it with find_package(walker), builds, loads
 # the installed hero and poses it; the installed contentc reads the hero and the installed walker
 # finds its content without the build tree.
-#   check_install.sh BUILD_DIR SOURCE_DIR WORK_DIR
+#   check_install.sh BUILD_DIR SOURCE_DIR WORK_DIR CXX_COMPILER [CXX_FLAGS]
 set -euo pipefail
-build=$1 src=$2 work=$3
+build=$1 src=$2 work=$3 compiler=$4 flags=${5:-}
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
-cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1 ||
+  { cat "$work/install.log"; echo "FAIL: cmake --install failed"; exit 1; }
 
 for file in bin/walker bin/contentc share/walker/content/hero.model \
             lib/cmake/walker/walkerConfig.cmake include/engine/animation/animated_model.h; do
@@ -25,8 +26,10 @@ if [[ -e $prefix/include/tools || -e $prefix/include/game ]]; then
 fi
 
 cmake -S "$src/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_BUILD_TYPE=Release >"$work/consumer.log"
-cmake --build "$work/consumer" >>"$work/consumer.log"
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS="$flags" \
+      -DCMAKE_EXE_LINKER_FLAGS="$flags" >"$work/consumer.log" 2>&1 &&
+  cmake --build "$work/consumer" >>"$work/consumer.log" 2>&1 ||
+  { cat "$work/consumer.log"; echo "FAIL: the outside project did not build"; exit 1; }
 # Linking walker::animation must not pull in GL or a window.
 if grep -E -q 'libEGL|libglfw|libGL' "$work/consumer/CMakeFiles/pose_model.dir/link.txt"; then
   echo "FAIL: walker::animation links GL:"; cat "$work/consumer/CMakeFiles/pose_model.dir/link.txt"
