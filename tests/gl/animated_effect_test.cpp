@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "engine/animation/cpu_skinning.h"
+#include "engine/content/palette_limit.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/mesh_buffer.h"
-#include "engine/graphics/palette_limit.h"
 #include "engine/graphics/static_model_effect.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
@@ -77,10 +77,7 @@ engine::Image RenderCpu(engine::GraphicsDevice& device, const engine::ModelData&
   ClearFrame(device);
   effect.Begin(scene.camera, scene.lights);
   effect.SetWorld(glm::mat4(1.0f));
-  engine::LightMaterial material;
-  material.diffuseColor = model.materials[0].diffuseColor;
-  material.specularColor = model.materials[0].specularColor;
-  material.specularPower = model.materials[0].specularPower;
+  const engine::LightMaterial& material = model.materials[0];
   effect.Lighting().SetMaterial(material);
   effect.Lighting().SetTexture(nullptr, glm::vec2(1.0f));
   mesh.Bind();

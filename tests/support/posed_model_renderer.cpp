@@ -6,9 +6,9 @@
 #include "engine/animation/bone_attachment.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/gpu_model.h"
-#include "engine/graphics/posed_model_renderer.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
+#include "tools/inspect/posed_model_renderer.h"
 
 namespace testing_support {
 namespace {
@@ -25,10 +25,10 @@ std::vector<glm::mat4> BindPalette(const engine::ModelData& model) {
 
 engine::Image RenderPosedModel(engine::GraphicsDevice& device, const PoseRequest& request) {
   // The character through the engine's renderer, framed by its own posed bounds.
-  engine::PosedModelRenderer renderer(request.model);
+  inspect::PosedModelRenderer renderer(request.model);
   const engine::Bounds bounds = renderer.Pose(request.clip, request.time);
   device.BeginFrame();
-  renderer.Draw(device.Width(), device.Height(), bounds, engine::PosePictureOptions());
+  renderer.Draw(device.Width(), device.Height(), bounds, inspect::PosePictureOptions());
 
   engine::AnimatedModelEffect& effect = renderer.Effect();
   for (const PropAttachment& attachment : request.props) {
