@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Frame time of the walker demo against crowd size, with culling on and off in the same run, and
-# the window against headless at the same size. Prints one markdown table (docs/frame-rate.md).
+# Frame time of the walker demo against crowd size, with culling and levels of detail each on and
+# off in the same run, and the window against headless at the same size. Prints markdown tables
+# (docs/crowds.md, docs/frame-rate.md).
 #
 # Usage: tools/frame_table.sh [BUILD_DIR]     (default: build)
 #   CROWD_SIZES  crowd sizes to time (default "0 10 100 1000 10000")
-#   FRAMES       frames per run (default 60; the crowd runs stop early for the largest sizes)
-#   ROUNDS       runs per row, alternating culling on and off; the table gives min and median
+#   FRAMES       frames per run (default 60; crowds of N run 6000 / N frames, at least 8)
+#   ROUNDS       runs per cell, the cells of a row alternating; the table gives min and median
 # The hero is spawned facing the crowd (--spawn 0,0,180), so the camera looks along its rows from
 # the first frame. The window rows run under xvfb-run when there is no display, and are left out
 # when neither exists. Each figure is the median frame time (ms) of one run's --stats.
@@ -35,18 +36,25 @@ renderer=$("$walker" --headless --frames 1 --stats "$work/r.json" >/dev/null 2>&
   python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["renderer"]["name"])' "$work/r.json")
 echo "renderer: $renderer; $frames frames per run, $rounds rounds; min / median of the runs' median frame ms"
 echo
-echo "| crowd | culling on | culling off | off / on |"
-echo "|---|---|---|---|"
+echo "| crowd | frames | culling + LOD | culling only | LOD only | neither | neither / both |"
+echo "|---|---|---|---|---|---|---|"
 for n in "${sizes[@]}"; do
-  args=(--headless --frames "$frames" --spawn 0,0,180)
+  # Fewer frames for the large crowds, whose frames take seconds here; at least 8.
+  runFrames=$frames
+  if [[ $n -gt 0 ]]; then
+    runFrames=$((6000 / n)); ((runFrames > frames)) && runFrames=$frames; ((runFrames < 8)) && runFrames=8
+  fi
+  args=(--headless --frames "$runFrames" --spawn 0,0,180)
   [[ $n -gt 0 ]] && args+=(--crowd "$n")
-  on=() off=()
+  both=() cull=() lod=() none=()
   for ((r = 0; r < rounds; ++r)); do
-    on+=("$(median_of_run "${args[@]}")")
-    off+=("$(median_of_run "${args[@]}" --no-cull)")
+    both+=("$(median_of_run "${args[@]}")")
+    cull+=("$(median_of_run "${args[@]}" --no-lod)")
+    lod+=("$(median_of_run "${args[@]}" --no-cull)")
+    none+=("$(median_of_run "${args[@]}" --no-cull --no-lod)")
   done
-  ratio=$(python3 -c 'import sys, statistics as s; a=[float(x) for x in sys.argv[1].split()]; b=[float(x) for x in sys.argv[2].split()]; print("%.2f" % (s.median(b)/s.median(a)))' "${on[*]}" "${off[*]}")
-  echo "| $n | $(summary "${on[@]}") | $(summary "${off[@]}") | $ratio |"
+  ratio=$(python3 -c 'import sys, statistics as s; a=[float(x) for x in sys.argv[1].split()]; b=[float(x) for x in sys.argv[2].split()]; print("%.2f" % (s.median(b)/s.median(a)))' "${both[*]}" "${none[*]}")
+  echo "| $n | $runFrames | $(summary "${both[@]}") | $(summary "${cull[@]}") | $(summary "${lod[@]}") | $(summary "${none[@]}") | $ratio |"
 done
 
 window=()

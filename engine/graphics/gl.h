@@ -45,6 +45,7 @@ std::string GlErrorString();
   X(CHECKFRAMEBUFFERSTATUS, CheckFramebufferStatus)                   \
   X(CLEAR, Clear)                                                     \
   X(CLEARCOLOR, ClearColor)                                           \
+  X(CLIENTWAITSYNC, ClientWaitSync)                                   \
   X(CLEARDEPTH, ClearDepth)                                           \
   X(COLORMASK, ColorMask)                                             \
   X(COMPILESHADER, CompileShader)                                     \
@@ -57,6 +58,7 @@ std::string GlErrorString();
   X(DELETEQUERIES, DeleteQueries)                                     \
   X(DELETERENDERBUFFERS, DeleteRenderbuffers)                         \
   X(DELETESHADER, DeleteShader)                                       \
+  X(DELETESYNC, DeleteSync)                                           \
   X(DELETETEXTURES, DeleteTextures)                                   \
   X(DELETEVERTEXARRAYS, DeleteVertexArrays)                           \
   X(DEPTHFUNC, DepthFunc)                                             \
@@ -72,6 +74,7 @@ std::string GlErrorString();
   X(ENABLE, Enable)                                                   \
   X(ENABLEVERTEXATTRIBARRAY, EnableVertexAttribArray)                 \
   X(ENDQUERY, EndQuery)                                               \
+  X(FENCESYNC, FenceSync)                                             \
   X(FINISH, Finish)                                                   \
   X(FLUSH, Flush)                                                     \
   X(FRAMEBUFFERRENDERBUFFER, FramebufferRenderbuffer)                 \

@@ -21,6 +21,7 @@
 #define glClear engine_glClear
 #define glClearColor engine_glClearColor
 #define glClearDepth engine_glClearDepth
+#define glClientWaitSync engine_glClientWaitSync
 #define glColorMask engine_glColorMask
 #define glCompileShader engine_glCompileShader
 #define glCreateProgram engine_glCreateProgram
@@ -32,6 +33,7 @@
 #define glDeleteQueries engine_glDeleteQueries
 #define glDeleteRenderbuffers engine_glDeleteRenderbuffers
 #define glDeleteShader engine_glDeleteShader
+#define glDeleteSync engine_glDeleteSync
 #define glDeleteTextures engine_glDeleteTextures
 #define glDeleteVertexArrays engine_glDeleteVertexArrays
 #define glDepthFunc engine_glDepthFunc
@@ -47,6 +49,7 @@
 #define glEnable engine_glEnable
 #define glEnableVertexAttribArray engine_glEnableVertexAttribArray
 #define glEndQuery engine_glEndQuery
+#define glFenceSync engine_glFenceSync
 #define glFinish engine_glFinish
 #define glFlush engine_glFlush
 #define glFramebufferRenderbuffer engine_glFramebufferRenderbuffer

@@ -56,9 +56,23 @@ void OffscreenDevice::BeginFrame() {
 }
 
 void OffscreenDevice::Present() {
-  // Waiting here keeps a headless frame's time honest: a software renderer otherwise queues whole
-  // frames and makes a later frame pay for them, so most frames look cheap and a few very costly.
-  glFinish();
+  // At most one frame in flight: this frame is fenced, and the previous one must be finished before
+  // the next begins. A software renderer otherwise queues whole frames and makes a later frame pay
+  // for them, so most frames look cheap and a few very costly; waiting for this very frame instead
+  // would stop the next frame's vertex work (on the calling thread) overlapping this one's pixels.
+  GLsync finished = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  if (inFlight_) {
+    glClientWaitSync(static_cast<GLsync>(inFlight_), GL_SYNC_FLUSH_COMMANDS_BIT, 10'000'000'000ull);
+    glDeleteSync(static_cast<GLsync>(inFlight_));
+  }
+  inFlight_ = finished;
+  glFlush();
+}
+
+void OffscreenDevice::ReleaseTarget() {
+  if (inFlight_) glDeleteSync(static_cast<GLsync>(inFlight_));
+  inFlight_ = nullptr;
+  target_.reset();
 }
 
 void OffscreenDevice::ResizeOffscreen(int width, int height) {

@@ -3,8 +3,8 @@
 // single-sampled or multisampled. Headless devices draw into a single-sampled one instead of a
 // window's default framebuffer; a window on a hardware renderer draws into a multisampled one and
 // resolves it into its back buffer (see GlfwDevice). OffscreenDevice is the GraphicsDevice
-// behaviour the headless backends share: frames go to the target, and Present waits for the
-// frame to be finished, so that frame times count the rendering and not only its submission.
+// behaviour the headless backends share: frames go to the target, and Present keeps at most one
+// frame in flight, so that frame times count the rendering and not only its submission.
 
 #include <memory>
 
@@ -47,12 +47,13 @@ class OffscreenDevice : public GraphicsDevice {
 
  protected:
   using GraphicsDevice::GraphicsDevice;
-  // Backends release the target while their context is still current.
-  void ReleaseTarget() { target_.reset(); }
+  // Backends release the target (and the last frame's fence) while their context is current.
+  void ReleaseTarget();
   unsigned ReadFramebuffer() const override { return target_->Framebuffer(); }
 
  private:
   std::unique_ptr<OffscreenTarget> target_;
+  void* inFlight_ = nullptr;  // the previous frame's fence (a GLsync)
 };
 
 }  // namespace engine
