@@ -404,9 +404,11 @@ void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::ma
   effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
   effect.Apply();
   effect.Lighting().SetLights(lights_, camera.position);
-  const std::vector<glm::mat4>& palette =
-      debugView_ == DebugView::kBindPose ? bindPosePalette_ : model.BonesAnimation();
-  effect.SetBonePalette(palette.data(), palette.size());
+  if (debugView_ == DebugView::kBindPose) {
+    effect.SetBonePalette(bindPosePalette_.data(), bindPosePalette_.size());
+  } else {
+    effect.SetBonePaletteRows(engine::RowsOf(model.AffinePalette().data()), model.BoneCount());
+  }
   gpuModel_->Draw(effect);
 }
 
@@ -532,8 +534,8 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const engine::Camera lightCamera = LightCamera();
   const glm::mat4 lightViewProjection = lightCamera.Projection() * lightCamera.View();
   if (crowd_) {
-    crowdEffect_->SetInstances(crowd_->Palettes(), crowd_->BoneCount(), crowd_->Worlds(),
-                               crowd_->Count());
+    crowdEffect_->SetInstances(engine::RowsOf(crowd_->Palettes()), crowd_->BoneCount(),
+                               crowd_->Worlds(), crowd_->Count());
   }
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);

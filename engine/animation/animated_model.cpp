@@ -30,6 +30,12 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   bonesAbsolute_.assign(count, glm::mat4(1.0f));
   bonesAnimation_.assign(count, glm::mat4(1.0f));
   bonesTransform_.assign(count, glm::mat4(1.0f));
+  absolute_.assign(count, AffineIdentity());
+  palette_.assign(count, AffineIdentity());
+  custom_.assign(count, AffineIdentity());
+  local_.assign(count, AffineIdentity());
+  inverseBind_.resize(count);
+  for (size_t i = 0; i < count; ++i) inverseBind_[i] = ToAffine(skeleton_->bonesInverseBindPose[i]);
   anyCustomTransform_ = false;
   pose_.assign(skeleton_->bonesBindPose.begin(), skeleton_->bonesBindPose.end());
   scratchPose_ = pose_;
@@ -166,6 +172,7 @@ float AnimatedModel::FadeWeight() const {
 void AnimatedModel::SetBoneTransform(int bone, const glm::mat4& transform) {
   if (bone < 0 || static_cast<size_t>(bone) >= bonesTransform_.size()) return;
   bonesTransform_[bone] = transform;
+  custom_[bone] = ToAffine(transform);
   if (transform != glm::mat4(1.0f)) anyCustomTransform_ = true;
 }
 
@@ -175,8 +182,33 @@ glm::mat4 AnimatedModel::CustomBoneTransform(int bone) const {
 }
 
 glm::mat4 AnimatedModel::BoneAbsolute(int bone) const {
-  if (bone < 0 || static_cast<size_t>(bone) >= bonesAbsolute_.size()) return glm::mat4(1.0f);
-  return bonesAbsolute_[bone];
+  if (bone < 0 || static_cast<size_t>(bone) >= absolute_.size()) return glm::mat4(1.0f);
+  return ToMat4(absolute_[bone]);
+}
+
+const std::vector<glm::mat4>& AnimatedModel::Bones() const {
+  if (!bonesFresh_) {
+    PoseToMatrices(pose_.data(), anyCustomTransform_ ? bonesTransform_.data() : nullptr,
+                   bones_.size(), bones_.data());
+    bonesFresh_ = true;
+  }
+  return bones_;
+}
+
+const std::vector<glm::mat4>& AnimatedModel::BonesAbsolute() const {
+  if (!bonesAbsoluteFresh_) {
+    ToMat4(absolute_.data(), absolute_.size(), bonesAbsolute_.data());
+    bonesAbsoluteFresh_ = true;
+  }
+  return bonesAbsolute_;
+}
+
+const std::vector<glm::mat4>& AnimatedModel::BonesAnimation() const {
+  if (!bonesAnimationFresh_) {
+    ToMat4(palette_.data(), palette_.size(), bonesAnimation_.data());
+    bonesAnimationFresh_ = true;
+  }
+  return bonesAnimation_;
 }
 
 void AnimatedModel::Update(const GameTime& time) {
@@ -199,16 +231,21 @@ void AnimatedModel::Update(const GameTime& time) {
 
 void AnimatedModel::UpdateAnimation() {
   if (!skeleton_) return;
+  const size_t count = palette_.size();
   if (sampler_ == SamplerKind::kReference) {
     SampleReference();
+    for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
+    LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
+                   count, absolute_.data(), palette_.data());
+    bonesFresh_ = true;
   } else {
     SampleInterpolated();
+    PoseToPalette(pose_.data(), anyCustomTransform_ ? custom_.data() : nullptr,
+                  skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(), count,
+                  absolute_.data(), palette_.data());
+    bonesFresh_ = false;
   }
-  const size_t count = bones_.size();
-  LocalToAbsolute(skeleton_->bonesParent.data(), bones_.data(), count, parent_,
-                  bonesAbsolute_.data());
-  ComputePalette(bonesAbsolute_.data(), skeleton_->bonesInverseBindPose.data(), count,
-                 bonesAnimation_.data());
+  bonesAbsoluteFresh_ = bonesAnimationFresh_ = false;
 }
 
 void AnimatedModel::SampleInterpolated() {
@@ -232,8 +269,6 @@ void AnimatedModel::SampleInterpolated() {
     BlendPoses(pose_.data(), scratchPose_.data(), layerMask_.data(), layerWeight_, count,
                pose_.data());
   }
-  PoseToMatrices(pose_.data(), anyCustomTransform_ ? bonesTransform_.data() : nullptr, count,
-                 bones_.data());
 }
 
 void AnimatedModel::SampleReference() {

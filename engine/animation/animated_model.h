@@ -3,10 +3,14 @@
 // and interpolating.
 //
 // Each Update advances the playing clips by the elapsed game time times the speed, then
-// UpdateAnimation() rebuilds three arrays, indexed by bone in depth-first order:
-//   bones          local matrices: the sampled pose times the custom transform of each bone;
-//   bonesAbsolute  model-space matrices: absolute[parent] * bones, roots under the parent matrix;
-//   bonesAnimation the skinning palette: bonesAbsolute * inverse bind pose.
+// UpdateAnimation() samples the pose and runs one pass over the bones in depth-first order
+// (PoseToPalette, pose.h) that yields, as 3x4 affine matrices (affine_transform.h):
+//   local          the sampled pose times the custom transform of each bone (not kept);
+//   absolute       model-space matrices: absolute[parent] * local, roots under the parent matrix;
+//   palette        the skinning palette: absolute * inverse bind pose, in the shaders' row layout.
+// The chapter's 4x4 arrays, Bones(), BonesAbsolute() and BonesAnimation(), are built from these on
+// demand, at the first call after an update, so an update that nobody reads them after does not
+// pay for them; they are not for threads that read one model at once.
 // bonesTransform holds a custom matrix per bone (identity by default), applied in the bone's own
 // frame on top of the animation: bones[i] = sampled[i] * bonesTransform[i].
 //
@@ -23,6 +27,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_state.h"
 #include "engine/animation/reference_sampler.h"
 #include "engine/animation/track_sampler.h"
@@ -95,7 +100,10 @@ class AnimatedModel : public DrawableGameComponent {
   SamplerKind Sampler() const { return sampler_; }
 
   // The matrix the skeleton's roots hang from (identity by default).
-  void SetParent(const glm::mat4& parent) { parent_ = parent; }
+  void SetParent(const glm::mat4& parent) {
+    parent_ = parent;
+    parentAffine_ = ToAffine(parent);
+  }
   const glm::mat4& Parent() const { return parent_; }
 
   // Custom transform of one bone, applied in the bone's own frame on top of the animation.
@@ -105,10 +113,14 @@ class AnimatedModel : public DrawableGameComponent {
   // Model-space transform of a bone after the last UpdateAnimation (identity out of range).
   glm::mat4 BoneAbsolute(int bone) const;
 
-  const std::vector<glm::mat4>& Bones() const { return bones_; }
-  const std::vector<glm::mat4>& BonesAbsolute() const { return bonesAbsolute_; }
-  const std::vector<glm::mat4>& BonesAnimation() const { return bonesAnimation_; }
+  // The 4x4 forms, built on demand (see above).
+  const std::vector<glm::mat4>& Bones() const;
+  const std::vector<glm::mat4>& BonesAbsolute() const;
+  const std::vector<glm::mat4>& BonesAnimation() const;
   const std::vector<glm::mat4>& BonesTransform() const { return bonesTransform_; }
+  // What the update computes: model-space matrices and the palette, BoneCount() each.
+  const std::vector<AffineTransform>& AffineAbsolute() const { return absolute_; }
+  const std::vector<AffineTransform>& AffinePalette() const { return palette_; }
 
   // Advances time, then calls UpdateAnimation().
   void Update(const GameTime& time) override;
@@ -125,12 +137,22 @@ class AnimatedModel : public DrawableGameComponent {
   const AnimatedModelData* skeleton_ = nullptr;
   std::unordered_map<std::string, int> boneIndexByName_;
 
-  std::vector<glm::mat4> bones_;
-  std::vector<glm::mat4> bonesAbsolute_;
-  std::vector<glm::mat4> bonesAnimation_;
+  std::vector<AffineTransform> absolute_;
+  std::vector<AffineTransform> palette_;
+  std::vector<AffineTransform> inverseBind_;  // the skeleton's, in 3x4 form
+  std::vector<AffineTransform> custom_;       // bonesTransform_ in 3x4 form
+  std::vector<AffineTransform> local_;        // the reference sampler's local matrices
   std::vector<glm::mat4> bonesTransform_;
   bool anyCustomTransform_ = false;
   glm::mat4 parent_{1.0f};
+  AffineTransform parentAffine_ = AffineIdentity();
+
+  // The 4x4 forms and whether each is up to date with the last update. The reference sampler
+  // writes the local matrices (bones_) itself.
+  mutable std::vector<glm::mat4> bones_;
+  mutable std::vector<glm::mat4> bonesAbsolute_;
+  mutable std::vector<glm::mat4> bonesAnimation_;
+  mutable bool bonesFresh_ = false, bonesAbsoluteFresh_ = false, bonesAnimationFresh_ = false;
 
   std::vector<BoneTransform> pose_;
   std::vector<BoneTransform> scratchPose_;

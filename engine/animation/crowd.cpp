@@ -28,9 +28,11 @@ Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
   instances_.reserve(capacity);
   palettes_.reserve(capacity * boneCount_);
   worlds_.reserve(capacity);
+  inverseBind_.resize(boneCount_);
+  for (size_t i = 0; i < boneCount_; ++i)
+    inverseBind_[i] = ToAffine(model_->skeleton.bonesInverseBindPose[i]);
   scratch_.resize(1);
   scratch_[0].pose.resize(boneCount_);
-  scratch_[0].local.resize(boneCount_);
   scratch_[0].absolute.resize(boneCount_);
 }
 
@@ -38,7 +40,7 @@ size_t Crowd::Add(int clip, float time, float speed, const glm::mat4& world, boo
   const size_t index = instances_.size();
   instances_.emplace_back();
   instances_.back().sampler.Reserve(maxTracks_);
-  palettes_.resize(palettes_.size() + boneCount_, glm::mat4(1.0f));
+  palettes_.resize(palettes_.size() + boneCount_, AffineIdentity());
   worlds_.push_back(world);
   Play(index, clip, time, loop);
   instances_.back().clip.speed = speed;
@@ -69,11 +71,9 @@ void Crowd::PoseInstance(size_t instance, Scratch& scratch) {
   std::copy(skeleton.bonesBindPose.begin(), skeleton.bonesBindPose.end(), scratch.pose.begin());
   if (target.clip.Active())
     target.sampler.Sample(target.clip.time, scratch.pose.data(), boneCount_);
-  PoseToMatrices(scratch.pose.data(), nullptr, boneCount_, scratch.local.data());
-  LocalToAbsolute(skeleton.bonesParent.data(), scratch.local.data(), boneCount_, glm::mat4(1.0f),
-                  scratch.absolute.data());
-  ComputePalette(scratch.absolute.data(), skeleton.bonesInverseBindPose.data(), boneCount_,
-                 palettes_.data() + instance * boneCount_);
+  PoseToPalette(scratch.pose.data(), nullptr, skeleton.bonesParent.data(), AffineIdentity(),
+                inverseBind_.data(), boneCount_, scratch.absolute.data(),
+                palettes_.data() + instance * boneCount_);
 }
 
 void Crowd::UpdateChunk(void* self, size_t begin, size_t end, int thread) {
@@ -92,7 +92,6 @@ void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
     scratch_.resize(threads);
     for (Scratch& scratch : scratch_) {
       scratch.pose.resize(boneCount_);
-      scratch.local.resize(boneCount_);
       scratch.absolute.resize(boneCount_);
     }
   }
@@ -104,8 +103,8 @@ void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
 }
 
 size_t Crowd::BytesPerInstance() const {
-  return sizeof(CrowdInstance) + maxTracks_ * sizeof(uint32_t) + boneCount_ * sizeof(glm::mat4) +
-         sizeof(glm::mat4);
+  return sizeof(CrowdInstance) + maxTracks_ * sizeof(uint32_t) +
+         boneCount_ * sizeof(AffineTransform) + sizeof(glm::mat4);
 }
 
 }  // namespace engine

@@ -6,15 +6,16 @@
 //   CrowdInstance  the playing clip's ClipState (clip, time, duration, speed, loop, pause) and a
 //                  TrackSampler whose key cursors (4 bytes per track) are sized for the model's
 //                  largest clip when the instance is added, so changing clips never allocates;
-//   palette        BoneCount() matrices in one contiguous array for the whole crowd: instance i's
-//                  palette starts at Palettes() + i * BoneCount();
+//   palette        BoneCount() 3x4 matrices (affine_transform.h, the rows the shaders read) in one
+//                  contiguous array for the whole crowd: instance i's palette starts at
+//                  Palettes() + i * BoneCount();
 //   world          one matrix per instance, in a second contiguous array.
 // Both arrays are laid out as the instanced effect uploads them. BytesPerInstance() adds it up
-// (robot.glb: see docs/crowds.md). The TRS pose and the local and absolute matrices an update
-// needs are scratch that belongs to each updating thread, not to each instance.
+// (robot.glb: see docs/crowds.md). The TRS pose and the absolute matrices an update needs are
+// scratch that belongs to each updating thread, not to each instance.
 //
 // Update() advances every clip by elapsed * speed and re-poses every instance with the runtime's
-// own jobs (TrackSampler, PoseToMatrices, LocalToAbsolute, ComputePalette), spread over a
+// own jobs (TrackSampler, then PoseToPalette's one pass), spread over a
 // CrowdWorkers pool in chunks of instances. An instance's result depends only on its own state,
 // so any thread count gives the same bits. Palettes exclude the world matrix (the effect applies
 // it). Add() and the first Update() with a larger pool allocate; later updates never do.
@@ -25,6 +26,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_state.h"
 #include "engine/animation/crowd_workers.h"
 #include "engine/animation/track_sampler.h"
@@ -62,8 +64,8 @@ class Crowd {
   // one thread) runs on the calling thread.
   void Update(float elapsedSeconds, CrowdWorkers* workers = nullptr);
 
-  const glm::mat4* Palettes() const { return palettes_.data(); }
-  const glm::mat4* Palette(size_t instance) const {
+  const AffineTransform* Palettes() const { return palettes_.data(); }
+  const AffineTransform* Palette(size_t instance) const {
     return palettes_.data() + instance * boneCount_;
   }
   const glm::mat4* Worlds() const { return worlds_.data(); }
@@ -75,8 +77,7 @@ class Crowd {
  private:
   struct Scratch {
     std::vector<BoneTransform> pose;
-    std::vector<glm::mat4> local;
-    std::vector<glm::mat4> absolute;
+    std::vector<AffineTransform> absolute;
   };
   static void UpdateChunk(void* self, size_t begin, size_t end, int thread);
   void PoseInstance(size_t instance, Scratch& scratch);
@@ -85,7 +86,8 @@ class Crowd {
   size_t boneCount_ = 0;
   size_t maxTracks_ = 0;
   std::vector<CrowdInstance> instances_;
-  std::vector<glm::mat4> palettes_;
+  std::vector<AffineTransform> inverseBind_;  // the skeleton's, in 3x4 form
+  std::vector<AffineTransform> palettes_;
   std::vector<glm::mat4> worlds_;
   std::vector<Scratch> scratch_;  // one per thread of the largest pool seen
   float elapsed_ = 0.0f;          // the current Update's step, read by the chunk jobs

@@ -39,4 +39,30 @@ void PoseToMatrices(const BoneTransform* pose, const glm::mat4* custom, size_t c
   for (size_t i = 0; i < count; ++i) local[i] = pose[i].ToMatrix() * custom[i];
 }
 
+void ToMat4(const AffineTransform* affine, size_t count, glm::mat4* out) {
+  for (size_t i = 0; i < count; ++i) out[i] = ToMat4(affine[i]);
+}
+
+void PoseToPalette(const BoneTransform* pose, const AffineTransform* custom, const int32_t* parents,
+                   const AffineTransform& parentMatrix, const AffineTransform* inverseBind,
+                   size_t count, AffineTransform* absolute, AffineTransform* palette) {
+  for (size_t i = 0; i < count; ++i) {
+    AffineTransform local = ToAffine(pose[i]);
+    if (custom != nullptr) Multiply(local, custom[i], &local);
+    const int32_t parent = parents[i];
+    Multiply(parent < 0 ? parentMatrix : absolute[parent], local, &absolute[i]);
+    Multiply(absolute[i], inverseBind[i], &palette[i]);
+  }
+}
+
+void LocalToPalette(const AffineTransform* local, const int32_t* parents,
+                    const AffineTransform& parentMatrix, const AffineTransform* inverseBind,
+                    size_t count, AffineTransform* absolute, AffineTransform* palette) {
+  for (size_t i = 0; i < count; ++i) {
+    const int32_t parent = parents[i];
+    Multiply(parent < 0 ? parentMatrix : absolute[parent], local[i], &absolute[i]);
+    Multiply(absolute[i], inverseBind[i], &palette[i]);
+  }
+}
+
 }  // namespace engine

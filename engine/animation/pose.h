@@ -2,6 +2,11 @@
 // Pose jobs: local bone matrices to model-space (absolute) matrices, and absolute matrices to the
 // skinning palette.
 //
+// The runtime's update uses the 3x4 form (affine_transform.h) in one pass per bone: TRS to local,
+// the custom transform, parent times local, absolute times inverse bind, so each local and absolute
+// matrix is used while it is in registers and the palette comes out as the rows the shaders read.
+// The 4x4 jobs below compute the same products for set-up code and as the tests' reference.
+//
 // Inputs and outputs are flat arrays indexed by bone, in the skeleton's depth-first order, so each
 // job is one forward loop: absolute[i] = absolute[parent[i]] * local[i] (roots use the parent
 // matrix instead), then palette[i] = absolute[i] * inverseBind[i]. Products are in GLM's
@@ -14,6 +19,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/content/bone_transform.h"
 
 namespace engine {
@@ -34,5 +40,17 @@ void ComputePalette(const glm::mat4* absolute, const glm::mat4* inverseBind, siz
 // animated transform (see docs/animation.md). custom may be null for none.
 void PoseToMatrices(const BoneTransform* pose, const glm::mat4* custom, size_t count,
                     glm::mat4* local);
+
+// The one pass: for each bone, local = ToAffine(pose[i]) * custom[i] (custom may be null for none),
+// absolute[i] = (parents[i] < 0 ? parentMatrix : absolute[parents[i]]) * local and
+// palette[i] = absolute[i] * inverseBind[i].
+void PoseToPalette(const BoneTransform* pose, const AffineTransform* custom, const int32_t* parents,
+                   const AffineTransform& parentMatrix, const AffineTransform* inverseBind,
+                   size_t count, AffineTransform* absolute, AffineTransform* palette);
+
+// The same pass from local matrices that are already built (the reference sampler's).
+void LocalToPalette(const AffineTransform* local, const int32_t* parents,
+                    const AffineTransform& parentMatrix, const AffineTransform* inverseBind,
+                    size_t count, AffineTransform* absolute, AffineTransform* palette);
 
 }  // namespace engine

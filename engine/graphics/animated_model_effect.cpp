@@ -79,9 +79,16 @@ void AnimatedModelEffect::SetBonePalette(const glm::mat4* palette, size_t count)
                             std::to_string(kMaxPaletteBones) + "-bone limit");
   }
   ToAffineRows(palette, count, paletteRows_.data());
+  SetBonePaletteRows(paletteRows_.data(), count);
+}
+
+void AnimatedModelEffect::SetBonePaletteRows(const glm::vec4* rows, size_t count) {
+  if (count > static_cast<size_t>(kMaxPaletteBones)) {
+    throw std::length_error("bone palette of " + std::to_string(count) + " matrices exceeds the " +
+                            std::to_string(kMaxPaletteBones) + "-bone limit");
+  }
   glBindBuffer(GL_TEXTURE_BUFFER, paletteBuffer_);
-  glBufferSubData(GL_TEXTURE_BUFFER, 0, sizeof(glm::vec4) * kAffineRowsPerMatrix * count,
-                  paletteRows_.data());
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, sizeof(glm::vec4) * kAffineRowsPerMatrix * count, rows);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
   ++paletteUploads_;
 }

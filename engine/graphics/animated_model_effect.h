@@ -33,6 +33,9 @@ class AnimatedModelEffect {
   // Uploads `count` palette matrices (count <= kMaxPaletteBones; more is a programming error and
   // throws). They must be affine: the last row is not uploaded. Call once per model draw.
   void SetBonePalette(const glm::mat4* palette, size_t count);
+  // The same from a palette already in affine rows (kAffineRowsPerMatrix per matrix, as
+  // AnimatedModel::AffinePalette() holds it), uploaded as it is.
+  void SetBonePaletteRows(const glm::vec4* rows, size_t count);
   // -1 turns the weight heatmap off; otherwise pixels show how much `bone` moves them.
   void SetDebugBone(int bone);
 

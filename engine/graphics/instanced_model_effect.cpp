@@ -126,15 +126,12 @@ void InstancedModelEffect::Upload(unsigned buffer, size_t* capacity, const void*
 void InstancedModelEffect::UploadBatch(size_t first, size_t batch) {
   const size_t matrices = batch * bonesPerInstanceValue_;
   // Grows only for a batch larger than any before; resize keeps the old storage otherwise.
-  if (paletteRows_.size() < kAffineRowsPerMatrix * matrices) {
-    paletteRows_.resize(kAffineRowsPerMatrix * matrices);
-  }
   if (worldRows_.size() < kAffineRowsPerMatrix * batch) {
     worldRows_.resize(kAffineRowsPerMatrix * batch);
   }
-  ToAffineRows(palettes_ + first * bonesPerInstanceValue_, matrices, paletteRows_.data());
   ToAffineRows(worlds_ + first, batch, worldRows_.data());
-  Upload(paletteBuffer_, &paletteCapacity_, paletteRows_.data(),
+  Upload(paletteBuffer_, &paletteCapacity_,
+         paletteRows_ + kAffineRowsPerMatrix * first * bonesPerInstanceValue_,
          sizeof(glm::vec4) * kAffineRowsPerMatrix * matrices);
   Upload(worldBuffer_, &worldCapacity_, worldRows_.data(),
          sizeof(glm::vec4) * kAffineRowsPerMatrix * batch);
@@ -149,14 +146,14 @@ void InstancedModelEffect::BindBuffers() {
   glActiveTexture(GL_TEXTURE0);
 }
 
-void InstancedModelEffect::SetInstances(const glm::mat4* palettes, size_t bonesPerInstance,
+void InstancedModelEffect::SetInstances(const glm::vec4* paletteRows, size_t bonesPerInstance,
                                         const glm::mat4* worlds, size_t count) {
   if (bonesPerInstance > static_cast<size_t>(kMaxPaletteBones)) {
     throw std::length_error("instanced palette of " + std::to_string(bonesPerInstance) +
                             " bones exceeds the " + std::to_string(kMaxPaletteBones) +
                             "-bone limit");
   }
-  palettes_ = palettes;
+  paletteRows_ = paletteRows;
   worlds_ = worlds;
   bonesPerInstanceValue_ = bonesPerInstance;
   count_ = count;
@@ -191,10 +188,10 @@ void InstancedModelEffect::Draw(const GpuModel& model) {
   }
 }
 
-void InstancedModelEffect::DrawInstances(const GpuModel& model, const glm::mat4* palettes,
+void InstancedModelEffect::DrawInstances(const GpuModel& model, const glm::vec4* paletteRows,
                                          size_t bonesPerInstance, const glm::mat4* worlds,
                                          size_t count) {
-  SetInstances(palettes, bonesPerInstance, worlds, count);
+  SetInstances(paletteRows, bonesPerInstance, worlds, count);
   Draw(model);
 }
 

@@ -5,9 +5,10 @@
 // Per frame, SetInstances() uploads the crowd's palettes (instance i's bonesPerInstance matrices
 // follow instance i - 1's) into one texture buffer and the world matrices into a second, each
 // once, by orphaning the buffer and writing it whole, so the GPU never waits on last frame's data.
-// Both go up as affine rows (affine_rows.h, three RGBA32F texels per matrix), converted into
-// staging arrays that only grow when a batch is larger than any before, so a steady crowd
-// allocates nothing per frame.
+// Both go up as affine rows (affine_rows.h, three RGBA32F texels per matrix): the palettes come
+// in that layout already and are uploaded as they are; the worlds are converted into a staging
+// array that only grows when a batch is larger than any before, so a steady crowd allocates
+// nothing per frame.
 // The vertex stage (shaders/animated_model_instanced.vert) finds its character's palette and world
 // matrix through gl_InstanceID; the pixel stage is the single-character effect's
 // animated_model.frag, so both paths light alike. The vertex stage is compiled once per skin
@@ -52,18 +53,19 @@ class InstancedModelEffect {
   // Sets the lights and the eye on every variant's program.
   void SetLights(const SceneLights& lights, const glm::vec3& eyePosition);
 
-  // Takes this frame's instances: palettes holds count * bonesPerInstance matrices, worlds count
-  // matrices, all affine (their last rows are not uploaded); both must stay valid until the frame's
-  // last Draw(). Uploads them once, now, when they
+  // Takes this frame's instances: paletteRows holds count * bonesPerInstance matrices as affine
+  // rows (kAffineRowsPerMatrix rows each, as Crowd::Palettes() writes them), worlds count affine
+  // matrices (their last rows are not uploaded); both must stay valid until the frame's last
+  // Draw(). Uploads them once, now, when they
   // fit one batch (otherwise each Draw() uploads batch by batch). Throws std::length_error when
   // bonesPerInstance exceeds kMaxPaletteBones.
-  void SetInstances(const glm::mat4* palettes, size_t bonesPerInstance, const glm::mat4* worlds,
+  void SetInstances(const glm::vec4* paletteRows, size_t bonesPerInstance, const glm::mat4* worlds,
                     size_t count);
   // Draws every instance of `model`, one instanced draw per part (per batch). Several passes of a
   // frame (a shadow pass, the main pass) reuse one upload.
   void Draw(const GpuModel& model);
   // SetInstances() then Draw().
-  void DrawInstances(const GpuModel& model, const glm::mat4* palettes, size_t bonesPerInstance,
+  void DrawInstances(const GpuModel& model, const glm::vec4* paletteRows, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
 
   size_t DrawCalls() const { return drawCalls_; }  // instanced draws issued so far, for tests
@@ -91,10 +93,10 @@ class InstancedModelEffect {
   unsigned worldBuffer_ = 0, worldTexture_ = 0;
   size_t paletteCapacity_ = 0, worldCapacity_ = 0;  // bytes
   size_t maxTexels_ = 0;
-  std::vector<glm::vec4> paletteRows_, worldRows_;  // staging for the affine-row uploads
+  std::vector<glm::vec4> worldRows_;  // staging for the worlds' affine-row upload
   glm::mat4 viewMatrix_{1.0f}, projectionMatrix_{1.0f};
   bool cameraDirty_ = true;
-  const glm::mat4* palettes_ = nullptr;
+  const glm::vec4* paletteRows_ = nullptr;
   const glm::mat4* worlds_ = nullptr;
   size_t bonesPerInstanceValue_ = 0, count_ = 0;
   bool uploaded_ = false;  // the whole frame is in the buffers

@@ -46,11 +46,10 @@ void PosedModelRenderer::Draw(int width, int height, const Bounds& framing,
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  const std::vector<glm::mat4>& palette = character_.BonesAnimation();
   effect_.SetView(camera_.View());
   effect_.SetProjection(camera_.Projection());
   effect_.SetWorld(glm::mat4(1.0f));
-  effect_.SetBonePalette(palette.data(), palette.size());
+  effect_.SetBonePaletteRows(RowsOf(character_.AffinePalette().data()), character_.BoneCount());
   effect_.SetDebugBone(options.heatmapBone);
   effect_.Apply();
   effect_.Lighting().SetLights(lights, camera_.position);

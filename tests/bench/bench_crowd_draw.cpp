@@ -133,8 +133,8 @@ void DrawInstanced(engine::InstancedModelEffect& effect, const Bench& bench, con
   effect.Apply();
   effect.SetLights(scene.lights, scene.camera.position);
   const engine::Crowd& crowd = *scene.crowd;
-  effect.DrawInstances(*bench.gpu, crowd.Palettes(), crowd.BoneCount(), crowd.Worlds(),
-                       crowd.Count());
+  effect.DrawInstances(*bench.gpu, engine::RowsOf(crowd.Palettes()), crowd.BoneCount(),
+                       crowd.Worlds(), crowd.Count());
 }
 
 void DrawEach(engine::AnimatedModelEffect& effect, const Bench& bench, const Scene& scene) {
@@ -143,7 +143,7 @@ void DrawEach(engine::AnimatedModelEffect& effect, const Bench& bench, const Sce
   const engine::Crowd& crowd = *scene.crowd;
   for (size_t i = 0; i < crowd.Count(); ++i) {
     effect.SetWorld(crowd.World(i));
-    effect.SetBonePalette(crowd.Palette(i), crowd.BoneCount());
+    effect.SetBonePaletteRows(engine::RowsOf(crowd.Palette(i)), crowd.BoneCount());
     effect.Apply();
     if (i == 0) effect.Lighting().SetLights(scene.lights, scene.camera.position);
     bench.gpu->Draw(effect);

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/animation/crowd.h"
+#include "engine/graphics/affine_rows.h"
 #include "engine/graphics/animated_model_effect.h"
 #include "engine/graphics/camera.h"
 #include "engine/graphics/gl.h"
@@ -73,7 +74,9 @@ engine::Image DrawInstanced(
   effect.SetProjection(frame.camera.Projection());
   effect.Apply();
   effect.SetLights(frame.lights, frame.camera.position);
-  effect.DrawInstances(gpu, frame.palettes.data(), frame.bones, frame.worlds.data(),
+  std::vector<glm::vec4> paletteRows(engine::kAffineRowsPerMatrix * frame.palettes.size());
+  engine::ToAffineRows(frame.palettes.data(), frame.palettes.size(), paletteRows.data());
+  effect.DrawInstances(gpu, paletteRows.data(), frame.bones, frame.worlds.data(),
                        frame.worlds.size());
   *drawCalls = effect.DrawCalls();
   EXPECT_EQ(effect.Uploads(), 1u);
@@ -175,7 +178,8 @@ TEST_P(CrowdInstanced, RobotCrowdMatchesOneDrawPerCharacter) {
   CrowdFrame frame;
   frame.model = model.get();
   frame.bones = crowd.BoneCount();
-  frame.palettes.assign(crowd.Palettes(), crowd.Palettes() + crowd.Count() * crowd.BoneCount());
+  frame.palettes.resize(crowd.Count() * crowd.BoneCount());
+  engine::ToMat4(crowd.Palettes(), frame.palettes.size(), frame.palettes.data());
   frame.worlds.assign(crowd.Worlds(), crowd.Worlds() + crowd.Count());
   {
     auto device = MakeDevice();
@@ -211,9 +215,9 @@ TEST_P(CrowdInstanced, TwoPassesShareOneUpload) {
   const auto model = testing_support::MakeChainTube(4, 0.1f, 0.05f, glm::vec4(1.0f));
   engine::GpuModel gpu(model, "chain");
   engine::InstancedModelEffect effect;
-  const std::vector<glm::mat4> palettes(3 * 4, glm::mat4(1.0f));
+  const std::vector<engine::AffineTransform> palettes(3 * 4, engine::AffineIdentity());
   const std::vector<glm::mat4> worlds(3, glm::mat4(1.0f));
-  effect.SetInstances(palettes.data(), 4, worlds.data(), worlds.size());
+  effect.SetInstances(engine::RowsOf(palettes.data()), 4, worlds.data(), worlds.size());
   effect.Apply();
   effect.Draw(gpu);
   effect.Draw(gpu);

@@ -126,7 +126,8 @@ TEST(AnimationAllocation, CrowdUpdateAllocatesNothing) {
   for (int i = 0; i < 500; ++i) crowd.Add(i % 4, 0.01f * i, 1.0f + 0.001f * i, glm::mat4(1.0f));
   engine::CrowdWorkers workers(2);
   crowd.Update(1.0f / 60.0f, &workers);
-  const glm::mat4 before = crowd.Palette(4)[1];  // instance 4 plays "bend", which turns bone 1
+  const glm::mat4 before =
+      engine::ToMat4(crowd.Palette(4)[1]);  // instance 4 plays "bend", which turns bone 1
 
   AllocationCounter counter;
   for (int frame = 0; frame < 100; ++frame) {
@@ -134,7 +135,8 @@ TEST(AnimationAllocation, CrowdUpdateAllocatesNothing) {
     if (frame == 50) crowd.Play(7, 2, 0.2f);  // a clip change rebinds cursors in place
   }
   EXPECT_EQ(counter.Count(), 0);
-  EXPECT_GT(rig::MaxDifference(before, crowd.Palette(4)[1]), 1e-3f);  // it did animate
+  EXPECT_GT(rig::MaxDifference(before, engine::ToMat4(crowd.Palette(4)[1])),
+            1e-3f);  // it did animate
 }
 
 }  // namespace

@@ -25,8 +25,8 @@
 namespace {
 
 bool SamePalette(const engine::Crowd& crowd, size_t a, size_t b) {
-  return std::memcmp(crowd.Palette(a), crowd.Palette(b), sizeof(glm::mat4) * crowd.BoneCount()) ==
-         0;
+  return std::memcmp(crowd.Palette(a), crowd.Palette(b),
+                     sizeof(engine::AffineTransform) * crowd.BoneCount()) == 0;
 }
 
 glm::mat4 At(float x) {
@@ -60,10 +60,13 @@ TEST(Crowd, SameTimeGivesSamePaletteDifferentTimesDiffer) {
   EXPECT_NE(crowd.World(a), crowd.World(b));
 
   // Moving one instance to another clip leaves the others alone.
-  std::vector<glm::mat4> before(crowd.Palette(b), crowd.Palette(b) + crowd.BoneCount());
+  std::vector<engine::AffineTransform> before(crowd.Palette(b),
+                                              crowd.Palette(b) + crowd.BoneCount());
   ASSERT_TRUE(crowd.Play(a, 2, 0.3f));
   crowd.Update(0.0f);
-  EXPECT_EQ(std::memcmp(before.data(), crowd.Palette(b), sizeof(glm::mat4) * before.size()), 0);
+  EXPECT_EQ(
+      std::memcmp(before.data(), crowd.Palette(b), sizeof(engine::AffineTransform) * before.size()),
+      0);
   EXPECT_FALSE(SamePalette(crowd, a, b));
 }
 
@@ -81,14 +84,16 @@ TEST(Crowd, PosesExactlyLikeAnimatedModel) {
       const auto& expected = model.BonesAnimation();
       ASSERT_EQ(expected.size(), crowd.BoneCount());
       for (size_t bone = 0; bone < expected.size(); ++bone) {
-        EXPECT_EQ(crowd.Palette(i)[bone], expected[bone]) << "clip " << clip << " time " << time;
+        EXPECT_EQ(engine::ToMat4(crowd.Palette(i)[bone]), expected[bone])
+            << "clip " << clip << " time " << time;
       }
     }
   }
   // An instance with no clip shows the bind pose: every palette matrix is identity.
   const size_t bind = crowd.Add(-1, 0.0f, 1.0f, glm::mat4(1.0f));
   for (size_t bone = 0; bone < crowd.BoneCount(); ++bone) {
-    EXPECT_LT(rig::MaxDifference(crowd.Palette(bind)[bone], glm::mat4(1.0f)), 1e-5f);
+    EXPECT_LT(rig::MaxDifference(engine::ToMat4(crowd.Palette(bind)[bone]), glm::mat4(1.0f)),
+              1e-5f);
   }
 }
 
@@ -108,7 +113,7 @@ void ExpectThreadedMatchesSingle(std::shared_ptr<const engine::ModelData> model,
       for (engine::Crowd* crowd : {&single, &threaded, &three}) crowd->Play(count / 2, 0, 0.4f);
     }
   }
-  const size_t bytes = sizeof(glm::mat4) * count * single.BoneCount();
+  const size_t bytes = sizeof(engine::AffineTransform) * count * single.BoneCount();
   EXPECT_EQ(std::memcmp(single.Palettes(), threaded.Palettes(), bytes), 0);
   EXPECT_EQ(std::memcmp(single.Palettes(), three.Palettes(), bytes), 0);
   for (size_t i = 0; i < count; ++i) {
@@ -154,9 +159,10 @@ TEST(Crowd, RefusesMissingOrBrokenModels) {
 
 TEST(Crowd, BytesPerInstanceCountsPaletteWorldAndCursors) {
   engine::Crowd crowd(rig::ArmModel());
-  // 3 bones of palette, one world matrix, one track in the largest clip.
-  EXPECT_EQ(crowd.BytesPerInstance(),
-            sizeof(engine::CrowdInstance) + 4 * sizeof(glm::mat4) + sizeof(uint32_t) * 3);
+  // 3 bones of 3x4 palette, one world matrix, three tracks in the largest clip.
+  EXPECT_EQ(crowd.BytesPerInstance(), sizeof(engine::CrowdInstance) +
+                                          3 * sizeof(engine::AffineTransform) + sizeof(glm::mat4) +
+                                          sizeof(uint32_t) * 3);
 }
 
 TEST(CrowdWorkers, EveryItemRunsExactlyOnce) {
