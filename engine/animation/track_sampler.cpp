@@ -10,13 +10,6 @@ namespace {
 // How far a cursor walks forward before a binary search is cheaper.
 constexpr uint32_t kMaxForwardSteps = 4;
 
-glm::vec4 NormalizedLerpQuat(const glm::vec4& a, glm::vec4 b, float t) {
-  if (glm::dot(a, b) < 0.0f) b = -b;  // the shorter arc
-  const glm::vec4 q = a + (b - a) * t;
-  const float length2 = glm::dot(q, q);
-  return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : a;
-}
-
 glm::vec4 Hermite(const glm::vec4& v0, const glm::vec4& out0, const glm::vec4& in1,
                   const glm::vec4& v1, float interval, float t) {
   const float t2 = t * t;
@@ -85,10 +78,8 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
         value = Hermite(values[key * 3 + 1], values[key * 3 + 2], values[(key + 1) * 3],
                         values[(key + 1) * 3 + 1], interval, t);
         if (track.target == TrackTarget::kRotation) value = Normalized(value);
-      } else if (track.target == TrackTarget::kRotation) {
-        value = NormalizedLerpQuat(values[key], values[key + 1], t);
       } else {
-        value = values[key] + (values[key + 1] - values[key]) * t;
+        value = LerpKeys(track.target, values[key], values[key + 1], t);
       }
     }
 

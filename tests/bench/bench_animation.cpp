@@ -5,7 +5,8 @@
 // and two legs of several joints each), a translation, rotation and scale track per joint with 300
 // linear keys each (10 s at 30 keys per second), and the matching keyframe list for the reference.
 // Each iteration is one 60 Hz Update of a looping clip. When the content pipeline is built and the
-// shared test assets are present, the same runs on robot.glb (43 joints, Robot_Walking).
+// shared test assets are present, the same runs on robot.glb (44 bones, Robot_Walking), compiled
+// with the default key reduction and, for comparison, with every key.
 
 #include <cmath>
 #include <filesystem>
@@ -99,8 +100,11 @@ std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
   return model;
 }
 
+// read4x4: also read the 4x4 forms (BonesAbsolute, BonesAnimation) after each update, as
+// attachments, the debug draw or CPU skinning would.
 void RunUpdates(benchmark::State& state, std::shared_ptr<const engine::ModelData> data,
-                const std::string& clip, engine::SamplerKind kind, bool crossFade) {
+                const std::string& clip, engine::SamplerKind kind, bool crossFade,
+                bool read4x4 = false) {
   engine::AnimatedModel model(nullptr);
   model.Load(std::move(data));
   model.SetSampler(kind);
@@ -114,7 +118,11 @@ void RunUpdates(benchmark::State& state, std::shared_ptr<const engine::ModelData
   for (auto _ : state) {
     if (crossFade && !model.Fading()) model.CrossFade(clipIndex, 1.0f);
     model.Update(step);
-    benchmark::DoNotOptimize(model.BonesAnimation().data());
+    benchmark::DoNotOptimize(model.AffinePalette().data());  // what the skinning effect uploads
+    if (read4x4) {
+      benchmark::DoNotOptimize(model.BonesAbsolute().data());
+      benchmark::DoNotOptimize(model.BonesAnimation().data());
+    }
     benchmark::ClobberMemory();
   }
   const double joints = static_cast<double>(model.BoneCount());
@@ -141,22 +149,31 @@ void BM_DefaultSamplerCrossFade(benchmark::State& state) {
 }
 
 #ifdef WALKER_BENCH_HAS_PIPELINE
-// robot.glb, compiled once; null when the shared assets are absent.
-const std::shared_ptr<const engine::ModelData>& Robot() {
-  static const std::shared_ptr<const engine::ModelData> model = [] {
-    const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / "robot.glb";
-    if (!std::filesystem::exists(path)) return std::shared_ptr<const engine::ModelData>();
-    return std::make_shared<const engine::ModelData>(pipeline::CompileModel(path.string()));
-  }();
-  return model;
+// robot.glb, compiled once with the default key reduction (reduced) or with every key; null when
+// the shared assets are absent.
+std::shared_ptr<const engine::ModelData> CompileRobot(float keyTolerance) {
+  const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / "robot.glb";
+  if (!std::filesystem::exists(path)) return nullptr;
+  pipeline::CompileOptions options;
+  options.keyTolerance = keyTolerance;
+  return std::make_shared<const engine::ModelData>(
+      pipeline::CompileModel(path.string(), nullptr, options));
 }
 
-void RunRobot(benchmark::State& state, engine::SamplerKind kind) {
-  if (!Robot()) {
+const std::shared_ptr<const engine::ModelData>& Robot(bool reduced) {
+  static const std::shared_ptr<const engine::ModelData> robot =
+      CompileRobot(pipeline::kDefaultKeyTolerance);
+  static const std::shared_ptr<const engine::ModelData> everyKey = CompileRobot(0.0f);
+  return reduced ? robot : everyKey;
+}
+
+void RunRobot(benchmark::State& state, engine::SamplerKind kind, bool reduced = true,
+              bool read4x4 = false) {
+  if (!Robot(reduced)) {
     state.SkipWithError("robot.glb not found in the shared test assets");
     return;
   }
-  RunUpdates(state, Robot(), "Robot_Walking", kind, false);
+  RunUpdates(state, Robot(reduced), "Robot_Walking", kind, false, read4x4);
 }
 void BM_RobotWalkingReference(benchmark::State& state) {
   RunRobot(state, engine::SamplerKind::kReference);
@@ -164,8 +181,16 @@ void BM_RobotWalkingReference(benchmark::State& state) {
 void BM_RobotWalkingDefault(benchmark::State& state) {
   RunRobot(state, engine::SamplerKind::kInterpolating);
 }
+void BM_RobotWalkingEveryKey(benchmark::State& state) {
+  RunRobot(state, engine::SamplerKind::kInterpolating, false);
+}
+void BM_RobotWalkingWith4x4(benchmark::State& state) {
+  RunRobot(state, engine::SamplerKind::kInterpolating, true, true);
+}
 BENCHMARK(BM_RobotWalkingReference);
 BENCHMARK(BM_RobotWalkingDefault);
+BENCHMARK(BM_RobotWalkingEveryKey);
+BENCHMARK(BM_RobotWalkingWith4x4);
 #endif
 
 BENCHMARK(BM_ReferenceSampler);

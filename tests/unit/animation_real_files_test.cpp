@@ -22,10 +22,16 @@
 
 namespace {
 
+// Compiled with every key, as exported: the chapter's sampler agrees with the interpolating one at
+// key times only while every bone keys at the same times, which key reduction does not keep
+// (key_reduction_test.cpp checks the reduced poses).
 std::shared_ptr<const engine::ModelData> LoadAsset(const std::string& name) {
   const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / name;
   if (!std::filesystem::exists(path)) return nullptr;
-  return std::make_shared<const engine::ModelData>(pipeline::CompileModel(path.string()));
+  pipeline::CompileOptions everyKey;
+  everyKey.keyTolerance = 0.0f;
+  return std::make_shared<const engine::ModelData>(
+      pipeline::CompileModel(path.string(), nullptr, everyKey));
 }
 
 #define LOAD_OR_SKIP(variable, name)                                         \

@@ -47,6 +47,14 @@ const std::vector<AssetFacts>& Facts() {
   return facts;
 }
 
+// Compiles without key reduction, for the tests that compare the compiled keys with the source's
+// (key_reduction_test.cpp checks the reduced poses).
+pipeline::CompileOptions EveryKey() {
+  pipeline::CompileOptions options;
+  options.keyTolerance = 0.0f;
+  return options;
+}
+
 std::string AssetPath(const std::string& name) {
   return std::string(WALKER_SHARED_ASSETS) + "/" + name + ".glb";
 }
@@ -100,7 +108,7 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
   tinygltf::Model gltf;
   std::string err, warn;
   ASSERT_TRUE(loader.LoadBinaryFromFile(&gltf, &err, &warn, AssetPath(facts.file))) << err;
-  engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
+  engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file), nullptr, EveryKey());
   size_t indices = 0, keys = 0, channels = 0;
   for (const tinygltf::Mesh& mesh : gltf.meshes) {
     for (const tinygltf::Primitive& p : mesh.primitives)
@@ -183,7 +191,8 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
 TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
   const AssetFacts& facts = GetParam();
   const pipeline::RawScene raw = pipeline::ImportGltf(AssetPath(facts.file));
-  const engine::ModelData model = pipeline::CompileModel(AssetPath(facts.file));
+  const engine::ModelData model =
+      pipeline::CompileModel(AssetPath(facts.file), nullptr, EveryKey());
   const engine::AnimatedModelData& s = model.skeleton;
   ASSERT_EQ(raw.clips.size(), s.animations.size());
   size_t collapsed = 0, compared = 0;

@@ -1,5 +1,10 @@
-// contentc build IN -o OUT: compile a glTF source into a .model file, atomically.
+// contentc build IN -o OUT [--key-tolerance F]: compile a glTF source into a .model file,
+// atomically. --key-tolerance is the key reduction's tolerance as a fraction of the model's size
+// (key_reduction.h; default 2e-5, 0 keeps every key).
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "engine/content/content_error.h"
 #include "tools/contentc/commands.h"
@@ -10,9 +15,21 @@ namespace contentc {
 int RunBuild(const Args& args) {
   const Command& self = Commands()[0];
   std::string input, output;
+  pipeline::CompileOptions options;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "-o" && i + 1 < args.size()) {
       output = args[++i];
+    } else if (args[i] == "--key-tolerance" && i + 1 < args.size()) {
+      const std::string& text = args[++i];
+      errno = 0;
+      char* end = nullptr;
+      const float value = std::strtof(text.c_str(), &end);
+      if (errno != 0 || end == text.c_str() || *end != '\0' || !std::isfinite(value) ||
+          value < 0.0f || value > 0.1f) {
+        return Error("--key-tolerance: '" + text +
+                     "' is not a fraction of the model's size from 0 to 0.1");
+      }
+      options.keyTolerance = value;
     } else if (input.empty() && !args[i].empty() && args[i][0] != '-') {
       input = args[i];
     } else {
@@ -22,7 +39,7 @@ int RunBuild(const Args& args) {
   if (input.empty() || output.empty()) return UsageError(self);
   std::vector<std::string> warnings;
   try {
-    pipeline::BuildModelFile(input, output, &warnings);
+    pipeline::BuildModelFile(input, output, &warnings, options);
   } catch (const engine::ContentError& e) {
     for (const std::string& w : warnings)
       std::fprintf(stderr, "%s: warning: %s\n", input.c_str(), w.c_str());

@@ -6,7 +6,10 @@ namespace contentc {
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      {"build", "IN -o OUT", "compile a .gltf/.glb into a .model file", &RunBuild},
+      {"build", "IN -o OUT [--key-tolerance F]",
+       "compile a .gltf/.glb into a .model file; --key-tolerance: keys dropped within F of the "
+       "model's size (default 2e-5, 0 keeps every key)",
+       &RunBuild},
       {"dump", "FILE [--json]", "list what a compiled .model file holds", &RunDump},
       {"pose", "FILE --clip NAME --time T [--time T ...] [--explain-vertex V]",
        "JSON: joint matrices and skinned vertices of a clip at each time (.glb/.gltf or .model); "

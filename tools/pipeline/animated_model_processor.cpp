@@ -27,6 +27,7 @@ engine::ModelData AnimatedModelProcessor::Process() {
   }
   ProcessMeshes(model);
   ComputeBounds(model);
+  if (keyTolerance_ > 0.0f) ReduceKeys(model, keyTolerance_ * ModelSize(model));
   if (model.indices.empty()) {
     const size_t nodes = scene_.nodes.size(), clips = scene_.clips.size();
     warnings_.push_back("the model has nothing to draw: no mesh with triangles (" +

@@ -7,20 +7,25 @@
 // (authored tracks plus the chapter's flat, time-sorted keyframes); ConvertMaterial() maps each
 // material to the effect's LightMaterial values; the base model processing then emits vertices
 // (position, normal, uv0, four bone indices and renormalised weights), indices and parts in the
-// source's order. Problems the pipeline can live with are collected as warnings; anything else
-// throws ContentError naming the source file.
+// source's order, and the bounds; last, ReduceKeys() thins the clips within the key tolerance.
+// Problems the pipeline can live with are collected as warnings; anything else throws ContentError
+// naming the source file.
 
 #include <string>
 #include <vector>
 
 #include "engine/content/model_data.h"
+#include "tools/pipeline/key_reduction.h"
 #include "tools/pipeline/raw_scene.h"
 
 namespace pipeline {
 
 class AnimatedModelProcessor {
  public:
-  explicit AnimatedModelProcessor(const RawScene& scene) : scene_(scene) {}
+  // keyTolerance: the key reduction's tolerance as a fraction of the model's size
+  // (key_reduction.h); 0 keeps every key.
+  explicit AnimatedModelProcessor(const RawScene& scene, float keyTolerance = kDefaultKeyTolerance)
+      : scene_(scene), keyTolerance_(keyTolerance) {}
 
   engine::ModelData Process();
   const std::vector<std::string>& Warnings() const { return warnings_; }
@@ -35,6 +40,7 @@ class AnimatedModelProcessor {
   [[noreturn]] void Fail(const std::string& problem) const;
 
   const RawScene& scene_;
+  float keyTolerance_;
   std::vector<int> sceneOrder_;  // nodes reachable from the scene roots, depth-first
   std::vector<int> boneOfNode_;  // bone index per node, or -1
   std::vector<int> textureOfImage_;

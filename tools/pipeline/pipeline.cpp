@@ -12,8 +12,8 @@ namespace pipeline {
 namespace {
 
 engine::ModelData ProcessScene(const RawScene& scene, const std::string& importerName,
-                               std::vector<std::string>* warnings) {
-  AnimatedModelProcessor processor(scene);
+                               std::vector<std::string>* warnings, const CompileOptions& options) {
+  AnimatedModelProcessor processor(scene, options.keyTolerance);
   engine::ModelData model = processor.Process();
   model.importer = importerName;
   if (warnings) {
@@ -25,19 +25,22 @@ engine::ModelData ProcessScene(const RawScene& scene, const std::string& importe
 
 }  // namespace
 
-engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings) {
+engine::ModelData CompileModel(const std::string& inputPath, std::vector<std::string>* warnings,
+                               const CompileOptions& options) {
   const Importer& importer = ImporterFor(inputPath);
-  return ProcessScene(importer.import(inputPath), importer.name, warnings);
+  return ProcessScene(importer.import(inputPath), importer.name, warnings, options);
 }
 
 engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
-                                         std::vector<std::string>* warnings) {
-  return ProcessScene(ImportGltfFromMemory(bytes, size, name), kGltfImporterName, warnings);
+                                         std::vector<std::string>* warnings,
+                                         const CompileOptions& options) {
+  return ProcessScene(ImportGltfFromMemory(bytes, size, name), kGltfImporterName, warnings,
+                      options);
 }
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
-                    std::vector<std::string>* warnings) {
-  engine::ModelData model = CompileModel(inputPath, warnings);
+                    std::vector<std::string>* warnings, const CompileOptions& options) {
+  engine::ModelData model = CompileModel(inputPath, warnings, options);
   std::vector<uint8_t> bytes = WriteModel(model);
   // The runtime reader's checks are stricter than the writer's inputs; refuse to ship a file that
   // the game would reject, and report it against the source.

@@ -6,7 +6,8 @@
 // (the same data a compiled file reads back to), naming the importer in ModelData::importer.
 // BuildModelFile() also writes it through the type writers, checks that the bytes read back, and
 // replaces OUT atomically. Both throw engine::ContentError naming the file and the problem;
-// warnings go to `warnings` when given.
+// warnings go to `warnings` when given. CompileOptions::keyTolerance sets the key reduction
+// (key_reduction.h): a fraction of the model's size, 2e-5 by default, 0 to keep every key.
 
 #include <cstddef>
 #include <cstdint>
@@ -14,18 +15,26 @@
 #include <vector>
 
 #include "engine/content/model_data.h"
+#include "tools/pipeline/key_reduction.h"
 
 namespace pipeline {
 
+struct CompileOptions {
+  float keyTolerance = kDefaultKeyTolerance;
+};
+
 engine::ModelData CompileModel(const std::string& inputPath,
-                               std::vector<std::string>* warnings = nullptr);
+                               std::vector<std::string>* warnings = nullptr,
+                               const CompileOptions& options = {});
 
 // The same compile from bytes in memory (a .gltf's text or a .glb); `name` is used in errors. Any
 // external buffer or image reference is refused, so hostile bytes cannot reach the filesystem.
 engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, const std::string& name,
-                                         std::vector<std::string>* warnings = nullptr);
+                                         std::vector<std::string>* warnings = nullptr,
+                                         const CompileOptions& options = {});
 
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
-                    std::vector<std::string>* warnings = nullptr);
+                    std::vector<std::string>* warnings = nullptr,
+                    const CompileOptions& options = {});
 
 }  // namespace pipeline
