@@ -3,9 +3,22 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define WALKER_SAMPLER_SSE2 1
+#endif
+
 namespace engine {
 
 namespace {
+
+// A rotation blend waiting for three more to go through LerpRotations4.
+struct PendingRotation {
+  const glm::vec4* a;
+  const glm::vec4* b;
+  float t;
+  glm::vec4* out;
+};
 
 // How far a cursor walks forward before a binary search is cheaper.
 constexpr uint32_t kMaxForwardSteps = 4;
@@ -26,7 +39,57 @@ glm::vec4 Normalized(const glm::vec4& q) {
   return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : glm::vec4(0, 0, 0, 1);
 }
 
+#ifdef WALKER_SAMPLER_SSE2
+// LerpKeys for four rotations at once, with the same operations in the same order (so the same
+// bits): the quaternions are transposed into x, y, z and w lanes, blended, and transposed back.
+void LerpRotations4(const PendingRotation* pending) {
+  __m128 ax = _mm_loadu_ps(&pending[0].a->x), ay = _mm_loadu_ps(&pending[1].a->x);
+  __m128 az = _mm_loadu_ps(&pending[2].a->x), aw = _mm_loadu_ps(&pending[3].a->x);
+  __m128 bx = _mm_loadu_ps(&pending[0].b->x), by = _mm_loadu_ps(&pending[1].b->x);
+  __m128 bz = _mm_loadu_ps(&pending[2].b->x), bw = _mm_loadu_ps(&pending[3].b->x);
+  _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+  _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+  const __m128 t = _mm_setr_ps(pending[0].t, pending[1].t, pending[2].t, pending[3].t);
+  const __m128 zero = _mm_setzero_ps();
+  const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ax, bx), _mm_mul_ps(ay, by)),
+                                _mm_add_ps(_mm_mul_ps(az, bz), _mm_mul_ps(aw, bw)));
+  const __m128 flip = _mm_and_ps(_mm_cmplt_ps(dot, zero), _mm_set1_ps(-0.0f));  // shorter arc
+  bx = _mm_xor_ps(bx, flip);
+  by = _mm_xor_ps(by, flip);
+  bz = _mm_xor_ps(bz, flip);
+  bw = _mm_xor_ps(bw, flip);
+  __m128 qx = _mm_add_ps(ax, _mm_mul_ps(_mm_sub_ps(bx, ax), t));
+  __m128 qy = _mm_add_ps(ay, _mm_mul_ps(_mm_sub_ps(by, ay), t));
+  __m128 qz = _mm_add_ps(az, _mm_mul_ps(_mm_sub_ps(bz, az), t));
+  __m128 qw = _mm_add_ps(aw, _mm_mul_ps(_mm_sub_ps(bw, aw), t));
+  const __m128 length2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, qx), _mm_mul_ps(qy, qy)),
+                                    _mm_add_ps(_mm_mul_ps(qz, qz), _mm_mul_ps(qw, qw)));
+  const __m128 inverse = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(length2));
+  const __m128 usable = _mm_cmpgt_ps(length2, zero);  // else the first key, as LerpKeys does
+  auto pick = [&](__m128 q, __m128 a) {
+    return _mm_or_ps(_mm_and_ps(usable, _mm_mul_ps(q, inverse)), _mm_andnot_ps(usable, a));
+  };
+  qx = pick(qx, ax);
+  qy = pick(qy, ay);
+  qz = pick(qz, az);
+  qw = pick(qw, aw);
+  _MM_TRANSPOSE4_PS(qx, qy, qz, qw);
+  _mm_storeu_ps(&pending[0].out->x, qx);
+  _mm_storeu_ps(&pending[1].out->x, qy);
+  _mm_storeu_ps(&pending[2].out->x, qz);
+  _mm_storeu_ps(&pending[3].out->x, qw);
+}
+#endif
+
 }  // namespace
+
+bool TrackSampler::SimdAvailable() {
+#ifdef WALKER_SAMPLER_SSE2
+  return true;
+#else
+  return false;
+#endif
+}
 
 uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) {
   if (count == 0 || time <= times[0]) return 0;
@@ -51,6 +114,13 @@ void TrackSampler::Bind(const AnimationData* clip) {
 void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
   if (clip_ == nullptr) return;
   const std::vector<AnimationTrack>& tracks = clip_->tracks;
+#ifdef WALKER_SAMPLER_SSE2
+  const bool batch = simd_;
+#else
+  const bool batch = false;
+#endif
+  PendingRotation pending[4];
+  int pendingCount = 0;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const AnimationTrack& track = tracks[i];
     const uint32_t count = track.keyCount;
@@ -78,6 +148,15 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
         value = Hermite(values[key * 3 + 1], values[key * 3 + 2], values[(key + 1) * 3],
                         values[(key + 1) * 3 + 1], interval, t);
         if (track.target == TrackTarget::kRotation) value = Normalized(value);
+      } else if (batch && track.target == TrackTarget::kRotation) {
+        pending[pendingCount++] = {&values[key], &values[key + 1], t, &pose[track.bone].rotation};
+#ifdef WALKER_SAMPLER_SSE2
+        if (pendingCount == 4) {
+          LerpRotations4(pending);
+          pendingCount = 0;
+        }
+#endif
+        continue;
       } else {
         value = LerpKeys(track.target, values[key], values[key + 1], t);
       }
@@ -95,6 +174,9 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
         bone.scale = glm::vec3(value);
         break;
     }
+  }
+  for (int i = 0; i < pendingCount; ++i) {
+    *pending[i].out = LerpKeys(TrackTarget::kRotation, *pending[i].a, *pending[i].b, pending[i].t);
   }
 }
 

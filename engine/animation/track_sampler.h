@@ -7,6 +7,9 @@
 // Hermite curve (tangents scaled by the key interval; rotations normalised afterwards). Before the
 // first key a track holds its first value, after the last key its last value.
 //
+// Linear rotations, the most common and costliest tracks, are queued as they are met and blended
+// four at a time with SSE2 (see SetSimd); everything else is evaluated as it is met.
+//
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
 // O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
@@ -37,8 +40,16 @@ class TrackSampler {
   // callers start from the bind pose. Tracks naming a bone >= boneCount are skipped.
   void Sample(float time, BoneTransform* pose, size_t boneCount);
 
+  // Linear rotation tracks are blended four at a time in SSE2 registers where the CPU has them
+  // (every x86-64 CPU), with the same operations as LerpKeys, so the same bits. SetSimd(false)
+  // forces the scalar path, for tests and benchmarks.
+  static bool SimdAvailable();
+  void SetSimd(bool enabled) { simd_ = enabled && SimdAvailable(); }
+  bool Simd() const { return simd_; }
+
  private:
   const AnimationData* clip_ = nullptr;
+  bool simd_ = SimdAvailable();
   std::vector<uint32_t> cursors_;
 };
 

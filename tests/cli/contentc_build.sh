@@ -31,6 +31,22 @@ if [ -f "$ASSETS/greenman_hat.glb" ]; then
   [ ! -e "$WORK/cut.model" ] || fail "output left behind for a truncated glb"
 fi
 
+# Key reduction: --key-tolerance 0 keeps every key, the default drops some of robot's, a bad value
+# is refused by name.
+if [ -f "$ASSETS/robot.glb" ]; then
+  "$CONTENTC" build "$ASSETS/robot.glb" -o "$WORK/robot.model" || fail "robot did not build"
+  "$CONTENTC" build "$ASSETS/robot.glb" -o "$WORK/robot_full.model" --key-tolerance 0 ||
+    fail "--key-tolerance 0 did not build"
+  keys() { "$CONTENTC" dump "$1" | awk '/ track keys$/ {s += $(NF-2)} END {print s + 0}'; }
+  full=$(keys "$WORK/robot_full.model")
+  reduced=$(keys "$WORK/robot.model")
+  [ "$full" -gt 0 ] && [ "$reduced" -gt 0 ] && [ "$reduced" -lt "$full" ] ||
+    fail "key counts: $reduced reduced, $full with every key"
+fi
+if "$CONTENTC" build "$SRC/tests/data/three_joint.gltf" -o "$WORK/k.model" --key-tolerance -1 \
+  2>"$WORK/err.txt"; then fail "a negative key tolerance was accepted"; fi
+grep -q -- "--key-tolerance" "$WORK/err.txt" || fail "error does not name the option: $(cat "$WORK/err.txt")"
+
 # Usage errors.
 "$CONTENTC" build "$SRC/tests/data/three_joint.gltf" 2>/dev/null && fail "missing -o accepted"
 "$CONTENTC" frobnicate 2>/dev/null && fail "unknown command accepted"

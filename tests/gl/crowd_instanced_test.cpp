@@ -203,9 +203,10 @@ TEST_P(CrowdInstanced, PaletteOverTheLimitIsRefused) {
   engine::GpuModel gpu(model, "chain");
   engine::InstancedModelEffect effect;
   const size_t bones = engine::kMaxPaletteBones + 1;
-  const std::vector<glm::mat4> palette(bones, glm::mat4(1.0f));
+  const std::vector<engine::AffineTransform> palette(bones, engine::AffineIdentity());
   const glm::mat4 world(1.0f);
-  EXPECT_THROW(effect.DrawInstances(gpu, palette.data(), bones, &world, 1), std::length_error);
+  EXPECT_THROW(effect.DrawInstances(gpu, engine::RowsOf(palette.data()), bones, &world, 1),
+               std::length_error);
   EXPECT_GT(effect.MaxInstancesPerBatch(44), 0u);
 }
 
