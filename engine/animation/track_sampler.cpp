@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -12,12 +13,17 @@ namespace engine {
 
 namespace {
 
-// A rotation blend waiting for three more to go through LerpRotations4.
-struct PendingRotation {
+// A linear blend waiting for three more of its kind to go through LerpRotations4 or LerpVectors4:
+// the two keys, the time since the first and the interval (divided four at a time), and where the
+// result goes (four floats for a rotation, three for a translation or scale).
+struct PendingBlend {
   const glm::vec4* a;
   const glm::vec4* b;
-  float t;
-  glm::vec4* out;
+  float offset;
+  float interval;
+  float* out;
+
+  float T() const { return interval > 0.0f ? offset / interval : 0.0f; }
 };
 
 // How far a cursor walks forward before a binary search is cheaper.
@@ -42,14 +48,37 @@ glm::vec4 Normalized(const glm::vec4& q) {
 #ifdef WALKER_SAMPLER_SSE2
 // LerpKeys for four rotations at once, with the same operations in the same order (so the same
 // bits): the quaternions are transposed into x, y, z and w lanes, blended, and transposed back.
-void LerpRotations4(const PendingRotation* pending) {
+// The blend fractions, offset / interval, are divided four at a time too.
+__m128 BlendFractions(const PendingBlend* pending) {
+  const __m128 offset =
+      _mm_setr_ps(pending[0].offset, pending[1].offset, pending[2].offset, pending[3].offset);
+  const __m128 interval = _mm_setr_ps(pending[0].interval, pending[1].interval, pending[2].interval,
+                                      pending[3].interval);
+  return _mm_and_ps(_mm_cmpgt_ps(interval, _mm_setzero_ps()), _mm_div_ps(offset, interval));
+}
+
+// LerpKeys for four translations or scales: a + (b - a) * t, three lanes stored.
+void LerpVectors4(const PendingBlend* pending) {
+  const __m128 t = BlendFractions(pending);
+  const __m128 lanes[4] = {
+      _mm_shuffle_ps(t, t, _MM_SHUFFLE(0, 0, 0, 0)), _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 1, 1, 1)),
+      _mm_shuffle_ps(t, t, _MM_SHUFFLE(2, 2, 2, 2)), _mm_shuffle_ps(t, t, _MM_SHUFFLE(3, 3, 3, 3))};
+  for (int i = 0; i < 4; ++i) {
+    const __m128 a = _mm_loadu_ps(&pending[i].a->x), b = _mm_loadu_ps(&pending[i].b->x);
+    const __m128 v = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), lanes[i]));
+    _mm_storel_pi(reinterpret_cast<__m64*>(pending[i].out), v);
+    _mm_store_ss(pending[i].out + 2, _mm_movehl_ps(v, v));
+  }
+}
+
+void LerpRotations4(const PendingBlend* pending) {
   __m128 ax = _mm_loadu_ps(&pending[0].a->x), ay = _mm_loadu_ps(&pending[1].a->x);
   __m128 az = _mm_loadu_ps(&pending[2].a->x), aw = _mm_loadu_ps(&pending[3].a->x);
   __m128 bx = _mm_loadu_ps(&pending[0].b->x), by = _mm_loadu_ps(&pending[1].b->x);
   __m128 bz = _mm_loadu_ps(&pending[2].b->x), bw = _mm_loadu_ps(&pending[3].b->x);
   _MM_TRANSPOSE4_PS(ax, ay, az, aw);
   _MM_TRANSPOSE4_PS(bx, by, bz, bw);
-  const __m128 t = _mm_setr_ps(pending[0].t, pending[1].t, pending[2].t, pending[3].t);
+  const __m128 t = BlendFractions(pending);
   const __m128 zero = _mm_setzero_ps();
   const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ax, bx), _mm_mul_ps(ay, by)),
                                 _mm_add_ps(_mm_mul_ps(az, bz), _mm_mul_ps(aw, bw)));
@@ -74,10 +103,10 @@ void LerpRotations4(const PendingRotation* pending) {
   qz = pick(qz, az);
   qw = pick(qw, aw);
   _MM_TRANSPOSE4_PS(qx, qy, qz, qw);
-  _mm_storeu_ps(&pending[0].out->x, qx);
-  _mm_storeu_ps(&pending[1].out->x, qy);
-  _mm_storeu_ps(&pending[2].out->x, qz);
-  _mm_storeu_ps(&pending[3].out->x, qw);
+  _mm_storeu_ps(pending[0].out, qx);
+  _mm_storeu_ps(pending[1].out, qy);
+  _mm_storeu_ps(pending[2].out, qz);
+  _mm_storeu_ps(pending[3].out, qw);
 }
 #endif
 
@@ -118,9 +147,10 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
   const bool batch = simd_;
 #else
   const bool batch = false;
+  static_cast<void>(batch);
 #endif
-  PendingRotation pending[4];
-  int pendingCount = 0;
+  PendingBlend rotations[4], vectors[4];
+  int rotationCount = 0, vectorCount = 0;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const AnimationTrack& track = tracks[i];
     const uint32_t count = track.keyCount;
@@ -143,20 +173,34 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       value = values[key * stride + valueOffset];
     } else {
       const float interval = times[key + 1] - times[key];
-      const float t = interval > 0.0f ? (time - times[key]) / interval : 0.0f;
+      const float offset = time - times[key];
+#ifdef WALKER_SAMPLER_SSE2
+      if (batch && !cubic) {
+        BoneTransform& bone = pose[track.bone];
+        if (track.target == TrackTarget::kRotation) {
+          rotations[rotationCount++] = {&values[key], &values[key + 1], offset, interval,
+                                        &bone.rotation.x};
+          if (rotationCount == 4) {
+            LerpRotations4(rotations);
+            rotationCount = 0;
+          }
+        } else {
+          float* out =
+              track.target == TrackTarget::kTranslation ? &bone.translation.x : &bone.scale.x;
+          vectors[vectorCount++] = {&values[key], &values[key + 1], offset, interval, out};
+          if (vectorCount == 4) {
+            LerpVectors4(vectors);
+            vectorCount = 0;
+          }
+        }
+        continue;
+      }
+#endif
+      const float t = interval > 0.0f ? offset / interval : 0.0f;
       if (cubic) {
         value = Hermite(values[key * 3 + 1], values[key * 3 + 2], values[(key + 1) * 3],
                         values[(key + 1) * 3 + 1], interval, t);
         if (track.target == TrackTarget::kRotation) value = Normalized(value);
-      } else if (batch && track.target == TrackTarget::kRotation) {
-        pending[pendingCount++] = {&values[key], &values[key + 1], t, &pose[track.bone].rotation};
-#ifdef WALKER_SAMPLER_SSE2
-        if (pendingCount == 4) {
-          LerpRotations4(pending);
-          pendingCount = 0;
-        }
-#endif
-        continue;
       } else {
         value = LerpKeys(track.target, values[key], values[key + 1], t);
       }
@@ -175,8 +219,16 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
         break;
     }
   }
-  for (int i = 0; i < pendingCount; ++i) {
-    *pending[i].out = LerpKeys(TrackTarget::kRotation, *pending[i].a, *pending[i].b, pending[i].t);
+  // What is left over from the groups of four, one at a time.
+  for (int i = 0; i < rotationCount; ++i) {
+    const glm::vec4 q =
+        LerpKeys(TrackTarget::kRotation, *rotations[i].a, *rotations[i].b, rotations[i].T());
+    std::memcpy(rotations[i].out, &q, sizeof(q));
+  }
+  for (int i = 0; i < vectorCount; ++i) {
+    const glm::vec4 v =
+        LerpKeys(TrackTarget::kTranslation, *vectors[i].a, *vectors[i].b, vectors[i].T());
+    std::memcpy(vectors[i].out, &v, 3 * sizeof(float));
   }
 }
 

@@ -7,8 +7,9 @@
 // Hermite curve (tangents scaled by the key interval; rotations normalised afterwards). Before the
 // first key a track holds its first value, after the last key its last value.
 //
-// Linear rotations, the most common and costliest tracks, are queued as they are met and blended
-// four at a time with SSE2 (see SetSimd); everything else is evaluated as it is met.
+// Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
+// queue for rotations and one for translations and scales; everything else is evaluated as it is
+// met.
 //
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
@@ -40,9 +41,9 @@ class TrackSampler {
   // callers start from the bind pose. Tracks naming a bone >= boneCount are skipped.
   void Sample(float time, BoneTransform* pose, size_t boneCount);
 
-  // Linear rotation tracks are blended four at a time in SSE2 registers where the CPU has them
-  // (every x86-64 CPU), with the same operations as LerpKeys, so the same bits. SetSimd(false)
-  // forces the scalar path, for tests and benchmarks.
+  // Linear tracks are blended four at a time in SSE2 registers where the CPU has them (every
+  // x86-64 CPU), with the same operations as LerpKeys, so the same bits. SetSimd(false) forces the
+  // scalar path, for tests and benchmarks.
   static bool SimdAvailable();
   void SetSimd(bool enabled) { simd_ = enabled && SimdAvailable(); }
   bool Simd() const { return simd_; }

@@ -1,4 +1,4 @@
-// The sampler's SSE2 path (four rotation blends at once) against its scalar path, forced in turn:
+// The sampler's SSE2 path (four linear blends at once) against its scalar path, forced in turn:
 // the same pose bits, on random rotation tracks that include opposite hemispheres, a blend through
 // zero-length quaternions, step and cubic tracks mixed in, and a track count that leaves a
 // remainder.
@@ -41,6 +41,10 @@ engine::AnimationData RandomClip(size_t bones, std::mt19937& random) {
     engine::AddTrack(clip, uint32_t(bone), TrackTarget::kTranslation, Interpolation::kLinear,
                      {0.0f, 2.0f}, {glm::vec4(0.0f), glm::vec4(float(bone), 1, 2, 0)});
     engine::AddTrack(clip, uint32_t(bone), TrackTarget::kRotation, kind, times, values);
+    if (bone % 2 == 0) {
+      engine::AddTrack(clip, uint32_t(bone), TrackTarget::kScale, Interpolation::kLinear,
+                       {0.0f, 1.5f}, {glm::vec4(1, 1, 1, 0), glm::vec4(2, 1, 0.5f + bone, 0)});
+    }
   }
   return clip;
 }
@@ -66,6 +70,7 @@ TEST(TrackSamplerSimd, ForcedPathsGiveTheSameBits) {
       ++samples;
       if (std::memcmp(&a[bone].rotation, &b[bone].rotation, sizeof(glm::vec4)) != 0) ++differing;
       EXPECT_EQ(a[bone].translation, b[bone].translation);
+      EXPECT_EQ(a[bone].scale, b[bone].scale);
     }
     // Unit quaternions, so the SSE2 normalisation ran.
     EXPECT_NEAR(glm::length(a[2].rotation), 1.0f, 1e-6f);
@@ -82,7 +87,11 @@ TEST(TrackSamplerSimd, ForcedPathsGiveTheSameBits) {
   // A remainder: the first 37 bones have 27 linear rotations, three after the groups of four.
   simd.Sample(1.0f, a.data(), bones - 2);
   scalar.Sample(1.0f, b.data(), bones - 2);
-  for (size_t bone = 0; bone + 2 < bones; ++bone) EXPECT_EQ(a[bone].rotation, b[bone].rotation);
+  for (size_t bone = 0; bone + 2 < bones; ++bone) {
+    EXPECT_EQ(a[bone].rotation, b[bone].rotation);
+    EXPECT_EQ(a[bone].translation, b[bone].translation);
+    EXPECT_EQ(a[bone].scale, b[bone].scale);
+  }
 }
 
 }  // namespace

@@ -22,6 +22,11 @@ constexpr float kMinReachOfSize = 0.1f;
 // How often a clip is thinned again with halved budgets before the failing chains keep every key.
 constexpr int kMaxRounds = 12;
 constexpr float kSampleRate = 60.0f;
+// Bounds on the work for one clip, so a hostile or huge file cannot stall the pipeline: a dropped
+// run is at most this many keys long, and a clip whose check would pose more bone samples than
+// this keeps every key.
+constexpr uint32_t kMaxDroppedRun = 256;
+constexpr double kMaxCheckedBoneSamples = 4e6;
 
 float LargestColumn(const glm::mat4& m) {
   return std::max(
@@ -95,7 +100,7 @@ std::vector<uint32_t> KeptKeys(const AnimationData& clip, const AnimationTrack& 
       const glm::vec4 approx = engine::LerpKeys(track.target, values[a], values[b], t);
       droppable = KeyError(track.target, values[k], approx, parentScale, reach) <= budget;
     }
-    if (!droppable) kept.push_back(i);
+    if (!droppable || i - a >= kMaxDroppedRun) kept.push_back(i);
   }
   if (n > 1) kept.push_back(n - 1);
   return kept;
@@ -141,13 +146,17 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
                          const std::vector<double>& parentScale, const std::vector<float>& reach,
                          double tolerance) {
   const size_t bones = skeleton.BoneCount();
-  bool valid = !original.tracks.empty();
-  for (const AnimationTrack& track : original.tracks) valid = valid && track.bone < bones;
+  bool valid = !original.tracks.empty() && original.duration >= 0.0f;
+  for (const AnimationTrack& track : original.tracks)
+    valid = valid && track.bone < bones && original.RunsInRange(track);
   if (!valid) return original;  // nothing to thin, or ValidateSkeleton's to report
+  const double grid = std::ceil(double(original.duration) * kSampleRate) + 1.0;
+  if ((grid + double(original.keyTimes.size())) * double(bones) > kMaxCheckedBoneSamples)
+    return original;
 
   // The times the check looks at: every original key and a 60 Hz grid.
   std::vector<float> times(original.keyTimes);
-  const int steps = int(std::ceil(original.duration * kSampleRate));
+  const int steps = int(grid) - 1;
   for (int k = 0; k <= steps; ++k) times.push_back(std::min(original.duration, k / kSampleRate));
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());

@@ -16,7 +16,9 @@
 //
 // Linear tracks are thinned; Step tracks keep every key where the held value changes; CubicSpline
 // tracks keep every key (thinning them would need their own curve refitted). The first and last
-// keys of a track always stay, so a looping clip still closes and cursors work as before.
+// keys of a track always stay, so a looping clip still closes and cursors work as before. The work
+// is bounded: a dropped run is at most 256 keys, and a clip whose check would pose more than four
+// million bone samples (an hour-long clip, or a hostile file) keeps every key.
 
 #include <cstddef>
 #include <vector>
