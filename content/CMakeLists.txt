@@ -3,11 +3,12 @@
 # a source or a tool changes.
 set(CONTENT_OUTPUTS "")
 
-# Compiles one glTF source into build/content/NAME.model through contentc.
+# Compiles one glTF source into build/content/NAME.model through contentc; further arguments go to
+# contentc build.
 function(walker_compile_model source output)
   add_custom_command(
     OUTPUT ${output}
-    COMMAND contentc build ${source} -o ${output}
+    COMMAND contentc build ${source} -o ${output} ${ARGN}
     DEPENDS contentc ${source}
     COMMENT "Compiling ${source}"
     VERBATIM)
@@ -22,7 +23,9 @@ if(TARGET herogen AND TARGET contentc)
     COMMAND herogen -o ${HERO_SOURCE}
     DEPENDS herogen
     COMMENT "Generating the default hero")
-  walker_compile_model(${HERO_SOURCE} ${WALKER_CONTENT_DIR}/hero.model)
+  # The teaching model keeps every key as generated: the guide counts its keys and keyframes, and
+  # every bone keys at the same times (docs/guide.md, section 3).
+  walker_compile_model(${HERO_SOURCE} ${WALKER_CONTENT_DIR}/hero.model --key-tolerance 0)
 endif()
 
 # Any glTF source checked into content/ is compiled to a .model of the same name.

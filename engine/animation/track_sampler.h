@@ -57,12 +57,14 @@ class TrackSampler {
 // A Linear track's value a fraction t of the way from key value a to key value b: lerp for
 // translation and scale, normalised lerp on the shorter arc for rotation. Sample() uses it; the
 // pipeline's key reduction measures dropped keys with it.
-inline glm::vec4 LerpKeys(TrackTarget target, const glm::vec4& a, const glm::vec4& b, float t) {
-  if (target != TrackTarget::kRotation) return a + (b - a) * t;
+inline glm::vec4 NormalizedLerpQuat(const glm::vec4& a, const glm::vec4& b, float t) {
   const glm::vec4 to = glm::dot(a, b) < 0.0f ? -b : b;  // the shorter arc
   const glm::vec4 q = a + (to - a) * t;
   const float length2 = glm::dot(q, q);
   return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : a;
+}
+inline glm::vec4 LerpKeys(TrackTarget target, const glm::vec4& a, const glm::vec4& b, float t) {
+  return target == TrackTarget::kRotation ? NormalizedLerpQuat(a, b, t) : a + (b - a) * t;
 }
 
 // The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first

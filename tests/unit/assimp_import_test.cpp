@@ -96,7 +96,10 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
   Reference reference(kModels + file);
   ASSERT_NE(reference.scene, nullptr) << reference.importer.GetErrorString();
   const aiScene& ai = *reference.scene;
-  engine::ModelData model = pipeline::CompileModel(kModels + file);
+  // Every key, as Assimp reads it: without key reduction (key_reduction_test.cpp covers that).
+  pipeline::CompileOptions everyKey;
+  everyKey.keyTolerance = 0.0f;
+  engine::ModelData model = pipeline::CompileModel(kModels + file, nullptr, everyKey);
   EXPECT_EQ(model.importer, "assimp");
   const engine::AnimatedModelData& s = model.skeleton;
 
