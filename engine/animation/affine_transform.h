@@ -44,9 +44,22 @@ inline AffineTransform ToAffine(const glm::mat4& m) {
 }
 
 inline glm::mat4 ToMat4(const AffineTransform& a) {
+#ifdef WALKER_AFFINE_SSE2
+  // The rows and (0, 0, 0, 1), transposed into glm's columns.
+  __m128 c0 = _mm_load_ps(&a.rows[0].x), c1 = _mm_load_ps(&a.rows[1].x);
+  __m128 c2 = _mm_load_ps(&a.rows[2].x), c3 = _mm_setr_ps(0.0f, 0.0f, 0.0f, 1.0f);
+  _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+  glm::mat4 m;
+  _mm_storeu_ps(&m[0].x, c0);
+  _mm_storeu_ps(&m[1].x, c1);
+  _mm_storeu_ps(&m[2].x, c2);
+  _mm_storeu_ps(&m[3].x, c3);
+  return m;
+#else
   const glm::vec4* r = a.rows;
   return glm::mat4(r[0].x, r[1].x, r[2].x, 0.0f, r[0].y, r[1].y, r[2].y, 0.0f, r[0].z, r[1].z,
                    r[2].z, 0.0f, r[0].w, r[1].w, r[2].w, 1.0f);
+#endif
 }
 
 // T * R * S, the same products as BoneTransform::ToMatrix() (and glm::mat4_cast) in the same order.
