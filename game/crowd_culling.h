@@ -18,6 +18,7 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_bounds.h"
 #include "engine/animation/crowd.h"
 #include "engine/graphics/frustum.h"
@@ -44,7 +45,7 @@ class CrowdCulling {
                  const engine::Frustum& light, const engine::Frustum& view, const LodView& lodView,
                  bool culling, bool levelsOfDetail);
 
-  const glm::mat4* Palettes() const { return palettes_; }
+  const engine::AffineTransform* Palettes() const { return palettes_; }
   const glm::mat4* Worlds() const { return worlds_; }
   size_t Count() const { return count_; }
   size_t ShadowFirst(int lod) const { return levels_[lod].first; }
@@ -62,8 +63,9 @@ class CrowdCulling {
     size_t first = 0, lightOnly = 0, both = 0, viewOnly = 0;
   };
   std::vector<uint8_t> classes_, lods_;
-  std::vector<glm::mat4> stagedPalettes_, stagedWorlds_;
-  const glm::mat4* palettes_ = nullptr;
+  std::vector<engine::AffineTransform> stagedPalettes_;
+  std::vector<glm::mat4> stagedWorlds_;
+  const engine::AffineTransform* palettes_ = nullptr;
   const glm::mat4* worlds_ = nullptr;
   size_t count_ = 0;
   Level levels_[engine::kLodLevels];

@@ -415,9 +415,11 @@ void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::ma
   effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
   effect.Apply();
   effect.Lighting().SetLights(lights_, camera.position);
-  const std::vector<glm::mat4>& palette =
-      debugView_ == DebugView::kBindPose ? bindPosePalette_ : model.BonesAnimation();
-  effect.SetBonePalette(palette.data(), palette.size());
+  if (debugView_ == DebugView::kBindPose) {
+    effect.SetBonePalette(bindPosePalette_.data(), bindPosePalette_.size());
+  } else {
+    effect.SetBonePaletteRows(engine::RowsOf(model.AffinePalette().data()), model.BoneCount());
+  }
   gpuModel_->Draw(effect);
 }
 
@@ -548,7 +550,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
     crowdCulling_.Partition(*crowd_, *clipBounds_, engine::Frustum(lightViewProjection),
                             engine::Frustum(viewProjection), lodView, options_.culling,
                             options_.levelsOfDetail);
-    crowdEffect_->SetInstances(crowdCulling_.Palettes(), crowd_->BoneCount(),
+    crowdEffect_->SetInstances(engine::RowsOf(crowdCulling_.Palettes()), crowd_->BoneCount(),
                                crowdCulling_.Worlds(), crowdCulling_.Count());
     drawCounts_.crowdShadow = crowdCulling_.ShadowTotal();
     drawCounts_.crowdMain = crowdCulling_.ViewTotal();

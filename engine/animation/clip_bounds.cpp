@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/animation/crowd.h"
 
 namespace engine {
@@ -20,11 +21,11 @@ bool IsEmpty(const Box& box) {
 }
 
 // The union of every influencing bone's vertex box moved by that bone's palette matrix.
-Box PosedBox(const std::vector<Box>& boneBoxes, const glm::mat4* palette) {
+Box PosedBox(const std::vector<Box>& boneBoxes, const AffineTransform* palette) {
   Box posed = EmptyBox();
   for (size_t bone = 0; bone < boneBoxes.size(); ++bone) {
     if (IsEmpty(boneBoxes[bone])) continue;
-    posed = Union(posed, TransformBox(palette[bone], boneBoxes[bone]));
+    posed = Union(posed, TransformBox(ToMat4(palette[bone]), boneBoxes[bone]));
   }
   return posed;
 }

@@ -7,12 +7,17 @@
 // Hermite curve (tangents scaled by the key interval; rotations normalised afterwards). Before the
 // first key a track holds its first value, after the last key its last value.
 //
+// Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
+// queue for rotations and one for translations and scales; everything else is evaluated as it is
+// met.
+//
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
 // O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
 // search, O(log keys). Bind() sizes the cursors (it may allocate); Sample() never allocates.
 // One TrackSampler belongs to one playing clip of one character.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -36,10 +41,31 @@ class TrackSampler {
   // callers start from the bind pose. Tracks naming a bone >= boneCount are skipped.
   void Sample(float time, BoneTransform* pose, size_t boneCount);
 
+  // Linear tracks are blended four at a time in SSE2 registers where the CPU has them (every
+  // x86-64 CPU), with the same operations as LerpKeys, so the same bits. SetSimd(false) forces the
+  // scalar path, for tests and benchmarks.
+  static bool SimdAvailable();
+  void SetSimd(bool enabled) { simd_ = enabled && SimdAvailable(); }
+  bool Simd() const { return simd_; }
+
  private:
   const AnimationData* clip_ = nullptr;
+  bool simd_ = SimdAvailable();
   std::vector<uint32_t> cursors_;
 };
+
+// A Linear track's value a fraction t of the way from key value a to key value b: lerp for
+// translation and scale, normalised lerp on the shorter arc for rotation. Sample() uses it; the
+// pipeline's key reduction measures dropped keys with it.
+inline glm::vec4 NormalizedLerpQuat(const glm::vec4& a, const glm::vec4& b, float t) {
+  const glm::vec4 to = glm::dot(a, b) < 0.0f ? -b : b;  // the shorter arc
+  const glm::vec4 q = a + (to - a) * t;
+  const float length2 = glm::dot(q, q);
+  return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : a;
+}
+inline glm::vec4 LerpKeys(TrackTarget target, const glm::vec4& a, const glm::vec4& b, float t) {
+  return target == TrackTarget::kRotation ? NormalizedLerpQuat(a, b, t) : a + (b - a) * t;
+}
 
 // The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first
 // key and count - 1 from the last key on. Exposed for tests.

@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_bounds.h"
 #include "engine/animation/cpu_skinning.h"
 #include "engine/animation/crowd.h"
@@ -38,14 +39,16 @@ size_t VerticesOutside(const std::shared_ptr<const engine::ModelData>& model,
   engine::Crowd crowd(model, 1);
   crowd.Add(-1, 0.0f, 1.0f, glm::mat4(1.0f), false);
   std::vector<glm::vec3> skinned(model->vertices.size());
+  std::vector<glm::mat4> palette(crowd.BoneCount());
   size_t outside = 0;
   for (int clip = 0; clip < crowd.ClipCount(); ++clip) {
     const float duration = model->skeleton.animations[clip].duration;
     for (float t = 0.0137f; t < duration; t += 1.0f / timesPerSecond) {
       crowd.Play(0, clip, t, false);
       crowd.Update(0.0f);
-      engine::SkinVertices(model->vertices.data(), model->vertices.size(), crowd.Palette(0),
-                           crowd.BoneCount(), skinned.data(), nullptr);
+      for (size_t b = 0; b < palette.size(); ++b) palette[b] = engine::ToMat4(crowd.Palette(0)[b]);
+      engine::SkinVertices(model->vertices.data(), model->vertices.size(), palette.data(),
+                           palette.size(), skinned.data(), nullptr);
       for (const glm::vec3& p : skinned) outside += !Contains(bounds.ForClip(clip), p);
     }
   }
