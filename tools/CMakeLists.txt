@@ -4,8 +4,9 @@
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.h)
 if(PIPELINE_SOURCES)
   add_library(pipeline STATIC ${PIPELINE_SOURCES})
-  # Content only: the pipeline writes what the runtime reads and needs no GL.
-  target_link_libraries(pipeline PUBLIC walker_content TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp PRIVATE PkgConfig::STB ZLIB::ZLIB)
+  # Content, and animation for key reduction (which measures with the runtime's own sampler and
+  # pose jobs): the pipeline writes what the runtime reads and needs no GL.
+  target_link_libraries(pipeline PUBLIC walker_content TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp PRIVATE walker_animation PkgConfig::STB ZLIB::ZLIB)
 endif()
 
 # Pictures and reports of posed models (contact sheets, pose reports) for contentc and the tests;
