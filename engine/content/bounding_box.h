@@ -1,7 +1,7 @@
 #pragma once
-// Box: an axis-aligned bounding box, its min and max corners. Model data, clip bounds and the
-// frustum test all speak of boxes in these terms; TransformBox() gives the box around a
-// transformed one.
+// Box: an axis-aligned bounding box, its min and max corners. Model data, clip bounds, framing
+// (as Bounds) and the frustum test all speak of boxes in these terms; TransformBox() gives the box
+// around a transformed one.
 
 #include <glm/glm.hpp>
 
@@ -10,6 +10,8 @@ namespace engine {
 struct Box {
   glm::vec3 min{0.0f};
   glm::vec3 max{0.0f};
+  glm::vec3 Center() const { return 0.5f * (min + max); }
+  float Radius() const { return 0.5f * glm::length(max - min); }
 };
 
 // The smallest box holding both.

@@ -8,16 +8,13 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/content/bounding_box.h"
 #include "engine/graphics/camera.h"
 
 namespace engine {
 
-struct Bounds {
-  glm::vec3 min{0.0f};
-  glm::vec3 max{0.0f};
-  glm::vec3 Center() const { return 0.5f * (min + max); }
-  float Radius() const { return 0.5f * glm::length(max - min); }
-};
+// The framing's name for the engine's one box type.
+using Bounds = Box;
 
 // Bounds of `count` points; an empty set gives a unit box at the origin.
 Bounds BoundsOf(const glm::vec3* points, size_t count);

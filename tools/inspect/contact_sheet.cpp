@@ -16,10 +16,6 @@ constexpr int kMaxCellSide = 4096;
 constexpr int kMaxSheetSide = 16384;
 constexpr float kLabelScale = 2.0f;
 
-engine::Bounds Union(const engine::Bounds& a, const engine::Bounds& b) {
-  return {glm::min(a.min, b.min), glm::max(a.max, b.max)};
-}
-
 }  // namespace
 
 std::vector<SheetFrame> EvenFrames(const engine::AnimationData& clip, int count) {
@@ -61,7 +57,7 @@ engine::Image RenderContactSheet(engine::GraphicsDevice& device,
   PosedModelRenderer renderer(request.model);
   engine::Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
   for (const SheetFrame& frame : request.frames)
-    framing = Union(framing, renderer.Pose(frame.clip, frame.time));
+    framing = engine::Union(framing, renderer.Pose(frame.clip, frame.time));
 
   engine::Image sheet;
   sheet.width = columns * request.cellWidth;
