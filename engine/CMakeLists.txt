@@ -28,7 +28,7 @@ walker_module(content PUBLIC glm::glm PRIVATE PkgConfig::STB ZLIB::ZLIB)
 target_compile_definitions(walker_content PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 # Posing on the CPU: samplers, pose jobs, blending, AnimatedModel (a component), crowds.
 walker_module(animation PUBLIC walker_core walker_content PRIVATE Threads::Threads)
-walker_module(input PUBLIC glm::glm PRIVATE glfw)
+walker_module(input PUBLIC glm::glm walker_core PRIVATE glfw)
 walker_module(graphics SOURCES ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
               PUBLIC walker_content
               PRIVATE glfw OpenGL::EGL PkgConfig::STB meshoptimizer::meshoptimizer ${CMAKE_DL_LIBS})

@@ -1,9 +1,12 @@
 // walker: the demo game. See --help and README.md.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "engine/content/image.h"
 #include "engine/core/steady_heap.h"
+#include "engine/input/input_script.h"
 #include "game/collision_world.h"
 #include "game/options.h"
 #include "game/walker_game.h"
@@ -34,9 +37,21 @@ int main(int argc, char** argv) {
     std::printf("wrote %s\n", options->worldJsonPath.c_str());
     return 0;
   }
-  // A headless run with no --frames still ends: two seconds of game time.
+  // A headless run with no --frames still ends: after two seconds of game time, or after the step
+  // that holds its input script's last entry (a replayed record plays to its end).
   if (options->game.device.headless && options->game.maxUpdates < 0) {
-    options->game.maxUpdates = static_cast<long long>(2.0 / options->game.timing.targetElapsed);
+    const double step = options->game.timing.targetElapsed;
+    long long steps = static_cast<long long>(std::ceil(2.0 / step - 1e-9));
+    try {
+      if (!options->inputScript.empty()) {
+        const double end = engine::InputScript::FromArgument(options->inputScript).EndTime();
+        steps = std::max(steps, static_cast<long long>(std::floor(end / step + 1e-9)) + 1);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "walker: %s\n", e.what());
+      return 2;
+    }
+    options->game.maxUpdates = steps;
   }
   walker::WalkerGame game(*options);
   return game.Run();

@@ -86,6 +86,8 @@ std::string UsageText() {
       "  --world-json FILE      write the world's colliders and collectibles as JSON, then exit\n"
       "  --spawn X,Z[,DEG]      start the hero at X,Z facing DEG (0 faces +Z, 90 faces +X)\n"
       "  --trace FILE.csv       write the hero's position, heading and grounded state per step\n"
+      "  --record FILE          write what the player did (keys, mouse, wheel, gamepad) per\n"
+      "                         step; --input FILE replays it\n"
       "  --help                 this text\n";
   text += "\n--input key names (case-insensitive):";
   for (int k = 0; k < engine::kKeyCount; ++k) {
@@ -220,6 +222,9 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
     } else if (flag == "--trace") {
       if (!value(&text)) return std::nullopt;
       options.tracePath = text;
+    } else if (flag == "--record") {
+      if (!value(&text)) return std::nullopt;
+      options.recordPath = text;
     } else if (flag == "--spawn") {
       if (!value(&text)) return std::nullopt;
       Spawn spawn;

@@ -3,35 +3,29 @@
 // every update step, so checks can replay the path against the world's colliders on their own.
 //
 // Columns: step, time (s of game time), x, y, z (m), heading_deg (0 faces +Z, 90 faces +X),
-// grounded (0 or 1). Rows go through stdio's buffer to a temporary file beside the target, renamed
-// over it by Close(), so a run cut short never leaves a half-written trace. Record() does not
-// allocate.
+// grounded (0 or 1). Rows go through a StagedFile, so a run cut short never leaves a half-written
+// trace. Record() does not allocate.
 
-#include <cstdio>
 #include <string>
 
 #include <glm/glm.hpp>
+
+#include "engine/core/staged_file.h"
 
 namespace walker {
 
 class PathTrace {
  public:
-  PathTrace() = default;
-  PathTrace(const PathTrace&) = delete;
-  PathTrace& operator=(const PathTrace&) = delete;
-  ~PathTrace();
-
   // Throws std::runtime_error naming the file when it cannot be created.
   void Open(const std::string& path);
-  bool IsOpen() const { return file_ != nullptr; }
+  bool IsOpen() const { return file_.IsOpen(); }
   void Record(long long step, double time, const glm::vec3& position, float headingRadians,
               bool grounded);
   // Finishes the file and moves it into place; throws naming the file on a write error.
-  void Close();
+  void Close() { file_.Close(); }
 
  private:
-  std::FILE* file_ = nullptr;
-  std::string path_, temporary_;
+  engine::StagedFile file_;
 };
 
 }  // namespace walker

@@ -64,7 +64,9 @@ WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), opt
 WalkerGame::~WalkerGame() = default;
 
 void WalkerGame::Initialize() {
-  if (!options_.inputScript.empty()) script_ = engine::InputScript::Parse(options_.inputScript);
+  if (!options_.inputScript.empty()) {
+    script_ = engine::InputScript::FromArgument(options_.inputScript);
+  }
   if (GLFWwindow* window = Device().Window()) {
     glfwInput_ = std::make_unique<engine::GlfwInput>(window, &input_);
   }
@@ -207,6 +209,7 @@ void WalkerGame::LoadContent() {
   collision_.Build(world_.Layout(), kWorldHalfSize);
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
+  if (!options_.recordPath.empty()) recorder_.Open(options_.recordPath);
   UpdateCamera(0.0f);
 }
 
@@ -236,6 +239,7 @@ void WalkerGame::PlaceHero() {
 void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
   trace_.Close();
+  recorder_.Close(lastStepEnd_);
   world_.Unload();
   text_.reset();
 #ifdef WALKER_HAS_IMGUI
@@ -317,6 +321,9 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
 #ifdef WALKER_HAS_IMGUI
   panelHasMouse = panel_ && panel_->WantsMouse();
 #endif
+  // Recorded as this step consumes it: every source has written, nothing has been retired.
+  recorder_.Record(realTime.total - realTime.elapsed, realTime.total, input_, !panelHasMouse);
+  lastStepEnd_ = realTime.total;
   if (!panelHasMouse && (input_.MouseDown(0) || input_.MouseDown(1))) {
     follow_.Orbit(-input_.MouseDelta().x * 0.006f, input_.MouseDelta().y * 0.005f);
   }

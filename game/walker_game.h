@@ -31,6 +31,7 @@
 #include "engine/graphics/static_model_effect.h"
 #include "engine/graphics/text_overlay.h"
 #include "engine/input/glfw_input.h"
+#include "engine/input/input_recorder.h"
 #include "engine/input/input_script.h"
 #include "engine/input/input_state.h"
 #include "game/character_controller.h"
@@ -124,6 +125,8 @@ class WalkerGame : public engine::Game {
   World world_;
   CollisionWorld collision_;  // built from the world's layout; the controller moves through it
   PathTrace trace_;
+  engine::InputRecorder recorder_;
+  double lastStepEnd_ = 0.0;  // game time at the end of the last update, where a record ends
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;
   std::unique_ptr<engine::GpuModel> gpuModel_;

@@ -11,7 +11,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
   libstb-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  glslang-tools xvfb xauth clang-format
+  glslang-tools xvfb xauth xdotool clang-format
   clang-14 libclang-rt-14-dev
   libassimp-dev assimp-testmodels
   libimgui-dev libmeshoptimizer-dev

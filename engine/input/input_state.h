@@ -32,10 +32,18 @@ class InputState {
   void SetKey(Key key, bool down) { Change(down_[Index(key)], keyPresses_[Index(key)], down); }
   bool Down(Key key) const { return down_[Index(key)] || keyPresses_[Index(key)] > 0; }
   bool Pressed(Key key) const { return keyPresses_[Index(key)] > 0; }
+  // The key itself, without a pending tap: what an input record needs to tell a hold from a tap.
+  bool Held(Key key) const { return down_[Index(key)]; }
 
   // Mouse position in window pixels; motion accumulates into the step's delta.
   void SetMousePosition(const glm::vec2& position);
   void SetMouseButton(int button, bool down);  // 0 left, 1 right, 2 middle
+  // A motion from a script or record: moves the position and adds to the step's delta.
+  void AddMouseMotion(const glm::vec2& delta) {
+    mousePosition_ += delta;
+    mouseDelta_ += delta;
+    mouseKnown_ = true;
+  }
   void AddWheel(float steps) {
     wheel_ += steps;
     frameWheel_ += steps;
@@ -46,6 +54,7 @@ class InputState {
   bool MousePressed(int button) const {
     return button >= 0 && button < 3 && mousePresses_[button] > 0;
   }
+  bool MouseHeld(int button) const { return button >= 0 && button < 3 && mouseButtons_[button]; }
   glm::vec2 MousePosition() const { return mousePosition_; }
   glm::vec2 MouseDelta() const { return mouseDelta_; }
   float Wheel() const { return wheel_; }  // this update step's wheel steps
