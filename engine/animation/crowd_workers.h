@@ -10,11 +10,10 @@
 // schedules late (a busy machine) never delays the frame; the caller simply does more chunks.
 // A worker that joined is at most one chunk from done, so the caller waits for it spinning (at
 // most 200 us) before it sleeps: waking from a condition variable can take longer than a chunk.
-// A sleeping worker can be slow to start, too: on a virtual machine whose second core went idle
-// it measured up to a millisecond, most of a small crowd's frame. Jobs of a game loop come at a
-// steady rate, so the pool predicts the next one from the last intervals; workers sleep until
-// 2 ms before it and then wait awake, yielding, until it comes or 2 ms after it is due. That
-// costs the second core about 2 ms of waiting per frame, and nothing when jobs are irregular.
+// A sleeping worker can be slow to start, too (docs/crowds.md has the figures). Jobs of a game
+// loop come at a steady rate, so the pool predicts the next one from the last intervals; workers
+// sleep until 2 ms before it and then wait awake, yielding, until it comes or 2 ms after it is
+// due, which costs the second core that wait and nothing when jobs are irregular.
 // Taking chunks rather than fixed halves keeps both cores busy when one of them is also serving
 // other processes. A participant
 // index in [0, T) is passed to the job so it can use per-thread scratch. A job of one chunk runs
