@@ -391,8 +391,23 @@ engine::Camera WalkerGame::LightCamera() const {
   return light;
 }
 
+void WalkerGame::StageCharacterPalettes() {
+  engine::AnimatedModelEffect& effect = *animatedEffect_;
+  const bool bindPose = debugView_ == DebugView::kBindPose;
+  const auto stage = [&](const engine::AnimatedModel& model) {
+    return bindPose ? effect.StagePalette(bindPosePalette_.data(), bindPosePalette_.size())
+                    : effect.StagePalette(engine::RowsOf(model.AffinePalette().data()),
+                                          model.BoneCount());
+  };
+  effect.BeginPalettes();
+  heroPalette_ = stage(*animation_);
+  if (teaching_.Active()) snappedPalette_ = stage(teaching_.Snapped());
+  effect.UploadPalettes();
+}
+
 void WalkerGame::DrawCharacters(const engine::Camera& camera, bool shadowPass) {
-  DrawCharacter(*animation_, CharacterWorld(controller_.Position(), controller_.Heading()), camera);
+  DrawCharacter(heroPalette_, CharacterWorld(controller_.Position(), controller_.Heading()),
+                camera);
   if (crowd_ && crowdCulling_.Count() > 0) {
     // One instanced draw per part and level for the pass's ranges; the palettes went up once.
     crowdEffect_->SetView(camera.View());
@@ -409,24 +424,19 @@ void WalkerGame::DrawCharacters(const engine::Camera& camera, bool shadowPass) {
   }
   if (teaching_.Active()) {
     const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
-    DrawCharacter(teaching_.Snapped(), teaching_.SnappedWorld(world), camera);
+    DrawCharacter(snappedPalette_, teaching_.SnappedWorld(world), camera);
   }
 }
 
-void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
+void WalkerGame::DrawCharacter(int paletteBase, const glm::mat4& world,
                                const engine::Camera& camera) {
   engine::AnimatedModelEffect& effect = *animatedEffect_;
   effect.SetView(camera.View());
   effect.SetProjection(camera.Projection());
   effect.SetWorld(world);
   effect.SetDebugBone(debugView_ == DebugView::kWeights ? debugBone_ : -1);
-  effect.Apply();
-  effect.Lighting().SetLights(lights_, camera.position);
-  if (debugView_ == DebugView::kBindPose) {
-    effect.SetBonePalette(bindPosePalette_.data(), bindPosePalette_.size());
-  } else {
-    effect.SetBonePaletteRows(engine::RowsOf(model.AffinePalette().data()), model.BoneCount());
-  }
+  effect.SetLights(lights_, camera.position);
+  effect.UsePalette(paletteBase);
   gpuModel_->Draw(effect);
 }
 
@@ -565,6 +575,8 @@ void WalkerGame::Draw(const engine::GameTime& time) {
       drawCounts_.crowdMainPerLod[lod] = crowdCulling_.ViewCount(lod);
     }
   }
+  // Each character's palette goes up once per frame; every pass then only picks its base.
+  StageCharacterPalettes();
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
   drawCounts_.propsShadow = world_.DrawProps(*staticEffect_, lightCamera, lights_);

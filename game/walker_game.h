@@ -71,8 +71,10 @@ class WalkerGame : public engine::Game {
  private:
   void HandleKeys();
   void UpdateCamera(float dt);
-  void DrawCharacter(const engine::AnimatedModel& model, const glm::mat4& world,
-                     const engine::Camera& camera);
+  // Stages the hero's and the teaching twin's palettes and uploads them, once per frame.
+  void StageCharacterPalettes();
+  // One character with the staged palette that starts at `paletteBase`.
+  void DrawCharacter(int paletteBase, const glm::mat4& world, const engine::Camera& camera);
   // The hero, its teaching twin, and the crowd members this pass draws (CrowdCulling's ranges of
   // this frame's upload, one per level of detail).
   void DrawCharacters(const engine::Camera& camera, bool shadowPass);
@@ -126,6 +128,7 @@ class WalkerGame : public engine::Game {
   CollisionWorld collision_;  // built from the world's layout; the controller moves through it
   PathTrace trace_;
   engine::InputRecorder recorder_;
+  int heroPalette_ = 0, snappedPalette_ = 0;  // this frame's staged palettes' first bones
   double lastStepEnd_ = 0.0;  // game time at the end of the last update, where a record ends
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;

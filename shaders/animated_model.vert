@@ -11,9 +11,7 @@
 // the last non-zero weight are not fetched at all.
 
 uniform mat4 matW;    // world
-uniform mat4 matV;    // view
 uniform mat4 matVI;   // view inverse: its last column is the eye position
-uniform mat4 matWV;   // world * view
 uniform mat4 matWVP;  // world * view * projection
 uniform samplerBuffer bonePalette;
 uniform int paletteBase;  // first bone of this draw's palette in the buffer

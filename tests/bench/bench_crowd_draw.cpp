@@ -144,8 +144,7 @@ void DrawEach(engine::AnimatedModelEffect& effect, const Bench& bench, const Sce
   for (size_t i = 0; i < crowd.Count(); ++i) {
     effect.SetWorld(crowd.World(i));
     effect.SetBonePaletteRows(engine::RowsOf(crowd.Palette(i)), crowd.BoneCount());
-    effect.Apply();
-    if (i == 0) effect.Lighting().SetLights(scene.lights, scene.camera.position);
+    effect.SetLights(scene.lights, scene.camera.position);
     bench.gpu->Draw(effect);
   }
 }

@@ -54,8 +54,7 @@ engine::Image RenderGpu(engine::GraphicsDevice& device, const engine::ModelData&
   effect.SetProjection(scene.camera.Projection());
   effect.SetWorld(glm::mat4(1.0f));
   effect.SetBonePalette(palette.data(), palette.size());
-  effect.Apply();
-  effect.Lighting().SetLights(scene.lights, scene.camera.position);
+  effect.SetLights(scene.lights, scene.camera.position);
   gpuModel.Draw(effect);
   EXPECT_EQ(effect.UploadCount(), 1u);
   EXPECT_EQ(engine::GlErrorString(), "");
@@ -122,6 +121,57 @@ TEST_P(AnimatedEffect, ChainOf240BonesMatchesCpuSkinning) {
   const engine::Image bind = RenderGpu(*device, model, bindPalette, scene);
   const auto bindResult = testing_support::CompareImages(gpu, bind, tolerance);
   EXPECT_GT(bindResult.differentFraction, 0.05) << "the palette did not move the mesh";
+}
+
+// A frame stages several palettes and uploads them once; each draw picks one by its first bone
+// and shows what drawing with that palette alone shows.
+TEST_P(AnimatedEffect, StagedPalettesUploadOnceAndDrawAsEachAlone) {
+  constexpr int kBones = 60;
+  const auto model =
+      testing_support::MakeChainTube(kBones, 0.02f, 0.15f, glm::vec4(0.3f, 0.7f, 0.9f, 1.0f));
+  const auto curled = testing_support::PaletteFor(
+      model, testing_support::CurlPose(model, 6.2831853f * 0.8f / kBones, 0.006f));
+  const auto uncurled = testing_support::PaletteFor(
+      model, testing_support::CurlPose(model, -6.2831853f * 0.5f / kBones, 0.004f));
+  const Scene scene = MakeScene(model);
+  auto device = MakeDevice();
+  const engine::Image curledAlone = RenderGpu(*device, model, curled, scene);
+  const engine::Image uncurledAlone = RenderGpu(*device, model, uncurled, scene);
+
+  engine::AnimatedModelEffect effect;
+  engine::GpuModel gpuModel(model, "chain");
+  effect.BeginPalettes();
+  const int first = effect.StagePalette(curled.data(), curled.size());
+  const int second = effect.StagePalette(uncurled.data(), uncurled.size());
+  effect.UploadPalettes();
+  EXPECT_EQ(first, 0);
+  EXPECT_EQ(second, kBones);
+  effect.SetView(scene.camera.View());
+  effect.SetProjection(scene.camera.Projection());
+  effect.SetWorld(glm::mat4(1.0f));
+  effect.SetLights(scene.lights, scene.camera.position);
+  engine::Image staged[2];
+  for (int pass = 0; pass < 2; ++pass) {
+    ClearFrame(*device);
+    effect.UsePalette(pass == 0 ? second : first);
+    gpuModel.Draw(effect);
+    staged[pass] = device->ReadPixels();
+  }
+  EXPECT_EQ(effect.UploadCount(), 1u);
+  const testing_support::Tolerance exact{0, 0.0};
+  EXPECT_TRUE(testing_support::CompareImages(staged[0], uncurledAlone, exact).Passed(exact));
+  EXPECT_TRUE(testing_support::CompareImages(staged[1], curledAlone, exact).Passed(exact));
+  const testing_support::Tolerance tolerance{24, 0.005};
+  EXPECT_GT(testing_support::CompareImages(curledAlone, uncurledAlone, tolerance).differentFraction,
+            0.02)
+      << "the two palettes draw alike, so the test cannot tell them apart";
+
+  const std::vector<glm::mat4> full(engine::kMaxPaletteBones, glm::mat4(1.0f));
+  effect.BeginPalettes();
+  for (int i = 0; i < engine::AnimatedModelEffect::kMaxStagedPalettes; ++i) {
+    effect.StagePalette(full.data(), full.size());
+  }
+  EXPECT_THROW(effect.StagePalette(full.data(), 1), std::length_error);
 }
 
 TEST_P(AnimatedEffect, PaletteOverTheLimitIsRefused) {

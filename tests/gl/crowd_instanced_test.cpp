@@ -57,8 +57,7 @@ engine::Image DrawPerCharacter(engine::GraphicsDevice& device, const CrowdFrame&
   for (size_t i = 0; i < frame.worlds.size(); ++i) {
     effect.SetWorld(frame.worlds[i]);
     effect.SetBonePalette(frame.palettes.data() + i * frame.bones, frame.bones);
-    effect.Apply();
-    effect.Lighting().SetLights(frame.lights, frame.camera.position);
+    effect.SetLights(frame.lights, frame.camera.position);
     gpu.Draw(effect);
   }
   EXPECT_EQ(engine::GlErrorString(), "");

@@ -51,8 +51,7 @@ void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& frami
   effect_.SetWorld(glm::mat4(1.0f));
   effect_.SetBonePaletteRows(RowsOf(character_.AffinePalette().data()), character_.BoneCount());
   effect_.SetDebugBone(options.heatmapBone);
-  effect_.Apply();
-  effect_.Lighting().SetLights(lights, camera_.position);
+  effect_.SetLights(lights, camera_.position);
   gpuModel_.Draw(effect_);
 
   if (options.skeleton) {
