@@ -8,6 +8,9 @@ pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 if(NOT IMGUI_FOUND)
   list(FILTER GAME_SOURCES EXCLUDE REGEX "imgui_layer\\.(cpp|h)$")
 endif()
+if(NOT TARGET pipeline)
+  list(FILTER GAME_SOURCES EXCLUDE REGEX "model_cache\\.(cpp|h)$")
+endif()
 add_library(walker_game STATIC ${GAME_SOURCES})
 # glfw: window title and input; stb: the procedural textures' noise.
 target_link_libraries(walker_game PUBLIC walker_core walker_content walker_animation walker_input

@@ -9,7 +9,7 @@
 #include "engine/content/content_manager.h"
 #include "engine/content/model_reader.h"
 #ifdef WALKER_HAS_PIPELINE
-#include "tools/pipeline/pipeline.h"
+#include "game/model_cache.h"
 #endif
 
 namespace walker {
@@ -38,10 +38,10 @@ std::string DefaultContentDirectory() {
   return WALKER_CONTENT_DIR;
 }
 
-CharacterModel LoadCharacterModel(const std::string& path) {
+CharacterModel LoadCharacterModel(const std::string& path, engine::ContentManager& content,
+                                  bool useCache) {
   CharacterModel model;
   if (path.empty()) {
-    engine::ContentManager content(DefaultContentDirectory());
     model.data = content.Load<engine::ModelData>("hero");
     model.sourceName = "hero";
     model.isDefaultHero = true;
@@ -52,9 +52,13 @@ CharacterModel LoadCharacterModel(const std::string& path) {
       EndsWith(path, ".fbx") || EndsWith(path, ".dae")) {
 #ifdef WALKER_HAS_PIPELINE
     std::vector<std::string> warnings;
-    model.data = std::make_shared<const engine::ModelData>(pipeline::CompileModel(path, &warnings));
+    const CachedModel cached =
+        LoadThroughCache(path, useCache ? ModelCacheDirectory() : std::string(), &warnings);
     for (const std::string& warning : warnings)
       std::fprintf(stderr, "%s: warning: %s\n", path.c_str(), warning.c_str());
+    model.data = cached.data;
+    model.cachePath = cached.cachePath;
+    model.fromCache = cached.fromCache;
     return model;
 #else
     throw std::runtime_error(path + ": this build has no content pipeline to compile sources; " +

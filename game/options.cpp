@@ -67,10 +67,14 @@ std::string UsageText() {
       "  --msaa N               window samples per pixel: 0 (off), 2, 4 or 8; default 4 on a GPU\n"
       "                         and 0 on a software renderer\n"
       "  --screenshot FILE.png  write the last frame as PNG\n"
-      "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero)\n"
+      "  --model FILE           a .glb/.gltf or compiled .model to play (default: the hero);\n"
+      "                         a source is compiled once into the model cache\n"
+      "                         ($WALKER_CACHE_DIR, else ~/.cache/walker)\n"
+      "  --no-cache             compile a --model source in memory, without the cache\n"
       "  --clip NAME            the clip to play or pose\n"
       "  --time T               freeze the clip at T seconds; the camera frames the model\n"
-      "  --input SCRIPT         hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0\n"
+      "  --input SCRIPT|FILE    hold keys over game-time ranges, e.g. W:0-2.0,Shift:1.0-2.0, or\n"
+      "                         replay a file (as --record writes it)\n"
       "  --stats FILE.json      write position, heading, clips and timings at exit\n"
       "  --idle-clip NAME       the idle clip (default: found by name, e.g. Idle, Robot_Idle)\n"
       "  --walk-clip NAME       the walk clip (default: found by name, e.g. Walk, "
@@ -222,6 +226,8 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
     } else if (flag == "--trace") {
       if (!value(&text)) return std::nullopt;
       options.tracePath = text;
+    } else if (flag == "--no-cache") {
+      options.modelCache = false;
     } else if (flag == "--record") {
       if (!value(&text)) return std::nullopt;
       options.recordPath = text;

@@ -32,6 +32,7 @@ struct Options {
   std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit
   std::optional<Spawn> spawn;      // --spawn X,Z[,HEADING_DEG]
   std::string tracePath;           // --trace FILE.csv: the hero's path, one row per step
+  bool modelCache = true;          // --no-cache compiles a --model source in memory every run
   std::string recordPath;          // --record FILE: what the player did, for --input FILE
   int teachKeys = 0;               // --teach-keys N: thin every clip to N keys at load (0: off)
   bool showHelp = false;

@@ -54,7 +54,10 @@ const char* DebugViewName(DebugView view) {
 
 }  // namespace
 
-WalkerGame::WalkerGame(const Options& options) : engine::Game(options.game), options_(options) {
+WalkerGame::WalkerGame(const Options& options)
+    : engine::Game(options.game), options_(options), content_(DefaultContentDirectory()) {
+  // Components and the game's own loading find the content through the service, as in XNA.
+  Services().Add<engine::ContentManager>(&content_);
   // A warm key light high in front, a cool fill light orbiting low; a blue-grey ambient.
   lights_.ambient = glm::vec3(0.4f, 0.42f, 0.48f);
   lights_.lights[0] = {kKeyLightOffset, glm::vec3(0.85f, 0.72f, 0.55f)};
@@ -81,7 +84,13 @@ glm::mat4 WalkerGame::CharacterWorld(const glm::vec3& position, float heading) c
 
 void WalkerGame::LoadContent() {
   engine::Game::LoadContent();
-  model_ = LoadCharacterModel(options_.modelPath);
+  model_ = LoadCharacterModel(options_.modelPath, Services().Get<engine::ContentManager>(),
+                              options_.modelCache);
+  if (!model_.cachePath.empty()) {
+    std::printf("%s: %s %s\n", model_.sourceName.c_str(),
+                model_.fromCache ? "loaded the compiled" : "compiled into",
+                model_.cachePath.c_str());
+  }
   if (options_.teachKeys > 0) {
     // For teaching only: the game's own copy gets sparse keys; the content file is untouched.
     auto thinned = std::make_shared<engine::ModelData>(*model_.data);

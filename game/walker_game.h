@@ -128,6 +128,7 @@ class WalkerGame : public engine::Game {
   CollisionWorld collision_;  // built from the world's layout; the controller moves through it
   PathTrace trace_;
   engine::InputRecorder recorder_;
+  engine::ContentManager content_;            // the game's content, registered as a service
   int heroPalette_ = 0, snappedPalette_ = 0;  // this frame's staged palettes' first bones
   double lastStepEnd_ = 0.0;  // game time at the end of the last update, where a record ends
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;

@@ -30,7 +30,8 @@ if(TARGET pipeline)
 endif()
 target_link_libraries(gl_tests PRIVATE walker_game)
 add_dependencies(gl_tests walker content)
-gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl
+                     ENVIRONMENT WALKER_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache)
 
 # Command-line tests: each script in cli/ runs against the built executables.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -38,7 +39,7 @@ foreach(script ${CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name} COMMAND bash ${script})
   set_tests_properties(cli.${name} PROPERTIES LABELS cli
-    ENVIRONMENT "BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SRC=${PROJECT_SOURCE_DIR};WORK=${CMAKE_BINARY_DIR}/cli-work/${name};ASSETS=${PROJECT_SOURCE_DIR}/../shared/assets;CONTENT=${WALKER_CONTENT_DIR}"
+    ENVIRONMENT "WALKER_CACHE_DIR=${CMAKE_BINARY_DIR}/model-cache;BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};SRC=${PROJECT_SOURCE_DIR};WORK=${CMAKE_BINARY_DIR}/cli-work/${name};ASSETS=${PROJECT_SOURCE_DIR}/../shared/assets;CONTENT=${WALKER_CONTENT_DIR}"
     SKIP_RETURN_CODE 77)
 endforeach()
 
