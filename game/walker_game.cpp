@@ -187,7 +187,9 @@ void WalkerGame::LoadContent() {
 
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
-  gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName);
+  // The coarser levels are built only for a crowd, the one thing that draws them.
+  gpuModel_ = std::make_unique<engine::GpuModel>(data, model_.sourceName,
+                                                 options_.crowd > 0 && options_.levelsOfDetail);
   if (crowd_) {
     crowdEffect_ = std::make_unique<engine::InstancedModelEffect>();
     clipBounds_ = std::make_unique<engine::ClipBounds>(model_.data);

@@ -22,14 +22,14 @@ bool PartInRange(const ModelData& model, const MeshPart& part) {
 
 }  // namespace
 
-GpuModel::GpuModel(const ModelData& model, const std::string& sourceName) {
+GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool levelsOfDetail) {
   // The coarser levels' indices follow the model's own in one index buffer.
   std::vector<uint32_t> indices = model.indices;
   std::vector<std::array<IndexRange, kLodLevels>> lods;
   for (const MeshPart& part : model.parts) {
     std::array<IndexRange, kLodLevels> levels;
     levels.fill({part.firstIndex, part.indexCount});
-    if (PartInRange(model, part)) {
+    if (levelsOfDetail && PartInRange(model, part)) {
       for (int level = 1; level < kLodLevels; ++level) {
         const std::vector<uint32_t> simplified =
             SimplifyPart(model, part, kLodTriangleRatio[level], kLodKeepsBoneRegions[level]);

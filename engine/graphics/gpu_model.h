@@ -6,8 +6,9 @@
 // gets the engine's magenta checker and a warning naming it, so the problem shows instead of
 // hiding. Each part also records its skin variant (skin_influences.h), the blend width the
 // instanced effect draws it with, and kLodLevels index ranges (mesh_lod.h): level 0 is the part
-// as authored, the coarser levels are built at load and appended to the same index buffer. The
-// bone palette is the caller's business: set it on the effect before Draw().
+// as authored; the coarser levels, when asked for (only crowds draw them), are built at load and
+// appended to the same index buffer, and otherwise every level is the authored part. The bone
+// palette is the caller's business: set it on the effect before Draw().
 
 #include <array>
 #include <memory>
@@ -26,8 +27,8 @@ namespace engine {
 
 class GpuModel {
  public:
-  // `sourceName` names the model in warnings.
-  GpuModel(const ModelData& model, const std::string& sourceName);
+  // `sourceName` names the model in warnings. `levelsOfDetail` builds the coarser levels.
+  GpuModel(const ModelData& model, const std::string& sourceName, bool levelsOfDetail = false);
 
   // Draws every part with `effect`, whose camera, lights and palette are already set.
   void Draw(AnimatedModelEffect& effect) const;
