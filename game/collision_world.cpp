@@ -27,6 +27,133 @@ glm::vec2 Turn(const glm::vec2& v, float yaw) {
   return {c * v.x + s * v.y, -s * v.x + c * v.y};
 }
 
+// Where the vertical line at (x, z) of a box's yawed frame (relative to its centre) meets the box:
+// from lo to hi (relative to the centre), with the outward normal of the face at hi, in the yawed
+// frame. The box is tilted by its pitch about its own X axis, so its own y and z of a point
+// (x, Y, z) are Y cos + z sin and z cos - Y sin.
+struct Span {
+  bool hit = false;
+  float lo = -1e30f, hi = 1e30f;
+  glm::vec3 topNormal{0.0f, 1.0f, 0.0f};
+};
+
+Span VerticalSpan(const Collider& box, float x, float z) {
+  Span span;
+  const glm::vec3& half = box.halfSize;
+  if (std::fabs(x) > half.x) return span;
+  const float cp = std::cos(box.pitch), sp = std::sin(box.pitch);
+  // Each of the box's own y and z is alpha + beta * Y, held within +-half.
+  const struct {
+    float alpha, beta, half;
+    glm::vec3 axis;
+  } slabs[2] = {{z * sp, cp, half.y, {0.0f, cp, sp}}, {z * cp, -sp, half.z, {0.0f, -sp, cp}}};
+  for (const auto& slab : slabs) {
+    if (std::fabs(slab.beta) < 1e-7f) {
+      if (std::fabs(slab.alpha) > slab.half) return span;
+      continue;
+    }
+    const float toPlus = (slab.half - slab.alpha) / slab.beta;
+    const float toMinus = (-slab.half - slab.alpha) / slab.beta;
+    const float upper = slab.beta > 0.0f ? toPlus : toMinus;
+    const float lower = slab.beta > 0.0f ? toMinus : toPlus;
+    if (upper < span.hi) {
+      span.hi = upper;
+      span.topNormal = slab.beta > 0.0f ? slab.axis : -slab.axis;
+    }
+    span.lo = std::max(span.lo, lower);
+  }
+  span.hit = span.lo <= span.hi;
+  return span;
+}
+
+// The signed distance from a point of the box's yawed frame (relative to its centre) to the box.
+float BoxDistance(const Collider& box, const glm::vec3& p) {
+  const float cp = std::cos(box.pitch), sp = std::sin(box.pitch);
+  const glm::vec3 own(p.x, p.y * cp + p.z * sp, p.z * cp - p.y * sp);
+  const glm::vec3 q = glm::abs(own) - box.halfSize;
+  return glm::length(glm::max(q, glm::vec3(0.0f))) + std::min(std::max({q.x, q.y, q.z}), 0.0f);
+}
+
+// The maximum of a concave function (the minimum of a convex one: pass its negation) on [a, b],
+// by golden-section search; returns the argument.
+template <typename F>
+float GoldenMax(float a, float b, const F& f) {
+  constexpr float kRatio = 0.618034f;
+  float x1 = b - kRatio * (b - a), x2 = a + kRatio * (b - a);
+  float f1 = f(x1), f2 = f(x2);
+  for (int i = 0; i < 24; ++i) {
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + kRatio * (b - a);
+      f2 = f(x2);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - kRatio * (b - a);
+      f1 = f(x1);
+    }
+  }
+  return 0.5f * (a + b);
+}
+
+// Where a capsule of `radius` standing over `axis` (world x, z) rests on one collider: its feet's
+// height, the height of the point it touches (`contact`), and the normal there. A ledge is a step
+// by the height of that point; a sphere is one by its top.
+struct Rest {
+  bool hit = false;
+  float feet = 0.0f;
+  float stepTop = 0.0f;
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};
+};
+
+Rest RestOn(const Collider& collider, const glm::vec2& axis, float radius) {
+  Rest rest;
+  const glm::vec2 offset = axis - glm::vec2(collider.center.x, collider.center.z);
+  if (collider.shape == ColliderShape::kSphere) {
+    const float reach = collider.radius + radius;
+    const float distance = glm::length(offset);
+    if (reach <= 0.0f || distance > reach) return rest;
+    const float centre = collider.center.y + std::sqrt(reach * reach - distance * distance);
+    rest.hit = true;
+    rest.feet = centre - radius;
+    rest.stepTop = collider.center.y + collider.radius;
+    rest.normal = glm::normalize(glm::vec3(axis.x, centre, axis.y) - collider.center);
+    return rest;
+  }
+  const glm::vec2 local = Turn(offset, -collider.yaw);
+  const float outside = std::max(0.0f, std::fabs(local.x) - collider.halfSize.x);
+  if (outside > radius) return rest;
+  const float reach = std::sqrt(radius * radius - outside * outside);
+  const float x = std::clamp(local.x, -collider.halfSize.x, collider.halfSize.x);
+  const float z0 = std::max(local.y - reach, -collider.footprint.z);
+  const float z1 = std::min(local.y + reach, collider.footprint.z);
+  if (z0 > z1) return rest;
+  // The height of the capsule's lower sphere's centre when it rests on the box's top at z.
+  const auto centreOver = [&](float z) {
+    const Span span = VerticalSpan(collider, x, z);
+    if (!span.hit) return -1e30f;
+    const float dz = z - local.y;
+    return span.hi + std::sqrt(std::max(0.0f, reach * reach - dz * dz));
+  };
+  const float z =
+      collider.pitch == 0.0f ? std::clamp(local.y, z0, z1) : GoldenMax(z0, z1, centreOver);
+  const Span span = VerticalSpan(collider, x, z);
+  if (!span.hit) return rest;
+  const float centre = centreOver(z);
+  const glm::vec3 away = glm::vec3(local.x, centre, local.y) - glm::vec3(x, span.hi, z);
+  const float awayLength = glm::length(away);
+  const glm::vec3 normal = awayLength > 1e-5f ? away / awayLength : span.topNormal;
+  const glm::vec2 turned = Turn(glm::vec2(normal.x, normal.z), collider.yaw);
+  rest.hit = true;
+  rest.feet = collider.center.y + centre - radius;
+  rest.stepTop = collider.center.y + span.hi;
+  rest.normal = glm::vec3(turned.x, normal.y, turned.y);
+  return rest;
+}
+
 }  // namespace
 
 const char* PropKindName(PropKind kind) {
@@ -41,6 +168,10 @@ const char* PropKindName(PropKind kind) {
       return "trunk";
     case PropKind::kRock:
       return "rock";
+    case PropKind::kStep:
+      return "step";
+    case PropKind::kRamp:
+      return "ramp";
   }
   return "prop";
 }
@@ -70,9 +201,13 @@ void CollisionWorld::Build(const WorldLayout& layout, float boundaryHalfSize) {
       collider.radius = prop.size.x * 0.5f;
       collider.reach = collider.radius;
     } else {
-      collider.halfSize = prop.size * 0.5f;
+      const glm::vec3 half = prop.size * 0.5f;
+      const float cp = std::cos(prop.pitch), sp = std::fabs(std::sin(prop.pitch));
+      collider.halfSize = half;
       collider.yaw = prop.yaw;
-      collider.reach = glm::length(glm::vec2(collider.halfSize.x, collider.halfSize.z));
+      collider.pitch = prop.pitch;
+      collider.footprint = glm::vec3(half.x, half.y * cp + half.z * sp, half.z * cp + half.y * sp);
+      collider.reach = glm::length(glm::vec2(collider.footprint.x, collider.footprint.z));
     }
     colliders_.push_back(collider);
   }
@@ -95,8 +230,9 @@ glm::vec2 CollisionWorld::PushOut(const Collider& collider, const glm::vec3& fee
     const glm::vec2 away = distance > kTiny ? offset / distance : glm::vec2(1.0f, 0.0f);
     return away * (needed - distance);
   }
-  // A box: work in its own frame, where it is axis-aligned and the capsule is still upright.
-  const glm::vec3& half = collider.halfSize;
+  // A box: work in its yawed frame, where it is axis-aligned (a tilted box by the upright box
+  // that holds it) and the capsule is still upright.
+  const glm::vec3& half = collider.footprint;
   const float vertical = std::max({0.0f, (collider.center.y - half.y) - segment.top,
                                    segment.bottom - (collider.center.y + half.y)});
   if (vertical >= r) return glm::vec2(0.0f);
@@ -132,6 +268,11 @@ glm::vec3 CollisionWorld::Resolve(glm::vec3 feet, const Capsule& capsule,
       const glm::vec2 push = PushOut(collider, feet, capsule);
       const float depth = glm::length(push);
       if (depth <= 0.0f) continue;
+      if (capsule.stepHeight > 0.0f) {
+        // Low enough to step onto: the ground query lifts the capsule onto it instead.
+        const Rest rest = RestOn(collider, glm::vec2(feet.x, feet.z), capsule.radius);
+        if (rest.hit && rest.stepTop <= feet.y + capsule.stepHeight) continue;
+      }
       feet.x += push.x;
       feet.z += push.y;
       moved = true;
@@ -160,27 +301,86 @@ glm::vec3 CollisionWorld::Resolve(glm::vec3 feet, const Capsule& capsule,
 }
 
 float CollisionWorld::Penetration(const glm::vec3& feet, const Capsule& capsule) const {
+  const Segment segment = InnerSegment(feet, capsule);
+  const float r = capsule.radius;
   float deepest = 0.0f;
   for (const Collider& collider : colliders_) {
-    deepest = std::max(deepest, glm::length(PushOut(collider, feet, capsule)));
+    const glm::vec2 offset(feet.x - collider.center.x, feet.z - collider.center.z);
+    const float reach = collider.reach + r;
+    if (glm::dot(offset, offset) >= reach * reach) continue;
+    if (collider.shape == ColliderShape::kSphere) {
+      const float nearestY = std::clamp(collider.center.y, segment.bottom, segment.top);
+      const float distance =
+          glm::length(glm::vec3(offset.x, nearestY - collider.center.y, offset.y));
+      deepest = std::max(deepest, r + collider.radius - distance);
+      continue;
+    }
+    // The nearest point of the capsule's axis to the box, in the box's yawed frame; the distance
+    // along the axis is convex, and for an untilted box it is least level with the centre.
+    const glm::vec2 local = Turn(offset, -collider.yaw);
+    const auto closeness = [&](float y) {
+      return -BoxDistance(collider, glm::vec3(local.x, y - collider.center.y, local.y));
+    };
+    const float y = collider.pitch == 0.0f
+                        ? std::clamp(collider.center.y, segment.bottom, segment.top)
+                        : GoldenMax(segment.bottom, segment.top, closeness);
+    deepest = std::max(deepest, r + closeness(y));
   }
   const float limit = boundary_ - capsule.radius;
   deepest = std::max({deepest, std::fabs(feet.x) - limit, std::fabs(feet.z) - limit});
   return deepest;
 }
 
+GroundHit CollisionWorld::GroundBelow(const glm::vec3& point, float maxDrop, float radius) const {
+  // A surface this little above the point still counts: a capsule resting on it stands there.
+  constexpr float kAbove = 1e-4f;
+  GroundHit best;
+  if (point.y + kAbove >= 0.0f && point.y - maxDrop <= 0.0f) best.hit = true;  // the ground plane
+  const glm::vec2 axis(point.x, point.z);
+  for (const Collider& collider : colliders_) {
+    const glm::vec2 offset = axis - glm::vec2(collider.center.x, collider.center.z);
+    const float reach = collider.reach + radius;
+    if (glm::dot(offset, offset) > reach * reach) continue;
+    const Rest rest = RestOn(collider, axis, radius);
+    if (!rest.hit || rest.feet > point.y + kAbove || rest.feet < point.y - maxDrop) continue;
+    if (best.hit && rest.feet <= best.height) continue;
+    best.hit = true;
+    best.height = rest.feet;
+    best.normal = rest.normal;
+  }
+  return best;
+}
+
 glm::vec3 CollisionWorld::Move(const glm::vec3& feet, const glm::vec3& motion,
-                               const Capsule& capsule, glm::vec3* velocity) const {
-  const glm::vec2 flat(motion.x, motion.z);
-  const float length = glm::length(flat);
-  const int substeps = std::max(1, static_cast<int>(std::ceil(length / maxSubstep_)));
-  const glm::vec2 step = flat / static_cast<float>(substeps);
+                               const Capsule& capsule, glm::vec3* velocity, bool* grounded) const {
+  bool onGround = grounded ? *grounded : true;
+  const bool rising = motion.y > 0.0f;
+  const int substeps = std::max(1, static_cast<int>(std::ceil(glm::length(motion) / maxSubstep_)));
+  const glm::vec3 step = motion / static_cast<float>(substeps);
+  const float climb = capsule.stepHeight;
   glm::vec3 position = feet;
   for (int i = 0; i < substeps; ++i) {
-    position.x += step.x;
-    position.z += step.y;
-    position = Resolve(position, capsule, velocity);
+    position = Resolve(position + step, capsule, velocity);
+    // On the ground, follow it down a ledge; in the air, land on what the feet reach. Either way
+    // climb what is at most a step above the feet.
+    const float follow = onGround && !rising ? climb : 0.0f;
+    const GroundHit ground =
+        GroundBelow(position + glm::vec3(0.0f, climb, 0.0f), climb + follow, capsule.radius);
+    if (!ground.hit) {
+      onGround = false;
+      continue;
+    }
+    if (rising) {
+      // A jump that brushes a ledge's top goes on over it.
+      position.y = std::max(position.y, ground.height);
+      onGround = false;
+      continue;
+    }
+    position.y = ground.height;
+    onGround = true;
+    if (velocity && velocity->y < 0.0f) velocity->y = 0.0f;
   }
+  if (grounded) *grounded = onGround;
   return position;
 }
 
@@ -215,6 +415,7 @@ std::string WorldJson(const CollisionWorld& world) {
       entry["shape"] = "box";
       entry["size"] = vec(c.halfSize * 2.0f);
       entry["yaw_deg"] = c.yaw * (180.0f / 3.14159265358979f);
+      entry["pitch_deg"] = c.pitch * (180.0f / 3.14159265358979f);
     }
     colliders.push_back(entry);
   }
@@ -226,10 +427,13 @@ std::string WorldJson(const CollisionWorld& world) {
                        {"inside", true},
                        {"center", vec(glm::vec3(0.0f))},
                        {"size", vec(glm::vec3(side, 0.0f, side))},
-                       {"yaw_deg", 0.0f}});
+                       {"yaw_deg", 0.0f},
+                       {"pitch_deg", 0.0f}});
   json document = {{"colliders", colliders},
                    {"collectibles", json::array()},
-                   {"rotation", "yaw_deg turns about +Y, as heading: 90 turns +Z toward +X"}};
+                   {"rotation",
+                    "yaw_deg turns about +Y, as heading: 90 turns +Z toward +X; then pitch_deg "
+                    "turns about the box's own X axis: a positive pitch lowers its +Z end"}};
   return document.dump(1);
 }
 

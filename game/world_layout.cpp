@@ -46,6 +46,7 @@ PropPlacement Sphere(PropKind kind, glm::vec3 center, float radius, glm::vec3 co
 glm::mat4 PropWorldMatrix(const PropPlacement& prop) {
   glm::mat4 m = glm::translate(glm::mat4(1.0f), prop.center);
   m = glm::rotate(m, prop.yaw, glm::vec3(0, 1, 0));
+  if (prop.pitch != 0.0f) m = glm::rotate(m, prop.pitch, glm::vec3(1, 0, 0));
   return glm::scale(m, prop.shape == PropShape::kSphere ? prop.size * 0.5f : prop.size);
 }
 

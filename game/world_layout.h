@@ -2,10 +2,11 @@
 // WorldLayout: where every prop of the demo's world stands, as plain data with no GL.
 //
 // Each placement is one drawn piece: its kind (what it is part of), its shape (a box turned about
-// +Y, or a sphere), its centre, its full size (a sphere's size is its diameter on every axis), its
-// yaw, and how it is painted. World draws the list and CollisionWorld turns the same list into
-// colliders, so what the player sees and what blocks the player cannot drift apart. The layout
-// comes from a seeded generator, so it is the same on every run.
+// +Y and tilted about its own X axis, or a sphere), its centre, its full size (a sphere's size is
+// its diameter on every axis), its yaw and pitch, and how it is painted. World draws the list and
+// CollisionWorld turns the same list into colliders, so what the player sees and what blocks the
+// player cannot drift apart. The layout comes from a seeded generator, so it is the same on every
+// run.
 
 #include <vector>
 
@@ -15,8 +16,13 @@ namespace walker {
 
 // Half the side of the square the hero stays inside, centred on the start (metres).
 constexpr float kWorldHalfSize = 60.0f;
+// The ground to climb: kClimbSteps steps of 0.25 m by 0.4 m, 2 m wide, centred on x = kClimbX,
+// rising toward +Z from z = kClimbStartZ to a landing 2 m deep, then a ramp down 5 m along +Z.
+constexpr float kClimbX = -9.0f;
+constexpr float kClimbStartZ = -2.0f;
+constexpr int kClimbSteps = 5;
 
-enum class PropKind { kCrate, kPillar, kPillarCap, kTrunk, kCrown, kRock };
+enum class PropKind { kCrate, kPillar, kPillarCap, kTrunk, kCrown, kRock, kStep, kRamp };
 enum class PropShape { kBox, kSphere };
 enum class PropSurface { kPlanks, kStone, kBark, kNone };
 
@@ -26,6 +32,7 @@ struct PropPlacement {
   glm::vec3 center{0.0f};
   glm::vec3 size{1.0f};  // full extents of the box; the diameter of the sphere
   float yaw = 0.0f;      // radians about +Y
+  float pitch = 0.0f;    // radians about the box's own X axis, after the yaw: a ramp's slope
   glm::vec3 color{1.0f};
   PropSurface surface = PropSurface::kNone;
   glm::vec2 uvTile{1.0f};

@@ -21,12 +21,22 @@ using walker::PropPlacement;
 using walker::PropShape;
 using walker::WorldLayout;
 
-PropPlacement Box(glm::vec3 center, glm::vec3 size, float yaw = 0.0f) {
+PropPlacement Box(glm::vec3 center, glm::vec3 size, float yaw = 0.0f, float pitch = 0.0f) {
   PropPlacement prop;
   prop.kind = PropKind::kCrate;
   prop.center = center;
   prop.size = size;
   prop.yaw = yaw;
+  prop.pitch = pitch;
+  return prop;
+}
+
+PropPlacement Ball(glm::vec3 center, float radius) {
+  PropPlacement prop;
+  prop.kind = PropKind::kRock;
+  prop.shape = PropShape::kSphere;
+  prop.center = center;
+  prop.size = glm::vec3(2.0f * radius);
   return prop;
 }
 
@@ -86,6 +96,65 @@ bool CrossesFootprint(const walker::Collider& prop, glm::vec3 a, glm::vec3 b) {
     if (enter > leave) return false;
   }
   return true;
+}
+
+TEST(GameGround, TheFlatGroundIsFoundWithinTheDropOnly) {
+  const CollisionWorld world = WorldOf({});
+  const walker::GroundHit hit = world.GroundBelow({3, 1, -2}, 2.0f);
+  EXPECT_TRUE(hit.hit);
+  EXPECT_EQ(hit.height, 0.0f);
+  EXPECT_EQ(hit.normal, glm::vec3(0, 1, 0));
+  EXPECT_FALSE(world.GroundBelow({3, 5, -2}, 1.0f).hit);      // too far down
+  EXPECT_FALSE(world.GroundBelow({3, -0.5f, -2}, 1.0f).hit);  // the ground is above the point
+}
+
+TEST(GameGround, ABoxTopIsTheHighestSurfaceAtOrBelowThePoint) {
+  const CollisionWorld world = WorldOf({Box({0, 0.5f, 0}, {1, 1, 1}, 0.4f)});
+  walker::GroundHit hit = world.GroundBelow({0.1f, 3, 0.1f}, 5.0f);
+  EXPECT_TRUE(hit.hit);
+  EXPECT_NEAR(hit.height, 1.0f, 1e-6f);
+  EXPECT_NEAR(hit.normal.y, 1.0f, 1e-6f);
+  // Below the box's top the box is no ground: the point sees the ground plane under it.
+  hit = world.GroundBelow({0.1f, 0.8f, 0.1f}, 5.0f);
+  EXPECT_TRUE(hit.hit);
+  EXPECT_EQ(hit.height, 0.0f);
+  // Just inside and just outside the yawed box's corner, turned the way glm turns +Z toward +X.
+  const float c = std::cos(0.4f), s = std::sin(0.4f);
+  const glm::vec3 corner(c * 0.5f + s * 0.5f, 3, -s * 0.5f + c * 0.5f);
+  EXPECT_NEAR(world.GroundBelow(corner * glm::vec3(0.98f, 1, 0.98f), 5.0f).height, 1.0f, 1e-6f);
+  EXPECT_EQ(world.GroundBelow(corner * glm::vec3(1.02f, 1, 1.02f), 5.0f).height, 0.0f);
+  // Felt through a capsule's disc, 0.1 m past the box's +X face (no yaw): the rounded bottom rests
+  // on the edge, lower than the top by r - sqrt(r^2 - 0.1^2).
+  const CollisionWorld square = WorldOf({Box({0, 0.5f, 0}, {1, 1, 1})});
+  hit = square.GroundBelow({0.6f, 3, 0}, 5.0f, 0.3f);
+  EXPECT_NEAR(hit.height, 1.0f - 0.3f + std::sqrt(0.09f - 0.01f), 1e-5f);
+  EXPECT_NEAR(hit.normal.x, 0.1f / 0.3f, 1e-4f);
+  EXPECT_EQ(square.GroundBelow({0.81f, 3, 0}, 5.0f, 0.3f).height, 0.0f);
+}
+
+TEST(GameGround, ASphereAndARampGiveTheirSurfaceAndNormal) {
+  const CollisionWorld rock = WorldOf({Ball({0, 0.2f, 0}, 0.3f)});
+  walker::GroundHit hit = rock.GroundBelow({0.1f, 2, 0}, 3.0f);
+  EXPECT_NEAR(hit.height, 0.2f + std::sqrt(0.09f - 0.01f), 1e-5f);
+  EXPECT_NEAR(glm::length(hit.normal), 1.0f, 1e-5f);
+  EXPECT_NEAR(hit.normal.x, 0.1f / 0.3f, 1e-4f);
+  // A ramp: a 4 m slab tilted by 15 degrees, so its +Z end is lower. Its top face is the plane
+  // through the top of its centre with the tilted normal (0, cos, sin).
+  const float pitch = 15.0f * 3.14159265f / 180.0f;
+  const CollisionWorld ramp = WorldOf({Box({0, 0.5f, 0}, {2, 0.4f, 4}, 0.0f, pitch)});
+  const float topAtCentre = 0.5f + 0.2f / std::cos(pitch);
+  for (float z : {-1.0f, 0.0f, 1.5f}) {
+    hit = ramp.GroundBelow({0.3f, 3, z}, 5.0f);
+    EXPECT_NEAR(hit.height, topAtCentre - z * std::tan(pitch), 1e-4f) << z;
+    EXPECT_NEAR(hit.normal.y, std::cos(pitch), 1e-4f);
+    EXPECT_NEAR(hit.normal.z, std::sin(pitch), 1e-4f);
+  }
+  // A capsule on the slope rests a little higher than the plane under its axis: its rounded
+  // bottom touches uphill of it, r (1 / cos - 1) higher.
+  hit = ramp.GroundBelow({0.3f, 3, 0}, 5.0f, 0.3f);
+  EXPECT_NEAR(hit.height, topAtCentre + 0.3f * (1.0f / std::cos(pitch) - 1.0f), 1e-4f);
+  EXPECT_NEAR(ramp.Penetration({0.3f, hit.height, 0}, Capsule{}), 0.0f, 1e-4f);
+  EXPECT_GT(ramp.Penetration({0.3f, hit.height - 0.02f, 0}, Capsule{}), 0.01f);
 }
 
 TEST(GameCollision, PushesTheCapsuleOutOfABoxFaceAndAYawedBox) {
@@ -148,6 +217,8 @@ TEST(GameCollision, NoTunnellingAtRunSpeedWithAQuarterSecondStep) {
   int approaches = 0;
   for (const walker::Collider& prop : world.Colliders()) {
     if (prop.kind == PropKind::kCrown || prop.kind == PropKind::kPillarCap) continue;
+    // Steps and the ramp are ground to climb; the climbing tests walk over them.
+    if (prop.kind == PropKind::kStep || prop.kind == PropKind::kRamp) continue;
     const bool box = prop.shape == walker::ColliderShape::kBox;
     if (prop.center.y - (box ? prop.halfSize.y : prop.radius) > 1.0f) continue;  // stacked crates
     const int directions = box ? 4 : 8;
