@@ -100,11 +100,12 @@ float GoldenMax(float a, float b, const F& f) {
 }
 
 // Where a capsule of `radius` standing over `axis` (world x, z) rests on one collider: its feet's
-// height, the height of the point it touches (`contact`), and the normal there. A ledge is a step
-// by the height of that point; a sphere is one by its top.
+// height, the height of the point it touches, and the normal there. A ledge is a step by the
+// height of that point; a sphere is one by its top.
 struct Rest {
   bool hit = false;
   float feet = 0.0f;
+  float contact = 0.0f;
   float stepTop = 0.0f;
   glm::vec3 normal{0.0f, 1.0f, 0.0f};
 };
@@ -119,6 +120,7 @@ Rest RestOn(const Collider& collider, const glm::vec2& axis, float radius) {
     const float centre = collider.center.y + std::sqrt(reach * reach - distance * distance);
     rest.hit = true;
     rest.feet = centre - radius;
+    rest.contact = rest.feet + radius - radius * (centre - collider.center.y) / reach;
     rest.stepTop = collider.center.y + collider.radius;
     rest.normal = glm::normalize(glm::vec3(axis.x, centre, axis.y) - collider.center);
     return rest;
@@ -149,7 +151,7 @@ Rest RestOn(const Collider& collider, const glm::vec2& axis, float radius) {
   const glm::vec2 turned = Turn(glm::vec2(normal.x, normal.z), collider.yaw);
   rest.hit = true;
   rest.feet = collider.center.y + centre - radius;
-  rest.stepTop = collider.center.y + span.hi;
+  rest.contact = rest.stepTop = collider.center.y + span.hi;
   rest.normal = glm::vec3(turned.x, normal.y, turned.y);
   return rest;
 }
@@ -342,7 +344,11 @@ GroundHit CollisionWorld::GroundBelow(const glm::vec3& point, float maxDrop, flo
     const float reach = collider.reach + radius;
     if (glm::dot(offset, offset) > reach * reach) continue;
     const Rest rest = RestOn(collider, axis, radius);
-    if (!rest.hit || rest.feet > point.y + kAbove || rest.feet < point.y - maxDrop) continue;
+    // The surface touched must be at or below the point, and the feet resting on it in the drop.
+    if (!rest.hit || rest.contact > point.y + kAbove || rest.feet > point.y + kAbove ||
+        rest.feet < point.y - maxDrop) {
+      continue;
+    }
     if (best.hit && rest.feet <= best.height) continue;
     best.hit = true;
     best.height = rest.feet;
@@ -382,6 +388,53 @@ glm::vec3 CollisionWorld::Move(const glm::vec3& feet, const glm::vec3& motion,
   }
   if (grounded) *grounded = onGround;
   return position;
+}
+
+float CollisionWorld::SphereCast(const glm::vec3& origin, const glm::vec3& direction,
+                                 float maxDistance, float radius) const {
+  // The colliders whose bounding sphere comes within `radius` of the path; past kMaxNear of them
+  // every collider is traced.
+  constexpr int kMaxNear = 64;
+  int near[kMaxNear];
+  int nearCount = 0;
+  bool all = false;
+  for (size_t i = 0; i < colliders_.size() && !all; ++i) {
+    const Collider& c = colliders_[i];
+    const float bound =
+        (c.shape == ColliderShape::kSphere ? c.radius : glm::length(c.footprint)) + radius;
+    const glm::vec3 toCentre = c.center - origin;
+    const float along = std::clamp(glm::dot(toCentre, direction), 0.0f, maxDistance);
+    const glm::vec3 gap = toCentre - direction * along;
+    if (glm::dot(gap, gap) > bound * bound) continue;
+    if (nearCount == kMaxNear) {
+      all = true;
+    } else {
+      near[nearCount++] = static_cast<int>(i);
+    }
+  }
+  const auto distanceTo = [&](const Collider& c, const glm::vec3& p) {
+    if (c.shape == ColliderShape::kSphere) return glm::length(p - c.center) - c.radius;
+    const glm::vec2 local = Turn(glm::vec2(p.x - c.center.x, p.z - c.center.z), -c.yaw);
+    return BoxDistance(c, glm::vec3(local.x, p.y - c.center.y, local.y));
+  };
+  constexpr float kTouch = 1e-3f;
+  constexpr int kMaxIterations = 64;
+  float t = 0.0f;
+  for (int iteration = 0; iteration < kMaxIterations && t < maxDistance; ++iteration) {
+    const glm::vec3 p = origin + direction * t;
+    float nearest = p.y;  // the ground plane
+    if (all) {
+      for (const Collider& c : colliders_) nearest = std::min(nearest, distanceTo(c, p));
+    } else {
+      for (int k = 0; k < nearCount; ++k) {
+        nearest = std::min(nearest, distanceTo(colliders_[near[k]], p));
+      }
+    }
+    const float free = nearest - radius;
+    if (free < kTouch) return t;
+    t += free;
+  }
+  return std::min(t, maxDistance);
 }
 
 glm::vec3 CollisionWorld::NearestFree(const glm::vec3& feet, const Capsule& capsule) const {

@@ -77,6 +77,13 @@ class CollisionWorld {
   glm::vec3 Move(const glm::vec3& feet, const glm::vec3& motion, const Capsule& capsule,
                  glm::vec3* velocity, bool* grounded = nullptr) const;
 
+  // How far a sphere of `radius` moves from `origin` along the unit `direction` before it touches
+  // a collider or the ground plane, up to `maxDistance`; 0 when it starts touching. The camera's
+  // cast: sphere tracing on the colliders' exact distances, after a reject of those away from the
+  // path, so a miss costs little.
+  float SphereCast(const glm::vec3& origin, const glm::vec3& direction, float maxDistance,
+                   float radius) const;
+
   // The free position nearest `feet`: `feet` itself when it is free.
   glm::vec3 NearestFree(const glm::vec3& feet, const Capsule& capsule) const;
 

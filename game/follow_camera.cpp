@@ -22,6 +22,13 @@ glm::vec3 FollowCamera::GoalEye(const glm::vec3& goalLookAt) const {
 
 void FollowCamera::ClampEye() {
   eye_.y = std::max(eye_.y, minEyeHeight);
+  if (!world_) return;
+  const glm::vec3 offset = eye_ - lookAt_;
+  const float length = glm::length(offset);
+  if (length < 1e-4f) return;
+  const glm::vec3 direction = offset / length;
+  const float free = world_->SphereCast(lookAt_, direction, length, eyeRadius);
+  if (free < length) eye_ = lookAt_ + direction * free;
 }
 
 void FollowCamera::Snap(const glm::vec3& subject) {

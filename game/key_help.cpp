@@ -6,7 +6,8 @@ namespace {
 constexpr HelpLine kHelp[] = {
     {"WASD / arrows", "move, relative to the camera"},
     {"Shift", "run"},
-    {"Space", "jump; wave while moving"},
+    {"Space", "jump (standing or on the move)"},
+    {"G", "wave"},
     {"Mouse drag", "orbit the camera"},
     {"Mouse wheel", "zoom"},
     {"Q / E", "orbit (view 2: pick the heatmap bone)"},

@@ -35,6 +35,8 @@ const char* GaitName(Gait gait) {
       return "run";
     case Gait::kAction:
       return "action";
+    case Gait::kJump:
+      return "jump";
   }
   return "?";
 }
@@ -99,29 +101,57 @@ int Locomotion::ClipFor(Gait gait) const {
       return clips_.run;
     case Gait::kAction:
       return actionClip_;
+    case Gait::kJump:
+      return clips_.jump;
     case Gait::kFirstClip:
       return model_->ClipCount() > 0 ? 0 : -1;
   }
   return -1;
 }
 
-void Locomotion::StartAction(float groundSpeed) {
+void Locomotion::StartWave(float groundSpeed) {
+  if (clips_.wave < 0) return;
   const bool moving = groundSpeed > 0.3f * walkSpeed_;
-  if (moving && clips_.wave >= 0 && !upperBodyMask_.empty()) {
+  if (moving && !upperBodyMask_.empty()) {
     if (model_->SetLayer(clips_.wave, upperBodyMask_, 0.0f, false)) layerPlaying_ = true;
     return;
   }
-  const int clip = clips_.jump >= 0 ? clips_.jump : clips_.wave;
-  if (clip < 0) return;
-  actionClip_ = clip;
-  model_->CrossFade(clip, kActionFade, false);
+  actionClip_ = clips_.wave;
+  model_->CrossFade(clips_.wave, kActionFade, false);
   model_->SetSpeed(1.0f);
   gait_ = Gait::kAction;
 }
 
-void Locomotion::Update(float groundSpeed, bool actionPressed) {
+bool Locomotion::DriveJump(JumpPhase phase, float phaseLength) {
+  const engine::AnimationData* clip = model_->ClipData(clips_.jump);
+  if (!clip || clip->duration <= 0.0f) return false;
+  // The clip's share of each phase, as fractions of its length.
+  constexpr float kLaunch = 0.2f, kTouchDown = 0.75f;
+  const float from = phase == JumpPhase::kTakeOff    ? 0.0f
+                     : phase == JumpPhase::kAirborne ? kLaunch
+                                                     : kTouchDown;
+  const float to = phase == JumpPhase::kTakeOff    ? kLaunch
+                   : phase == JumpPhase::kAirborne ? kTouchDown
+                                                   : 1.0f;
+  if (gait_ != Gait::kJump) {
+    if (layerPlaying_) {
+      model_->ClearLayer();
+      layerPlaying_ = false;
+    }
+    model_->CrossFade(clips_.jump, kActionFade, false);
+    model_->Seek(from * clip->duration);
+    gait_ = Gait::kJump;
+  }
+  const float now = model_->CurrentTime() / clip->duration;
+  const float rate = (to - from) * clip->duration / std::max(phaseLength, 0.05f);
+  model_->SetSpeed(now >= to && phase != JumpPhase::kLanding ? 0.0f : rate);
+  return true;
+}
+
+void Locomotion::Update(float groundSpeed, JumpPhase phase, float phaseLength, bool wavePressed) {
   if (!model_ || model_->ClipCount() == 0) return;
-  if (actionPressed && gait_ != Gait::kAction && !layerPlaying_) StartAction(groundSpeed);
+  if (phase != JumpPhase::kNone && DriveJump(phase, phaseLength)) return;
+  if (wavePressed && gait_ != Gait::kAction && !layerPlaying_) StartWave(groundSpeed);
 
   if (layerPlaying_) {
     const engine::AnimationData* clip = model_->ClipData(model_->LayerClip());
@@ -136,7 +166,7 @@ void Locomotion::Update(float groundSpeed, bool actionPressed) {
     }
   }
 
-  bool forceFade = resume_;
+  bool forceFade = resume_ || gait_ == Gait::kJump;  // a jump has just ended
   resume_ = false;
   if (gait_ == Gait::kAction) {
     const engine::AnimationData* clip = model_->ClipData(actionClip_);

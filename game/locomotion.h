@@ -3,20 +3,24 @@
 //
 // The gait (idle, walk or run) follows the speed, with thresholds halfway between the clips'
 // ground speeds; a gait change cross-fades to the new clip. While walking or running the playback
-// rate is speed / clip ground speed, so the feet keep pace with the ground and do not slide. An
-// action (Space) plays the wave clip on the upper body while moving, through a per-bone mask whose
-// weight ramps in and out, or the jump (else wave) clip on the whole body when standing, returning
-// to the gait at its end. A model without locomotion clips plays its first clip. Indices and the
-// mask are resolved once in Bind(); Update() never allocates or looks names up.
+// rate is speed / clip ground speed, so the feet keep pace with the ground and do not slide. The
+// jump's phases drive the jump clip on the whole body: its first fifth plays over the take-off,
+// the part up to three quarters over the flight (held there while a fall lasts longer), and the
+// rest over the landing, then the gait fades back in. A fall off an edge enters the clip at its
+// flight. The wave plays on the upper body while moving, through a per-bone mask whose weight
+// ramps in and out, or on the whole body when standing, returning to the gait at its end. A model
+// without locomotion clips plays its first clip. Indices and the mask are resolved once in Bind();
+// Update() never allocates or looks names up.
 
 #include <vector>
 
 #include "engine/animation/animated_model.h"
+#include "game/character_controller.h"
 #include "game/clip_roles.h"
 
 namespace walker {
 
-enum class Gait { kFirstClip, kIdle, kWalk, kRun, kAction };
+enum class Gait { kFirstClip, kIdle, kWalk, kRun, kAction, kJump };
 
 const char* GaitName(Gait gait);
 
@@ -31,8 +35,9 @@ class Locomotion {
   void Bind(engine::AnimatedModel* model, const LocomotionClips& clips, float walkSpeed,
             float runSpeed, std::vector<float> upperBodyMask);
 
-  // Call before the model's Update each step.
-  void Update(float groundSpeed, bool actionPressed);
+  // Call before the model's Update each step. `phaseLength` is how long the jump's phase is
+  // expected to last (CharacterController::PhaseLength).
+  void Update(float groundSpeed, JumpPhase phase, float phaseLength, bool wavePressed);
 
   // After something else drove the model (the clip browser), fade back to the gait's clip.
   void Resume() { resume_ = true; }
@@ -42,7 +47,9 @@ class Locomotion {
  private:
   Gait GaitForSpeed(float speed) const;
   int ClipFor(Gait gait) const;
-  void StartAction(float groundSpeed);
+  void StartWave(float groundSpeed);
+  // Plays the jump clip through `phase`; false when the model has no jump clip.
+  bool DriveJump(JumpPhase phase, float phaseLength);
 
   engine::AnimatedModel* model_ = nullptr;
   LocomotionClips clips_;

@@ -218,9 +218,16 @@ void WalkerGame::PlaceHero() {
       std::max(2.0f * capsule.radius, (data.boundsMax.y - data.boundsMin.y) * modelScale_);
   if (!posing_) controller_.SetCollision(&collision_, capsule);
   const Spawn spawn = options_.spawn.value_or(Spawn{});
-  const glm::vec3 asked(spawn.x, 0.0f, spawn.z);
+  glm::vec3 asked(spawn.x, 0.0f, spawn.z);
   glm::vec3 start = asked;
-  if (!posing_) start = collision_.NearestFree(asked, capsule);
+  if (!posing_) {
+    // Dropped from 2 m onto whatever is below the spot: the ground, a step, the landing, a crate's
+    // top. Taller props (pillars, trees) are not stood on: a spot inside them is moved out.
+    constexpr float kDrop = 2.0f;
+    asked.y =
+        collision_.GroundBelow(glm::vec3(spawn.x, kDrop, spawn.z), kDrop, capsule.radius).height;
+    start = collision_.NearestFree(asked, capsule);
+  }
   if (start != asked) {
     std::fprintf(
         stderr,
@@ -229,6 +236,7 @@ void WalkerGame::PlaceHero() {
         asked.x, asked.z, start.x, start.z);
   }
   controller_.Teleport(start, spawn.heading);
+  if (!posing_) follow_.SetCollision(&collision_);
   follow_.yaw = spawn.heading;  // the camera starts behind the hero, so W walks along the heading
   follow_.Snap(controller_.Position());
 }
@@ -345,9 +353,10 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
         controller_.Update(MoveIntent{glm::vec2(0.0f), false, follow_.yaw}, tuning_, dt);
         animation_->SetSpeed(browseSpeed_);
       } else {
+        intent.jump = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
         controller_.Update(intent, tuning_, dt);
-        const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
-        locomotion_.Update(controller_.Speed(), action);
+        locomotion_.Update(controller_.Speed(), controller_.Phase(),
+                           controller_.PhaseLength(tuning_), input_.Pressed(Key::kG));
       }
     }
     gamepadActionHeld_ = pad.action;
@@ -368,7 +377,7 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
   UpdateCamera(dt);
   if (trace_.IsOpen()) {
     trace_.Record(UpdateCount() + 1, realTime.total, controller_.Position(), controller_.Heading(),
-                  true);
+                  controller_.Grounded());
   }
   input_.EndStep();
 }
@@ -676,7 +685,7 @@ void WalkerGame::WriteStatsFile() {
     report.crowdUpdateMs = crowdUpdateTimes_.Summary();
   }
   report.gameTime = Time().total;
-  report.grounded = true;
+  report.grounded = controller_.Grounded();
   report.maxPenetration = controller_.MaxPenetration();
   report.capsuleRadius = controller_.CollisionCapsule().radius;
   report.capsuleHeight = controller_.CollisionCapsule().height;

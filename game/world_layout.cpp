@@ -79,8 +79,49 @@ WorldLayout MakeWorldLayout() {
       layout.shadows.push_back({position, 0.7f});
     }
   }
+  // Ground to climb, west of the start: five steps of 0.25 m up to a landing, and a ramp down
+  // from its far side. Each step is a solid box from the ground, so no gap opens under a tread;
+  // the ramp is a thick slab tilted so that its top runs from the landing's edge to the ground,
+  // its ends sunk into the landing and the ground.
+  const float stepsX = kClimbX, riser = 0.25f, tread = 0.4f, width = 2.0f;
+  for (int k = 0; k < kClimbSteps; ++k) {
+    const float height = riser * (k + 1);
+    props.push_back(Box(PropKind::kStep,
+                        glm::vec3(stepsX, height * 0.5f, kClimbStartZ + tread * (k + 0.5f)),
+                        glm::vec3(width, height, tread), 0.0f, glm::vec3(0.92f, 0.9f, 0.85f),
+                        PropSurface::kStone, glm::vec2(1.0f, 0.25f)));
+  }
+  const float landing = riser * kClimbSteps, landingStart = kClimbStartZ + tread * kClimbSteps;
+  const float landingDepth = 2.0f;
+  props.push_back(Box(PropKind::kStep,
+                      glm::vec3(stepsX, landing * 0.5f, landingStart + landingDepth * 0.5f),
+                      glm::vec3(width, landing, landingDepth), 0.0f, glm::vec3(0.92f, 0.9f, 0.85f),
+                      PropSurface::kStone, glm::vec2(1.0f, 0.6f)));
+  const float rampRun = 5.0f, rampThickness = 1.3f;
+  const float rampTop = landingStart + landingDepth;  // where the slope leaves the landing
+  const float slope = std::atan2(landing, rampRun);
+  const float rampLength = std::sqrt(rampRun * rampRun + landing * landing);
+  // The centre lies half the thickness below the middle of the top face, along the face's normal.
+  const glm::vec3 topMiddle(stepsX, landing * 0.5f, rampTop + rampRun * 0.5f);
+  const glm::vec3 normal(0.0f, std::cos(slope), std::sin(slope));
+  PropPlacement ramp =
+      Box(PropKind::kRamp, topMiddle - normal * (rampThickness * 0.5f),
+          glm::vec3(width, rampThickness, rampLength), 0.0f, glm::vec3(0.95f, 0.85f, 0.7f),
+          PropSurface::kPlanks, glm::vec2(1.0f, 2.5f));
+  ramp.pitch = slope;
+  props.push_back(ramp);
+  // A wide, low crate beside the steps, to jump onto from a run.
+  const glm::vec3 jumpCrate(kClimbX + 2.8f, 0.45f, kClimbStartZ + 3.0f);
+  props.push_back(Box(PropKind::kCrate, jumpCrate, glm::vec3(1.4f, 0.9f, 1.4f), 0.0f,
+                      glm::vec3(1.0f), PropSurface::kPlanks, glm::vec2(1.4f, 0.9f)));
+  layout.shadows.push_back({jumpCrate, 1.2f});
+
   // Trees and rocks scattered around, away from the start. The draws from the generator keep
-  // their order, so the layout is the same as it has always been.
+  // their order, so the layout is the same on every run; a tree (and its rock) that would stand
+  // on the ground to climb is left out after its draws, so the others keep their places.
+  const auto onTheClimb = [](const glm::vec3& p) {
+    return std::fabs(p.x - kClimbX) < 3.5f && p.z > kClimbStartZ - 2.5f && p.z < 9.5f;
+  };
   Lcg random{20240611u};
   for (int i = 0; i < 40; ++i) {
     const float angle = random.Next() * 6.2831853f;
@@ -90,22 +131,24 @@ WorldLayout MakeWorldLayout() {
     const float height = 2.2f + random.Next() * 2.0f;
     const float crown = 1.1f + random.Next() * 0.8f;
     const float trunkYaw = random.Next() * 3.0f;
+    const glm::vec3 leaves =
+        glm::mix(glm::vec3(0.18f, 0.42f, 0.15f), glm::vec3(0.35f, 0.55f, 0.2f), random.Next());
+    const bool rock = i % 3 == 0;
+    const glm::vec3 rockBase = base + glm::vec3(2.0f, 0.0f, -1.5f);
+    const float rockSize = rock ? 0.3f + random.Next() * 0.4f : 0.0f;
+    if (onTheClimb(base) || (rock && onTheClimb(rockBase))) continue;
     props.push_back(Box(PropKind::kTrunk, base + glm::vec3(0.0f, height * 0.5f, 0.0f),
                         glm::vec3(0.3f, height, 0.3f), trunkYaw, glm::vec3(1.0f),
                         PropSurface::kBark, glm::vec2(1.0f, 2.0f)));
-    const glm::vec3 leaves =
-        glm::mix(glm::vec3(0.18f, 0.42f, 0.15f), glm::vec3(0.35f, 0.55f, 0.2f), random.Next());
     props.push_back(Sphere(PropKind::kCrown, base + glm::vec3(0.0f, height + crown * 0.6f, 0.0f),
                            crown, leaves, PropSurface::kNone, 0.05f));
     props.push_back(Sphere(PropKind::kCrown,
                            base + glm::vec3(crown * 0.45f, height + crown * 0.2f, crown * 0.2f),
                            crown * 0.7f, leaves * 0.9f, PropSurface::kNone, 0.05f));
     layout.shadows.push_back({base, crown * 1.2f});
-    if (i % 3 == 0) {
-      const glm::vec3 rock = base + glm::vec3(2.0f, 0.0f, -1.5f);
-      const float size = 0.3f + random.Next() * 0.4f;
-      props.push_back(Sphere(PropKind::kRock, rock + glm::vec3(0.0f, size * 0.35f, 0.0f), size,
-                             glm::vec3(0.55f, 0.54f, 0.5f), PropSurface::kStone, 0.15f));
+    if (rock) {
+      props.push_back(Sphere(PropKind::kRock, rockBase + glm::vec3(0.0f, rockSize * 0.35f, 0.0f),
+                             rockSize, glm::vec3(0.55f, 0.54f, 0.5f), PropSurface::kStone, 0.15f));
     }
   }
   return layout;

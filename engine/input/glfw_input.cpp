@@ -93,6 +93,12 @@ bool MapKey(int glfwKey, Key* key) {
     case GLFW_KEY_4:
       *key = Key::k4;
       return true;
+    case GLFW_KEY_G:
+      *key = Key::kG;
+      return true;
+    case GLFW_KEY_R:
+      *key = Key::kR;
+      return true;
     default:
       return false;
   }

@@ -27,7 +27,8 @@ constexpr KeyNameEntry kNames[] = {
     {"T", Key::kT},           {"M", Key::kM},
     {"N", Key::kN},           {"LeftShift", Key::kShift},
     {"-", Key::kMinus},       {"Plus", Key::kEqual},
-    {"=", Key::kEqual},
+    {"=", Key::kEqual},       {"G", Key::kG},
+    {"R", Key::kR},
 };
 
 bool EqualNoCase(std::string_view a, const char* b) {

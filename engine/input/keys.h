@@ -36,6 +36,8 @@ enum class Key : int {
   kT,  // the teaching view and its slow-motion (M) and single-step (N) controls
   kM,
   kN,
+  kG,  // wave
+  kR,  // restart the collecting round
   kCount
 };
 

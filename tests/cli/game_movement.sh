@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Scripted play moves the character: W walks forward at the walk clip's ground speed, Shift runs
-# faster, D turns the character toward the camera's right, and letting go brings it back to idle.
+# faster, D turns the character toward the camera's right, and letting go brings it back to idle;
+# Space jumps into the air and G waves.
 # Runs on the project's hero when it was built, else on the shared robot model.
 set -euo pipefail
 mkdir -p "$WORK" && cd "$WORK"
@@ -26,7 +27,8 @@ play run 120 "W:0-2.0,Shift:0-2.0"
 play turn 120 "W:0-1.0,D:1.0-2.0"
 play stop 150 "W:0-1.0"
 play jump 40 "Space:0.2-0.3"
-play wave 75 "W:0-1.5,Space:0.8-0.9"
+play wave 75 "W:0-1.5,G:0.8-0.9"
+play greet 40 "G:0.2-0.3"
 play browse 60 "C:0-0.1,C:0.2-0.3,W:0-1"
 if $hero; then
   # The same hero file loaded as --model gets its speeds measured from its feet, not the table:
@@ -85,11 +87,18 @@ if stop["speed"] > 1e-4:
 main = max(stop["clips"], key=lambda c: c["weight"])
 if not re.search("idle", main["name"], re.I):
     fail(f"stop: active clips {stop['clips']}, expected the idle clip")
-# Space standing: the jump (or wave) clip plays on the whole body.
+# Space standing: a real jump, 0.37 s after the press the hero is in the air, the jump clip on
+# the whole body (when the model has one).
 jump = load("jump")
-if jump["gait"] != "action" or not re.search("jump|wave", jump["clips"][0]["name"], re.I):
+if jump["grounded"] or jump["position"][1] < 0.3:
+    fail(f"jump: not in the air: position {jump['position']}, grounded {jump['grounded']}")
+if hero and (jump["gait"] != "jump" or not re.search("jump", jump["clips"][0]["name"], re.I)):
     fail(f"jump: gait {jump['gait']}, clips {jump['clips']}")
-# Space while walking: the walk goes on, with the wave on the upper body as a layer (when the
+# G standing: the wave on the whole body.
+greet = load("greet")
+if hero and (greet["gait"] != "action" or not re.search("wave", greet["clips"][0]["name"], re.I)):
+    fail(f"greet: gait {greet['gait']}, clips {greet['clips']}")
+# G while walking: the walk goes on, with the wave on the upper body as a layer (when the
 # model has a wave clip).
 wave = load("wave")
 names = [c["name"].lower() for c in wave["clips"]]

@@ -303,4 +303,198 @@ TEST(GameCollision, TheControllerCollidesAndRecordsItsDeepestPenetration) {
   EXPECT_LT(controller.Speed(), 0.01f);  // the wall took the velocity into it
 }
 
+// Runs the controller `steps` 60 Hz steps with `intent`, jumping on the steps `jumpAt` says.
+struct DriveRecord {
+  float lowestGrounded = 1e9f, highest = -1e9f, deepest = 0.0f;
+  int airborneSteps = 0;
+  std::vector<walker::JumpPhase> phases;
+};
+
+template <typename JumpWhen>
+DriveRecord Drive(walker::CharacterController& controller, walker::MoveIntent intent, int steps,
+                  JumpWhen jumpAt) {
+  DriveRecord run;
+  const walker::MovementTuning tuning;
+  for (int i = 0; i < steps; ++i) {
+    intent.jump = jumpAt(i, controller.Position());
+    controller.Update(intent, tuning, 1.0f / 60.0f);
+    run.highest = std::max(run.highest, controller.Position().y);
+    if (!controller.Grounded()) ++run.airborneSteps;
+    if (run.phases.empty() || run.phases.back() != controller.Phase()) {
+      run.phases.push_back(controller.Phase());
+    }
+  }
+  run.deepest = controller.MaxPenetration();
+  return run;
+}
+
+walker::MoveIntent Forward(bool running) {
+  walker::MoveIntent intent;
+  intent.move = {0, 1};  // the camera looks along +Z
+  intent.run = running;
+  return intent;
+}
+
+const auto kNoJump = [](int, glm::vec3) { return false; };
+
+// Five steps of 0.25 m by 0.4 m, rising toward +Z from z = 1, up to a landing 1.25 m high and 4 m
+// deep.
+CollisionWorld Stairs() {
+  WorldLayout layout;
+  for (int k = 0; k < 5; ++k) {
+    const float height = 0.25f * (k + 1);
+    layout.props.push_back(Box({0, height * 0.5f, 1.0f + 0.4f * (k + 0.5f)}, {2, height, 0.4f}));
+  }
+  layout.props.push_back(Box({0, 0.625f, 5.0f}, {2, 1.25f, 4.0f}));
+  CollisionWorld world;
+  world.Build(layout, 50.0f);
+  return world;
+}
+
+TEST(GameClimb, StepsOfAQuarterMetreAreClimbedByWalking) {
+  const CollisionWorld world = Stairs();
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  const DriveRecord run = Drive(controller, Forward(false), 200, kNoJump);
+  EXPECT_NEAR(controller.Position().y, 1.25f, 1e-4f);  // on the landing
+  EXPECT_GT(controller.Position().z, 3.5f);
+  EXPECT_TRUE(controller.Grounded());
+  EXPECT_EQ(run.airborneSteps, 0);  // each step was climbed, none jumped or fallen from
+  EXPECT_LE(run.deepest, 1e-3f);
+  // And back down, facing -Z, following the steps without leaving the ground.
+  walker::MoveIntent back = Forward(false);
+  back.move = {0, -1};
+  const DriveRecord down = Drive(controller, back, 240, kNoJump);
+  EXPECT_NEAR(controller.Position().y, 0.0f, 1e-4f);
+  EXPECT_LT(controller.Position().z, 0.5f);
+  EXPECT_EQ(down.airborneSteps, 0);
+  EXPECT_LE(down.deepest, 1e-3f);
+}
+
+TEST(GameClimb, ARiserHigherThanTheStepHeightStopsTheHero) {
+  const CollisionWorld world = WorldOf({Box({0, 0.2f, 2}, {2, 0.4f, 1})});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  Drive(controller, Forward(true), 180, kNoJump);
+  EXPECT_EQ(controller.Position().y, 0.0f);
+  EXPECT_NEAR(controller.Position().z, 1.5f - 0.3f, 1e-3f);
+  EXPECT_LE(controller.MaxPenetration(), 1e-3f);
+}
+
+TEST(GameClimb, ARampIsWalkedUpAndDownOnItsSurface) {
+  // A slab 1.3 m thick tilted by atan(1.25 / 5), its top running from 1.25 m at z = 0 down to the
+  // ground at z = 5: the world's ramp, walked up from its foot toward -Z.
+  const float slope = std::atan2(1.25f, 5.0f);
+  const glm::vec3 normal(0, std::cos(slope), std::sin(slope));
+  const glm::vec3 center = glm::vec3(0, 0.625f, 2.5f) - normal * 0.65f;
+  const float length = std::sqrt(25.0f + 1.25f * 1.25f);
+  const CollisionWorld world =
+      WorldOf({Box(center, {2, 1.3f, length}, 0.0f, slope), Box({0, 0.625f, -1}, {2, 1.25f, 2})});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  controller.Teleport({0, 0, 6.5f}, 3.14159265f);
+  walker::MoveIntent up = Forward(false);
+  up.move = {0, -1};
+  float worstGap = 0.0f;
+  const walker::MovementTuning tuning;
+  for (int i = 0; i < 360; ++i) {
+    controller.Update(up, tuning, 1.0f / 60.0f);
+    const glm::vec3 p = controller.Position();
+    if (p.z > 0.5f && p.z < 4.5f) {
+      // Over the slope, the feet follow its surface (the rounded bottom rests a little higher).
+      const float surface = 1.25f * (5.0f - p.z) / 5.0f;
+      worstGap = std::max(worstGap, std::fabs(p.y - surface));
+      EXPECT_TRUE(controller.Grounded()) << p.z;
+    }
+  }
+  EXPECT_LT(worstGap, 0.03f);
+  EXPECT_NEAR(controller.Position().y, 1.25f, 1e-3f);  // walked onto the landing
+  EXPECT_LT(controller.Position().z, 0.0f);
+  EXPECT_LE(controller.MaxPenetration(), 1e-3f);
+}
+
+TEST(GameJump, AStandingJumpIsBallisticAndGoesThroughItsPhases) {
+  const CollisionWorld world = WorldOf({});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  const walker::MovementTuning tuning;
+  const DriveRecord run =
+      Drive(controller, walker::MoveIntent{}, 90, [](int i, glm::vec3) { return i == 0; });
+  const float apex = tuning.jumpSpeed * tuning.jumpSpeed / (2.0f * tuning.gravity);
+  EXPECT_NEAR(run.highest, apex, 0.06f);  // within a step's worth of the arc's top
+  EXPECT_GT(run.highest, 0.85f);
+  EXPECT_EQ(controller.Position(), glm::vec3(0.0f));  // back where it left, on the ground
+  using walker::JumpPhase;
+  const std::vector<JumpPhase> expected = {JumpPhase::kTakeOff, JumpPhase::kAirborne,
+                                           JumpPhase::kLanding, JumpPhase::kNone};
+  EXPECT_EQ(run.phases, expected);
+  const float flight = 2.0f * tuning.jumpSpeed / tuning.gravity;
+  EXPECT_NEAR(run.airborneSteps / 60.0f, flight, 2.0f / 60.0f);
+}
+
+TEST(GameJump, ARunningJumpKeepsItsMomentumAndLandsOnACrate) {
+  // A crate 1 m high whose near face is at z = 2.5; the hero runs at it from z = -2 and jumps
+  // 1.6 m before the face.
+  const CollisionWorld world = WorldOf({Box({0, 0.5f, 3}, {1, 1, 1})});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  controller.Teleport({0, 0, -2}, 0.0f);
+  bool jumped = false;
+  float speedAtApex = 0.0f, apex = -1.0f;
+  const walker::MovementTuning tuning;
+  walker::MoveIntent intent = Forward(true);
+  for (int i = 0; i < 150; ++i) {
+    intent.jump = !jumped && controller.Position().z >= 0.9f;
+    jumped = jumped || intent.jump;
+    if (controller.Position().z > 2.5f) intent.move = {0, 0};  // stop on the crate
+    controller.Update(intent, tuning, 1.0f / 60.0f);
+    if (controller.Position().y > apex) {
+      apex = controller.Position().y;
+      speedAtApex = controller.Speed();
+    }
+  }
+  EXPECT_TRUE(jumped);
+  EXPECT_NEAR(speedAtApex, tuning.runSpeed, 0.2f);    // the run's momentum carried into the air
+  EXPECT_NEAR(controller.Position().y, 1.0f, 1e-4f);  // on the crate's top
+  EXPECT_TRUE(controller.Grounded());
+  EXPECT_GT(controller.Position().z, 2.5f);
+  EXPECT_LE(controller.MaxPenetration(), 1e-3f);
+  // Without the jump the crate stops the run at its face.
+  walker::CharacterController walker;
+  walker.SetCollision(&world, Capsule{});
+  walker.Teleport({0, 0, -2}, 0.0f);
+  Drive(walker, Forward(true), 150, kNoJump);
+  EXPECT_EQ(walker.Position().y, 0.0f);
+  EXPECT_NEAR(walker.Position().z, 2.5f - 0.3f, 1e-3f);
+}
+
+TEST(GameJump, WalkingOffAnEdgeFallsAndLands) {
+  // A platform 1 m high ending at z = 1; the hero walks off it along +Z.
+  const CollisionWorld world = WorldOf({Box({0, 0.5f, -2}, {4, 1, 6})});
+  walker::CharacterController controller;
+  controller.SetCollision(&world, Capsule{});
+  controller.Teleport({0, 1, 0}, 0.0f);
+  float previous = 1.0f;
+  bool fell = false, rose = false;
+  const walker::MovementTuning tuning;
+  std::vector<walker::JumpPhase> phases;
+  for (int i = 0; i < 120; ++i) {
+    controller.Update(Forward(false), tuning, 1.0f / 60.0f);
+    const float y = controller.Position().y;
+    rose = rose || y > previous + 1e-6f;
+    fell = fell || !controller.Grounded();
+    if (phases.empty() || phases.back() != controller.Phase()) phases.push_back(controller.Phase());
+    previous = y;
+  }
+  EXPECT_TRUE(fell);
+  EXPECT_FALSE(rose);
+  EXPECT_EQ(controller.Position().y, 0.0f);
+  EXPECT_TRUE(controller.Grounded());
+  EXPECT_GT(controller.Position().z, 1.5f);
+  ASSERT_GE(phases.size(), 3u);
+  EXPECT_EQ(phases[phases.size() - 3], walker::JumpPhase::kAirborne);
+  EXPECT_EQ(phases[phases.size() - 2], walker::JumpPhase::kLanding);
+  EXPECT_LE(controller.MaxPenetration(), 1e-3f);
+}
+
 }  // namespace
