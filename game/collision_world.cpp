@@ -454,7 +454,7 @@ glm::vec3 CollisionWorld::NearestFree(const glm::vec3& feet, const Capsule& caps
   return feet;
 }
 
-std::string WorldJson(const CollisionWorld& world) {
+std::string WorldJson(const CollisionWorld& world, const std::vector<glm::vec3>& collectibles) {
   using nlohmann::json;
   auto vec = [](const glm::vec3& v) { return json::array({v.x, v.y, v.z}); };
   json colliders = json::array();
@@ -482,8 +482,10 @@ std::string WorldJson(const CollisionWorld& world) {
                        {"size", vec(glm::vec3(side, 0.0f, side))},
                        {"yaw_deg", 0.0f},
                        {"pitch_deg", 0.0f}});
+  json gems = json::array();
+  for (const glm::vec3& gem : collectibles) gems.push_back({{"position", vec(gem)}});
   json document = {{"colliders", colliders},
-                   {"collectibles", json::array()},
+                   {"collectibles", gems},
                    {"rotation",
                     "yaw_deg turns about +Y, as heading: 90 turns +Z toward +X; then pitch_deg "
                     "turns about the box's own X axis: a positive pitch lowers its +Z end"}};

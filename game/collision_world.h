@@ -107,8 +107,8 @@ class CollisionWorld {
 const char* PropKindName(PropKind kind);
 const char* PropPartName(PropKind kind);
 
-// The world JSON of `walker --world-json`: every collider and the boundary. Throws
-// std::runtime_error naming the file when it cannot be written.
-std::string WorldJson(const CollisionWorld& world);
+// The world JSON of `walker --world-json`: every collider, the boundary, and the collectibles'
+// positions.
+std::string WorldJson(const CollisionWorld& world, const std::vector<glm::vec3>& collectibles);
 
 }  // namespace walker

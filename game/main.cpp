@@ -23,9 +23,10 @@ int main(int argc, char** argv) {
   if (!options->worldJsonPath.empty()) {
     // The world's colliders need no window or GL: written straight from the layout.
     try {
+      const walker::WorldLayout layout = walker::MakeWorldLayout();
       walker::CollisionWorld world;
-      world.Build(walker::MakeWorldLayout(), walker::kWorldHalfSize);
-      const std::string json = walker::WorldJson(world) + "\n";
+      world.Build(layout, walker::kWorldHalfSize);
+      const std::string json = walker::WorldJson(world, layout.collectibles) + "\n";
       engine::WriteFileAtomically(options->worldJsonPath, json.data(), json.size());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "walker: %s\n", e.what());

@@ -36,6 +36,8 @@ std::string StatsJson(const StatsReport& report) {
       {"game_time", report.gameTime},
       {"grounded", report.grounded},
       {"max_penetration", report.maxPenetration},
+      {"collected", report.collected},
+      {"collectibles", report.collectibles},
       {"capsule", {{"radius", report.capsuleRadius}, {"height", report.capsuleHeight}}},
       {"renderer",
        {{"name", report.renderer},

@@ -6,14 +6,14 @@
 // "gait", "clips": [{"name", "weight"}...] (the clips shaping the pose, weights summing to 1 before
 // the layer), "frame_ms" and "update_ms" ({"mean", "median", "max", "count"}), "updates",
 // "game_time", "grounded", "max_penetration" (the deepest the hero's capsule was inside any
-// collider after a step, metres), "capsule" ({"radius", "height"}: the hero's collision shape,
-// metres), "renderer" ({"name": GL_RENDERER and GL_VERSION, "backend", "software": a CPU
-// rasteriser, "msaa_samples": the frame's samples per pixel}), "culling" ({"enabled", and what the
-// last frame drew: "props_main", "props_shadow" out of "props", "crowd_main", "crowd_shadow"}),
-// "lod" ({"enabled", "crowd_main": members the main pass drew at each level, "triangles": the
-// model's triangles at each level}),
-// and with --crowd "crowd": {"count",
-// "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written atomically.
+// collider after a step, metres), "collected" (gems taken) out of "collectibles", "capsule"
+// ({"radius", "height"}: the hero's collision shape, metres), "renderer" ({"name": GL_RENDERER and
+// GL_VERSION, "backend", "software": a CPU rasteriser, "msaa_samples": the frame's samples per
+// pixel}), "culling" ({"enabled", and what the last frame drew: "props_main", "props_shadow" out of
+// "props", "crowd_main", "crowd_shadow"}), "lod" ({"enabled", "crowd_main": members the main pass
+// drew at each level, "triangles": the model's triangles at each level}), and with --crowd "crowd":
+// {"count", "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written
+// atomically.
 
 #include <string>
 #include <utility>
@@ -41,6 +41,7 @@ struct StatsReport {
   engine::TimingSummary crowdUpdateMs;
   bool grounded = true;
   float maxPenetration = 0.0f;
+  int collected = 0, collectibles = 0;
   float capsuleRadius = 0.0f, capsuleHeight = 0.0f;
   std::string renderer, backend;
   bool softwareRenderer = false;

@@ -205,6 +205,7 @@ void WalkerGame::LoadContent() {
     pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
   }
   collision_.Build(world_.Layout(), kWorldHalfSize);
+  collectibles_.Reset(world_.Layout().collectibles);
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
   UpdateCamera(0.0f);
@@ -266,6 +267,11 @@ void WalkerGame::HandleKeys() {
   if (input_.Pressed(engine::Key::kP)) paused_ = !paused_;
   if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
   if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
+  if (!posing_ && input_.Pressed(engine::Key::kR)) {
+    // A new round: every gem back, the clock at zero, the hero at the start.
+    collectibles_.Restart();
+    PlaceHero();
+  }
   teaching_.HandleKeys(input_, &paused_);
   const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
                                    engine::Key::k4};
@@ -357,6 +363,7 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
         controller_.Update(intent, tuning_, dt);
         locomotion_.Update(controller_.Speed(), controller_.Phase(),
                            controller_.PhaseLength(tuning_), input_.Pressed(Key::kG));
+        collectibles_.Update(controller_.Position(), controller_.CollisionCapsule(), dt);
       }
     }
     gamepadActionHeld_ = pad.action;
@@ -513,6 +520,26 @@ void WalkerGame::DrawOverlay() {
   text_->Draw(device.Width(), device.Height());
 }
 
+void WalkerGame::DrawGemCounter() {
+  auto& device = Device();
+  if (collectibles_.Count() == 0) return;
+  text_->Clear();
+  const glm::vec4 gold(1.0f, 0.85f, 0.35f, 1.0f);
+  const float x = 0.5f * device.Width() - 130.0f;
+  if (collectibles_.Finished()) {
+    std::snprintf(gemText_, sizeof(gemText_), "all %d gems in %.1f s - R plays again",
+                  collectibles_.Count(), collectibles_.Elapsed());
+    text_->Panel(x - 70.0f, 8.0f, 400.0f, 40.0f, glm::vec4(0.05f, 0.07f, 0.1f, 0.7f));
+    text_->Print(x - 56.0f, 18.0f, gemText_, gold);
+  } else {
+    std::snprintf(gemText_, sizeof(gemText_), "gems %d/%d   %.1f s", collectibles_.Collected(),
+                  collectibles_.Count(), collectibles_.Elapsed());
+    text_->Panel(x, 8.0f, 260.0f, 40.0f, glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
+    text_->Print(x + 14.0f, 18.0f, gemText_, gold);
+  }
+  text_->Draw(device.Width(), device.Height());
+}
+
 void WalkerGame::StartBrowsing(int clip) {
   if (posing_ || clip == browsedClip_) return;
   browsedClip_ = clip;
@@ -584,6 +611,9 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // costly ground next, and the sky last, at the far plane, fills only what is left.
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   drawCounts_.propsMain = world_.DrawProps(*staticEffect_, camera_, lights_);
+  if (!posing_)
+    world_.DrawGems(*staticEffect_, camera_, lights_, collectibles_,
+                    static_cast<float>(time.total));
   world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
@@ -594,12 +624,15 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const float footprint =
       0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
   const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
-  // The shadow follows the pelvis: it sways with the body and shrinks and fades as a jump lifts it.
+  // The shadow follows the pelvis: it sways with the body, lies on the surface below it (a step,
+  // a crate's top), and shrinks and fades as a jump lifts it.
   const glm::vec3 pelvis(world * animation_->BoneAbsolute(pelvisBone_)[3]);
-  const float lift = std::max(0.0f, pelvis.y - pelvisRestHeight_);
+  const GroundHit below = collision_.GroundBelow(pelvis, pelvis.y + 1.0f);
+  const float groundHeight = below.hit ? below.height : 0.0f;
+  const float lift = std::max(0.0f, pelvis.y - groundHeight - pelvisRestHeight_);
   const float shrink = 1.0f / (1.0f + 1.5f * lift);
   shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
-                0.4f * shrink);
+                0.4f * shrink, groundHeight);
   for (size_t i = 0; i < crowdPositions_.size(); ++i) {
     if (!crowdCulling_.InView(i)) continue;
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
@@ -619,6 +652,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+  if (!posing_) DrawGemCounter();
   if (debugView_ == DebugView::kWeights) {
     // The heatmap's colour key, bottom right, clear of the other panels; no timings, so headless
     // frames show it too.
@@ -687,6 +721,8 @@ void WalkerGame::WriteStatsFile() {
   report.gameTime = Time().total;
   report.grounded = controller_.Grounded();
   report.maxPenetration = controller_.MaxPenetration();
+  report.collected = collectibles_.Collected();
+  report.collectibles = collectibles_.Count();
   report.capsuleRadius = controller_.CollisionCapsule().radius;
   report.capsuleHeight = controller_.CollisionCapsule().height;
   report.renderer = Device().Renderer();

@@ -38,6 +38,7 @@
 #ifdef WALKER_HAS_IMGUI
 #include "game/imgui_layer.h"
 #endif
+#include "game/collectibles.h"
 #include "game/collision_world.h"
 #include "game/crowd_culling.h"
 #include "game/locomotion.h"
@@ -79,6 +80,7 @@ class WalkerGame : public engine::Game {
   engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
   void DrawOverlay();
+  void DrawGemCounter();  // top centre: gems taken, the clock, the finish message
   void DrawStatusText();
   void UpdateTitle();
   void BuildPanel();
@@ -122,7 +124,8 @@ class WalkerGame : public engine::Game {
   engine::Camera camera_;
   engine::SceneLights lights_;
   World world_;
-  CollisionWorld collision_;  // built from the world's layout; the controller moves through it
+  CollisionWorld collision_;   // built from the world's layout; the controller moves through it
+  Collectibles collectibles_;  // the world's gems and the round's clock
   PathTrace trace_;
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;
@@ -150,6 +153,7 @@ class WalkerGame : public engine::Game {
   int framesSinceTitle_ = 0;
   char titleBuffer_[256] = {};
   char textBuffer_[1024] = {};
+  char gemText_[96] = {};
 };
 
 }  // namespace walker

@@ -1,5 +1,7 @@
 #include "game/world.h"
 
+#include "game/collectibles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -141,6 +143,7 @@ void World::Load() {
 
   const engine::MeshBuffer* ground = AddMesh(engine::MakeGroundPlane(200.0f, 100));
   const engine::MeshBuffer* cube = AddMesh(engine::MakeBox(glm::vec3(0.0f), glm::vec3(1.0f)));
+  cube_ = cube;
   const engine::MeshBuffer* ball = AddMesh(engine::MakeSphere(glm::vec3(0.0f), 1.0f, 24, 14));
 
   // One texture repeat every 6 m: the ground's UVs run one unit per metre.
@@ -199,8 +202,33 @@ size_t World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera&
   return drawn;
 }
 
+void World::DrawGems(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                     const engine::SceneLights& lights, const Collectibles& gems,
+                     float time) const {
+  if (!cube_) return;
+  engine::LightMaterial gold;
+  gold.diffuseColor = glm::vec4(1.0f, 0.8f, 0.25f, 1.0f);
+  gold.specularColor = glm::vec3(0.9f, 0.8f, 0.5f);
+  gold.specularPower = 32.0f;
+  effect.Begin(camera, lights);
+  effect.Lighting().SetMaterial(gold);
+  effect.Lighting().SetTexture(nullptr, glm::vec2(1.0f));
+  cube_->Bind();
+  for (int i = 0; i < gems.Count(); ++i) {
+    if (gems.Taken(i)) continue;
+    const float phase = time * 2.0f + static_cast<float>(i);
+    glm::mat4 m = glm::translate(glm::mat4(1.0f),
+                                 gems.Position(i) + glm::vec3(0.0f, 0.08f * std::sin(phase), 0.0f));
+    m = glm::rotate(m, phase, glm::vec3(0, 1, 0));
+    m = glm::rotate(m, 0.7853982f, glm::vec3(1, 0, 1) * 0.70710678f);  // stood on a corner
+    effect.SetWorld(glm::scale(m, glm::vec3(0.28f)));
+    cube_->DrawAll();
+  }
+}
+
 void World::Unload() {
   ground_.reset();
+  cube_ = nullptr;
   groundProp_ = Prop{};
   props_.clear();
   layout_ = WorldLayout{};

@@ -24,6 +24,8 @@
 
 namespace walker {
 
+class Collectibles;
+
 // Pixels of the generated textures (RGBA8, top row first), exposed for tests.
 std::vector<uint8_t> PaintGrass(int size);
 std::vector<uint8_t> PaintPlanks(int size);
@@ -38,6 +40,9 @@ class World {
   // skipped. Returns how many were drawn.
   size_t DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
                    const engine::SceneLights& lights) const;
+  // The gems not yet taken: small gold cubes, turning and bobbing with `time` (seconds).
+  void DrawGems(engine::StaticModelEffect& effect, const engine::Camera& camera,
+                const engine::SceneLights& lights, const Collectibles& gems, float time) const;
   void SetCulling(bool enabled) { culling_ = enabled; }
   size_t PropCount() const { return props_.size(); }
   // The ground, receiving the key light's shadow from `shadow` (rendered with
@@ -75,6 +80,7 @@ class World {
     int shadowDarkness = program.Location("shadowDarkness");
   };
   std::unique_ptr<GroundProgram> ground_;
+  const engine::MeshBuffer* cube_ = nullptr;
   Prop groundProp_;
   std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
   std::vector<engine::Box> meshBounds_;  // model space, one per mesh in meshes_

@@ -116,6 +116,22 @@ WorldLayout MakeWorldLayout() {
                       glm::vec3(1.0f), PropSurface::kPlanks, glm::vec2(1.4f, 0.9f)));
   layout.shadows.push_back({jumpCrate, 1.2f});
 
+  // Gems to collect, each kGemLift over what it sits on: on the landing at the top of the steps,
+  // on three crates' tops (the one beside the steps, and two of those near the start), at the
+  // ramp's foot, down the avenue and behind the start.
+  constexpr float kGemLift = 0.6f;
+  const glm::vec3 gems[] = {
+      {stepsX, landing, landingStart + landingDepth * 0.5f},
+      {jumpCrate.x, 0.9f, jumpCrate.z},
+      {-3.8f, 0.9f, 6.5f},
+      {7.5f, 0.7f, -2.0f},
+      {stepsX, 0.0f, rampTop + rampRun + 1.0f},
+      {0.0f, 0.0f, 15.0f},
+      {0.0f, 0.0f, 28.0f},
+      {0.0f, 0.0f, -10.0f},
+  };
+  for (const glm::vec3& gem : gems) layout.collectibles.push_back(gem + glm::vec3(0, kGemLift, 0));
+
   // Trees and rocks scattered around, away from the start. The draws from the generator keep
   // their order, so the layout is the same on every run; a tree (and its rock) that would stand
   // on the ground to climb is left out after its draws, so the others keep their places.

@@ -48,6 +48,7 @@ struct ShadowSpot {
 struct WorldLayout {
   std::vector<PropPlacement> props;  // in drawing order
   std::vector<ShadowSpot> shadows;
+  std::vector<glm::vec3> collectibles;  // each gem's centre, floating over what it sits on
 };
 
 WorldLayout MakeWorldLayout();

@@ -1,5 +1,5 @@
 #version 330 core
-// A soft round shadow on the ground under a character: one quad in the y = 0 plane.
+// A soft round shadow on the ground under a character: one level quad through `center`.
 
 uniform mat4 matVP;
 uniform vec3 center;  // on the ground

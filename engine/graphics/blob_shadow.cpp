@@ -28,10 +28,10 @@ BlobShadow::~BlobShadow() {
 }
 
 void BlobShadow::Draw(const glm::mat4& viewProjection, const glm::vec3& center,
-                      const glm::vec2& radii, float strength) {
+                      const glm::vec2& radii, float strength, float groundHeight) {
   program_.Use();
   glUniformMatrix4fv(viewProjection_, 1, GL_FALSE, glm::value_ptr(viewProjection));
-  const glm::vec3 onGround(center.x, 0.0f, center.z);
+  const glm::vec3 onGround(center.x, groundHeight, center.z);
   glUniform3fv(center_, 1, glm::value_ptr(onGround));
   glUniform2fv(radii_, 1, glm::value_ptr(radii));
   glUniform1f(strength_, strength);

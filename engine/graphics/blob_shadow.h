@@ -1,7 +1,7 @@
 #pragma once
-// BlobShadow: a soft dark disc on the ground (y = 0) under a character, so it reads as standing
-// on the ground. One unit quad drawn with alpha blending and a depth offset so it never fights the
-// ground it lies on.
+// BlobShadow: a soft dark disc on the ground (a level surface, y = 0 unless told) under a
+// character, so it reads as standing on the ground. One unit quad drawn with alpha blending and a
+// depth offset so it never fights the ground it lies on.
 
 #include <glm/glm.hpp>
 
@@ -16,9 +16,10 @@ class BlobShadow {
   BlobShadow(const BlobShadow&) = delete;
   BlobShadow& operator=(const BlobShadow&) = delete;
 
-  // `center` is projected onto y = 0; `radii` are the half-extents along x and z in metres.
+  // `center` is projected onto the level surface y = `groundHeight`; `radii` are the
+  // half-extents along x and z in metres.
   void Draw(const glm::mat4& viewProjection, const glm::vec3& center, const glm::vec2& radii,
-            float strength);
+            float strength, float groundHeight = 0.0f);
 
  private:
   ShaderProgram program_;
