@@ -8,6 +8,7 @@ constexpr HelpLine kHelp[] = {
     {"Shift", "run"},
     {"Space", "jump (standing or on the move)"},
     {"G", "wave"},
+    {"R", "restart the round: gems back, hero at start"},
     {"Mouse drag", "orbit the camera"},
     {"Mouse wheel", "zoom"},
     {"Q / E", "orbit (view 2: pick the heatmap bone)"},

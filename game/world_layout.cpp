@@ -123,7 +123,7 @@ WorldLayout MakeWorldLayout() {
   const glm::vec3 gems[] = {
       {stepsX, landing, landingStart + landingDepth * 0.5f},
       {jumpCrate.x, 0.9f, jumpCrate.z},
-      {-3.8f, 0.9f, 6.5f},
+      {-3.6f, 0.9f, 6.5f},  // off the crate's middle, clear of the pillar cap above
       {7.5f, 0.7f, -2.0f},
       {stepsX, 0.0f, rampTop + rampRun + 1.0f},
       {0.0f, 0.0f, 15.0f},

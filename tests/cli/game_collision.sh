@@ -6,7 +6,8 @@
 # (no tunnelling), walking almost along a crate's face (sliding past it, no sticking), a spawn
 # inside a pillar (moved out, with a warning), a heading of 90 degrees (W walks along +X), bad
 # --spawn values, and the ground to climb: walking up the steps onto the landing without leaving
-# the ground, walking down the ramp on its surface, and a running jump onto a crate's top.
+# the ground, walking down the ramp on its surface, and a running jump onto a crate's top; the
+# gems on the landing and the crate are taken, and R restarts the round.
 set -euo pipefail
 rm -rf "$WORK" && mkdir -p "$WORK"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -29,6 +30,7 @@ run east 0,-8,90 "W:0-1" 60
 run stairs -9,-3.5,0 "W:0-3.6" 216
 run ramp -9,1,0 "W:0-5" 300
 run crate -6.2,-2,0 "W:0-0.8,Shift:0-0.8,Space:0.33-0.36" 120
+run restart -6.2,-2,0 "W:0-0.8,Shift:0-0.8,Space:0.33-0.36,R:1.8-1.85" 120
 grep -q "warning: --spawn 4.50,11.00 is inside a collider" "$WORK/inside.err" ||
   fail "a spawn inside a pillar gave no warning: $(cat "$WORK/inside.err")"
 for bad in "1" "1,2,3,4" "a,b" "1,nan" "1,2,"; do
@@ -51,6 +53,8 @@ for c in colliders:
     assert len(c["center"]) == 3
     box_keys = "size" in c and "yaw_deg" in c and "pitch_deg" in c
     assert ("radius" in c) if c["shape"] == "sphere" else box_keys, c
+gems = [g["position"] for g in world["collectibles"]]
+assert len(gems) == 8 and all(len(g) == 3 for g in gems), gems
 boundary = [c for c in colliders if c["kind"] == "boundary"]
 assert len(boundary) == 1 and boundary[0]["inside"], boundary
 solids = [c for c in colliders if c["kind"] != "boundary"]
@@ -134,6 +138,7 @@ assert all(r["grounded"] == "1" for r in rows), "left the ground on the stairs"
 assert all(b >= a - 1e-6 for a, b in zip(ys, ys[1:])), "went down on the way up"
 assert abs(ys[-1] - 1.25) < 1e-3 and float(rows[-1]["z"]) > 0.3, rows[-1]
 assert stats["grounded"] is True
+assert stats["collected"] == 1, stats["collected"]  # the gem on the landing
 # Down the ramp from the landing: grounded throughout, the feet on the slope's surface (its top
 # falls 1.25 m over 5 m from z = 2), and on the ground past its foot.
 rows, _ = deepest("ramp")
@@ -151,6 +156,13 @@ top = crate["center"][1] + crate["size"][1] / 2
 end = rows[-1]
 assert abs(float(end["y"]) - top) < 1e-3 and end["grounded"] == "1", (end, top)
 assert abs(float(end["z"]) - crate["center"][2]) < crate["size"][2] / 2, end
-print("collision: %d colliders; 8 runs, deepest independent penetration within 1 mm; "
+# The gem on that crate's top was taken on landing; R puts it back and the hero at the start.
+assert stats["collected"] == 1 and stats["collectibles"] == len(gems), stats["collected"]
+assert any(abs(g[0] - crate["center"][0]) < 0.01 and abs(g[2] - crate["center"][2]) < 0.01
+           for g in gems), gems
+restart = json.load(open(f"{work}/restart.json"))
+assert restart["collected"] == 0, restart["collected"]
+assert math.dist(restart["position"], (-6.2, 0, -2)) < 1e-3, restart["position"]
+print("collision: %d colliders; 9 runs, deepest independent penetration within 1 mm; "
       "climbed the steps, walked down the ramp, jumped onto a crate" % len(colliders))
 PY
