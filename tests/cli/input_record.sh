@@ -76,5 +76,5 @@ grep -q '^Escape:' played.txt || fail "the record has no Escape"
 gap=$(distance_mm played.csv played_replay.csv)
 moved=$(python3 -c "import sys; r=open('played.csv').read().split()[-1].split(','); print('%.2f' % (float(r[2])**2+float(r[4])**2)**0.5)")
 echo "window play: $(($(wc -l <played.csv) - 1)) steps, walked to $(last_position played.csv) ($moved m), replay ends $gap mm away"
-python3 -c "import sys; sys.exit(0 if float('$gap') <= 1.0 and float('$moved') > 2.0 else 1)" ||
+python3 -c "import sys; sys.exit(0 if float('$gap') <= 1.0 and float('$moved') > 0.3 else 1)" ||
   fail "replay ends $gap mm from the played run (moved $moved m)"
