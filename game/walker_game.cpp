@@ -523,20 +523,20 @@ void WalkerGame::DrawOverlay() {
 void WalkerGame::DrawGemCounter() {
   auto& device = Device();
   if (collectibles_.Count() == 0) return;
-  text_->Clear();
-  const glm::vec4 gold(1.0f, 0.85f, 0.35f, 1.0f);
-  const float x = 0.5f * device.Width() - 130.0f;
   if (collectibles_.Finished()) {
     std::snprintf(gemText_, sizeof(gemText_), "all %d gems in %.1f s - R plays again",
                   collectibles_.Count(), collectibles_.Elapsed());
-    text_->Panel(x - 70.0f, 8.0f, 400.0f, 40.0f, glm::vec4(0.05f, 0.07f, 0.1f, 0.7f));
-    text_->Print(x - 56.0f, 18.0f, gemText_, gold);
   } else {
     std::snprintf(gemText_, sizeof(gemText_), "gems %d/%d   %.1f s", collectibles_.Collected(),
                   collectibles_.Count(), collectibles_.Elapsed());
-    text_->Panel(x, 8.0f, 260.0f, 40.0f, glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
-    text_->Print(x + 14.0f, 18.0f, gemText_, gold);
   }
+  // Half size on small frames, so the line never covers the top of the view.
+  const float scale = device.Height() < 400 ? 1.0f : 2.0f;
+  const float pad = 7.0f * scale, width = engine::TextOverlay::TextWidth(gemText_, scale) + 2 * pad;
+  const float x = 0.5f * (device.Width() - width), y = 4.0f * scale;
+  text_->Clear();
+  text_->Panel(x, y, width, 7.0f * scale + 2 * pad, glm::vec4(0.05f, 0.07f, 0.1f, 0.6f));
+  text_->Print(x + pad, y + pad, gemText_, glm::vec4(1.0f, 0.85f, 0.35f, 1.0f), scale);
   text_->Draw(device.Width(), device.Height());
 }
 
