@@ -33,6 +33,12 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   palette_.assign(count, AffineIdentity());
   custom_.assign(count, AffineIdentity());
   local_.assign(count, AffineIdentity());
+  subtreeEnd_.resize(count);
+  for (size_t i = 0; i < count; ++i) subtreeEnd_[i] = static_cast<int>(i) + 1;
+  for (size_t i = count; i-- > 0;) {
+    const int parent = skeleton_->bonesParent[i];
+    if (parent >= 0) subtreeEnd_[parent] = std::max(subtreeEnd_[parent], subtreeEnd_[i]);
+  }
   inverseBind_.resize(count);
   for (size_t i = 0; i < count; ++i) inverseBind_[i] = ToAffine(skeleton_->bonesInverseBindPose[i]);
   anyCustomTransform_ = false;
@@ -230,6 +236,7 @@ void AnimatedModel::Update(const GameTime& time) {
 
 void AnimatedModel::UpdateAnimation() {
   if (!skeleton_) return;
+  if (solver_) solver_->BeforePose(*this);
   const size_t count = palette_.size();
   if (sampler_ == SamplerKind::kReference) {
     SampleReference();
@@ -242,6 +249,29 @@ void AnimatedModel::UpdateAnimation() {
     PoseToPalette(pose_.data(), anyCustomTransform_ ? custom_.data() : nullptr,
                   skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(), count,
                   absolute_.data(), palette_.data());
+    bonesFresh_ = false;
+  }
+  bonesAbsoluteFresh_ = bonesAnimationFresh_ = false;
+  if (solver_) solver_->AfterPose(*this);
+}
+
+void AnimatedModel::RefreshSubtree(int bone) {
+  if (!skeleton_ || bone < 0 || static_cast<size_t>(bone) >= palette_.size()) return;
+  const size_t count = palette_.size();
+  if (sampler_ == SamplerKind::kReference) {
+    // The reference sampler bakes the custom transforms into its local matrices: sample again.
+    SampleReference();
+    for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
+    LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
+                   count, absolute_.data(), palette_.data());
+  } else {
+    const int32_t* parents = skeleton_->bonesParent.data();
+    for (int i = bone; i < subtreeEnd_[bone]; ++i) {
+      AffineTransform local = ToAffine(pose_[i]);
+      if (anyCustomTransform_) Multiply(local, custom_[i], &local);
+      Multiply(parents[i] < 0 ? parentAffine_ : absolute_[parents[i]], local, &absolute_[i]);
+      Multiply(absolute_[i], inverseBind_[i], &palette_[i]);
+    }
     bonesFresh_ = false;
   }
   bonesAbsoluteFresh_ = bonesAnimationFresh_ = false;

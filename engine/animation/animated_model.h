@@ -13,6 +13,10 @@
 // pay for them; they are not for threads that read one model at once.
 // bonesTransform holds a custom matrix per bone (identity by default), applied in the bone's own
 // frame on top of the animation: bones[i] = sampled[i] * bonesTransform[i].
+// A PoseSolver (pose_solver.h), when one is set, corrects the pose inside the same update: it
+// reads the model-space matrices after the pass, writes custom transforms and has the bones it
+// changed, and everything below them, carried down again (RefreshSubtree) before the palette is
+// read.
 //
 // Besides the active clip it can cross-fade from the previous clip over a time, and blend one
 // layer clip on top through a per-bone mask. The sampler is the interpolating TrackSampler by
@@ -29,6 +33,7 @@
 
 #include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_state.h"
+#include "engine/animation/pose_solver.h"
 #include "engine/animation/reference_sampler.h"
 #include "engine/animation/track_sampler.h"
 #include "engine/content/model_data.h"
@@ -110,6 +115,16 @@ class AnimatedModel : public DrawableGameComponent {
   void SetBoneTransform(int bone, const glm::mat4& transform);
   glm::mat4 CustomBoneTransform(int bone) const;
 
+  // The solver run inside every UpdateAnimation (null: none); it must outlive the model or be
+  // cleared first.
+  void SetPoseSolver(PoseSolver* solver) { solver_ = solver; }
+  // Rebuilds the model-space matrices and the palette of `bone` and every bone below it from the
+  // last sampled pose and the current custom transforms: a solver's second pass over the chains it
+  // changed. Does nothing out of range.
+  void RefreshSubtree(int bone);
+  // One past the last bone of `bone`'s subtree (bones are depth-first, so a subtree is a range).
+  int SubtreeEnd(int bone) const { return subtreeEnd_[bone]; }
+
   // Model-space transform of a bone after the last UpdateAnimation (identity out of range).
   glm::mat4 BoneAbsolute(int bone) const;
 
@@ -142,6 +157,8 @@ class AnimatedModel : public DrawableGameComponent {
   std::vector<AffineTransform> inverseBind_;  // the skeleton's, in 3x4 form
   std::vector<AffineTransform> custom_;       // bonesTransform_ in 3x4 form
   std::vector<AffineTransform> local_;        // the reference sampler's local matrices
+  std::vector<int> subtreeEnd_;               // per bone, one past its last descendant
+  PoseSolver* solver_ = nullptr;
   std::vector<glm::mat4> bonesTransform_;
   bool anyCustomTransform_ = false;
   glm::mat4 parent_{1.0f};

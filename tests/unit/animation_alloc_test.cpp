@@ -11,6 +11,8 @@
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/crowd.h"
+#include "engine/animation/foot_ik.h"
+#include "engine/animation/leg_finder.h"
 #include "engine/animation/pose_blend.h"
 #include "unit/animation_rig.h"
 
@@ -117,6 +119,31 @@ TEST(AnimationAllocation, UpdateAndDrawAllocateNothing) {
     EXPECT_EQ(counter.Count(), 0) << "sampler " << static_cast<int>(kind);
     EXPECT_GT(rig::MaxDifference(before, model.BoneAbsolute(2)), 1e-3f);  // it did animate
   }
+}
+
+// Foot IK runs inside the update: with a ground to query it still allocates nothing.
+TEST(AnimationAllocation, FootIkAllocatesNothing) {
+  class Steps : public engine::GroundQuery {
+   public:
+    engine::GroundSample Below(const glm::vec3& point, float) const override {
+      return {true, point.x > 0.0f ? 0.2f : -0.1f, glm::vec3(0.0f, 1.0f, 0.0f)};
+    }
+  } steps;
+  auto data = rig::LegsModel();
+  engine::AnimatedModel model(nullptr);
+  model.Load(data);
+  engine::FootIk ik;
+  ASSERT_TRUE(ik.Bind(data->skeleton, engine::FindLegs(data->skeleton), 0.0f));
+  ik.SetGround(&steps);
+  model.SetPoseSolver(&ik);
+  model.Update(Step(1.0 / 60.0));
+  AllocationCounter counter;
+  for (int frame = 0; frame < 300; ++frame) {
+    ik.Advance(frame < 150 ? 4.0f : 1.0f, true, 1.0f / 60.0f);  // faded out, then back in
+    model.Update(Step(1.0 / 60.0));
+  }
+  EXPECT_EQ(counter.Count(), 0);
+  EXPECT_NEAR(ik.PelvisOffset(), -0.1f, 1e-5f);  // it did lower the pelvis
 }
 
 // A crowd's update, on the caller or on a pool of worker threads, allocates nothing once the pool

@@ -17,6 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/animation/pose.h"
 #include "engine/content/model_data.h"
 
 namespace rig {
@@ -131,6 +132,30 @@ inline float MaxDifference(const glm::mat4& a, const glm::mat4& b) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) worst = std::max(worst, std::fabs(a[c][r] - b[c][r]));
   return worst;
+}
+
+// A pair of legs: hips at 1 m, each leg thigh (hip joint), a twist bone half-way down the thigh
+// (an extra bone between joints), shin (knee, bent a little forward) and foot (ankle at 8 cm),
+// plus a spine. The floor is y = 0.
+inline std::shared_ptr<engine::ModelData> LegsModel() {
+  auto model = std::make_shared<engine::ModelData>();
+  engine::AnimatedModelData& s = model->skeleton;
+  s.boneNames = {"hips",   "spine",   "thigh_l",       "thigh_twist_l", "shin_l",
+                 "foot_l", "thigh_r", "thigh_twist_r", "shin_r",        "foot_r"};
+  s.bonesParent = {engine::kNoParent, 0, 0, 2, 3, 4, 0, 6, 7, 8};
+  s.bonesBindPose = {Bone({0, 1.0f, 0}),       Bone({0, 0.2f, 0}),       Bone({0.1f, -0.05f, 0}),
+                     Bone({0, -0.2f, 0.02f}),  Bone({0, -0.25f, 0.03f}), Bone({0, -0.42f, -0.05f}),
+                     Bone({-0.1f, -0.05f, 0}), Bone({0, -0.2f, 0.02f}),  Bone({0, -0.25f, 0.03f}),
+                     Bone({0, -0.42f, -0.05f})};
+  std::vector<glm::mat4> local(s.BoneCount()), absolute(s.BoneCount());
+  engine::PoseToMatrices(s.bonesBindPose.data(), nullptr, s.BoneCount(), local.data());
+  engine::LocalToAbsolute(s.bonesParent.data(), local.data(), s.BoneCount(), glm::mat4(1.0f),
+                          absolute.data());
+  for (const glm::mat4& a : absolute) s.bonesInverseBindPose.push_back(glm::inverse(a));
+  s.bonesIsJoint.assign(s.BoneCount(), 1);
+  model->boundsMin = glm::vec3(-0.2f, 0.0f, -0.1f);
+  model->boundsMax = glm::vec3(0.2f, 1.4f, 0.1f);
+  return model;
 }
 
 }  // namespace rig
