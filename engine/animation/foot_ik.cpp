@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -36,14 +37,19 @@ bool FootIk::Bind(const AnimatedModelData& skeleton, const LegSet& legs, float f
   if (!legs.Found()) return false;
   legs_ = legs;
   floorHeight_ = floorHeight;
+  // The bind pose in the space the update's matrices are in (the bones' own chain, which may
+  // differ from the inverse bind matrices' space when nodes above the skin turn it).
+  const size_t count = skeleton.BoneCount();
+  std::vector<glm::mat4> local(count), bind(count);
+  PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, count, local.data());
+  LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f), bind.data());
   bones_[0] = legs.pelvis;
   for (int leg = 0; leg < 2; ++leg) {
     bones_[1 + 3 * leg] = legs.legs[leg].thigh;
     bones_[2 + 3 * leg] = legs.legs[leg].shin;
     bones_[3 + 3 * leg] = legs.legs[leg].foot;
     // The ankle's bind-pose height above the floor: how high the ankle sits over its sole.
-    const glm::mat4 bind = glm::inverse(skeleton.bonesInverseBindPose[legs.legs[leg].foot]);
-    ankleHeight_[leg] = std::max(0.0f, bind[3].y - floorHeight);
+    ankleHeight_[leg] = std::max(0.0f, bind[legs.legs[leg].foot][3].y - floorHeight);
   }
   return true;
 }
@@ -71,8 +77,15 @@ void FootIk::Correct(AnimatedModel& model, int bone, int slot, const glm::mat4& 
   }
   // absolute' = correction * absolute = parent * local * custom', so
   // custom' = custom * inverse(absolute) * correction * absolute.
-  model.SetBoneTransform(
-      bone, model.CustomBoneTransform(bone) * glm::inverse(absolute) * correction * absolute);
+  const glm::mat4 custom =
+      model.CustomBoneTransform(bone) * glm::inverse(absolute) * correction * absolute;
+  // A degenerate bone (zero scale) has no inverse: leave it as animated rather than write NaN.
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(custom[c][r])) return;
+    }
+  }
+  model.SetBoneTransform(bone, custom);
   model.RefreshSubtree(bone);
 }
 
@@ -81,6 +94,7 @@ void FootIk::AfterPose(AnimatedModel& model) {
   const glm::mat4& world = world_;
   const glm::mat3 worldLinear(world);
   const glm::mat3 toModelLinear = glm::inverse(worldLinear);
+  const glm::mat4 toModel = glm::inverse(world);
   const float scale = glm::length(worldLinear[1]);  // model units to metres along up
   const float base = (world * glm::vec4(0.0f, floorHeight_, 0.0f, 1.0f)).y;
   const float weight = Weight();
@@ -114,17 +128,18 @@ void FootIk::AfterPose(AnimatedModel& model) {
       const glm::vec3 down = toModelLinear * glm::vec3(0.0f, pelvisOffset_, 0.0f);
       Correct(model, legs_.pelvis, 0, glm::translate(glm::mat4(1.0f), down));
     }
-    const glm::vec3 modelUpPole = toModelLinear * glm::vec3(0.0f, 0.0f, 1.0f);
+    // Knees bend forward; a model faces +Z (glTF's convention).
+    const glm::vec3 kneePole(0.0f, 0.0f, 1.0f);
     for (int leg = 0; leg < 2; ++leg) {
       const LegChain& chain = legs_.legs[leg];
       FootState& foot = feet_[leg];
       // 2. The leg: the ankle keeps its animated height above the ground under it.
       foot.target = animatedAnkle[leg] + glm::vec3(0.0f, weight * delta[leg], 0.0f);
-      const glm::vec3 target = glm::vec3(glm::inverse(world) * glm::vec4(foot.target, 1.0f));
+      const glm::vec3 target = glm::vec3(toModel * glm::vec4(foot.target, 1.0f));
       const glm::vec3 hip = Translation(model.BoneAbsolute(chain.thigh));
       const glm::vec3 knee = Translation(model.BoneAbsolute(chain.shin));
       const glm::vec3 ankle = Translation(model.BoneAbsolute(chain.foot));
-      const TwoBoneIkResult ik = SolveTwoBoneIk(hip, knee, ankle, target, modelUpPole);
+      const TwoBoneIkResult ik = SolveTwoBoneIk(hip, knee, ankle, target, kneePole);
       Correct(model, chain.thigh, 1 + 3 * leg, RotationAbout(hip, ik.upper));
       Correct(model, chain.shin, 2 + 3 * leg, RotationAbout(ik.middle, ik.lower));
       // 3. The sole toward the normal, clamped, as far as the foot is planted; the legs' turn is
@@ -134,11 +149,14 @@ void FootIk::AfterPose(AnimatedModel& model) {
       glm::quat sole(1.0f, 0.0f, 0.0f, 0.0f);
       if (glm::length(normalModel) > 0.0f) {
         const glm::vec3 up = glm::normalize(toModelLinear * glm::vec3(0.0f, 1.0f, 0.0f));
-        normalModel = glm::normalize(normalModel);
-        const float angle = std::acos(std::clamp(glm::dot(up, normalModel), -1.0f, 1.0f));
-        const float turned = std::min(angle, s.soleClamp) * planted * weight;
-        if (angle > 1e-5f) {
-          sole = glm::angleAxis(turned, glm::normalize(glm::cross(up, normalModel)));
+        // The angle from the cross product's length: up and a flat ground's normal are the same
+        // vector, whose rounded dot product would give a tiny angle about no axis.
+        const glm::vec3 axis = glm::cross(up, glm::normalize(normalModel));
+        const float sine = glm::length(axis);
+        if (sine > 1e-6f) {
+          const float angle = std::atan2(sine, glm::dot(up, glm::normalize(normalModel)));
+          const float turned = std::min(angle, s.soleClamp) * planted * weight;
+          sole = glm::angleAxis(turned, axis / sine);
         }
       }
       const glm::vec3 newAnkle = Translation(model.BoneAbsolute(chain.foot));

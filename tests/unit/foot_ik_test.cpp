@@ -236,6 +236,31 @@ TEST(FootIk, WorldTransformAndSoleTurnWithinTheClamp) {
               20.0f, 0.5f);
 }
 
+TEST(FootIk, FlatGroundInAScaledWorldKeepsThePose) {
+  // A model in centimetres drawn at a hundredth: up in the model and the ground's normal are the
+  // same direction, which must not turn the sole about a zero axis (NaN).
+  auto data = rig::LegsModel();
+  engine::AnimatedModel model(nullptr);
+  model.Load(data);
+  const glm::mat4 world = glm::scale(glm::mat4(1.0f), glm::vec3(0.01f));
+  std::vector<glm::vec3> before;
+  for (int i = 0; i < static_cast<int>(model.BoneCount()); ++i) {
+    before.push_back(glm::vec3(model.BoneAbsolute(i)[3]));
+  }
+  engine::FootIk ik;
+  ASSERT_TRUE(ik.Bind(data->skeleton, engine::FindLegs(data->skeleton), 0.0f));
+  const StepGround flat(0.0f, 0.0f);
+  ik.SetGround(&flat);
+  ik.SetWorld(world);
+  model.SetPoseSolver(&ik);
+  model.UpdateAnimation();
+  for (int i = 0; i < static_cast<int>(model.BoneCount()); ++i) {
+    const glm::vec3 after(model.BoneAbsolute(i)[3]);
+    ASSERT_TRUE(Finite(after)) << i;
+    EXPECT_LT(glm::length(after - before[i]), 1e-4f) << i;
+  }
+}
+
 TEST(FootIk, WeightFadesWithSpeedAndWhenAirborne) {
   engine::FootIk ik;
   ik.SetWeight(1.0f);

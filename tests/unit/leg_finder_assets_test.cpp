@@ -17,8 +17,13 @@
 
 namespace {
 
+// In the bones' own chain, the space of the update's matrices.
 glm::vec3 BindPosition(const engine::AnimatedModelData& skeleton, int bone) {
-  return glm::vec3(glm::inverse(skeleton.bonesInverseBindPose[bone])[3]);
+  glm::mat4 absolute(1.0f);
+  for (int b = bone; b >= 0; b = skeleton.bonesParent[b]) {
+    absolute = skeleton.bonesBindPose[b].ToMatrix() * absolute;
+  }
+  return glm::vec3(absolute[3]);
 }
 
 // Each leg hangs down: thigh above shin above foot, and the two legs are different bones.
@@ -95,27 +100,47 @@ TEST(LegFinderAssets, HeroLegsByName) {
   ExpectFootRaised(hero, legs, "hero");
 }
 
-class SharedAssetLegs : public ::testing::TestWithParam<const char*> {};
+struct AssetCase {
+  const char* file;
+  bool legs;  // whether the model has legs foot IK can drive
+};
 
-TEST_P(SharedAssetLegs, FoundAndPlaced) {
-  const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / GetParam();
+// robot.glb is an IK rig: its feet hang from the root, not below the shins, so no chain holds
+// thigh, shin and foot; greenman.glb's legs are two bones (hip, leg) without a foot. Both must
+// come out as no legs (the game then plays them without IK), whatever their names suggest.
+const AssetCase kAssets[] = {
+    {"robot.glb", false},
+    {"girl.glb", true},
+    {"greenman.glb", false},
+    {"rigged_figure.glb", true},
+};
+
+class SharedAssetLegs : public ::testing::TestWithParam<AssetCase> {};
+
+TEST_P(SharedAssetLegs, FoundAndPlacedOrNone) {
+  const AssetCase& asset = GetParam();
+  const std::filesystem::path path = std::filesystem::path(WALKER_SHARED_ASSETS) / asset.file;
   if (!std::filesystem::exists(path)) {
-    GTEST_SKIP() << GetParam() << " not found in " << WALKER_SHARED_ASSETS
+    GTEST_SKIP() << asset.file << " not found in " << WALKER_SHARED_ASSETS
                  << " (the shared test assets are not part of the project)";
   }
   const auto data =
       std::make_shared<const engine::ModelData>(pipeline::CompileModel(path.string()));
   const engine::LegSet legs = engine::FindLegs(data->skeleton);
-  ExpectLegsHangDown(data->skeleton, legs, GetParam());
-  std::printf("%s: %s\n", GetParam(), engine::DescribeLegs(data->skeleton, legs).c_str());
-  ExpectFootRaised(data, legs, GetParam());
+  std::printf("%s: %s\n", asset.file, engine::DescribeLegs(data->skeleton, legs).c_str());
+  if (!asset.legs) {
+    EXPECT_FALSE(legs.Found()) << engine::DescribeLegs(data->skeleton, legs);
+    engine::FootIk ik;
+    EXPECT_FALSE(ik.Bind(data->skeleton, legs, data->boundsMin.y));
+    return;
+  }
+  ExpectLegsHangDown(data->skeleton, legs, asset.file);
+  ExpectFootRaised(data, legs, asset.file);
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, SharedAssetLegs,
-                         ::testing::Values("robot.glb", "girl.glb", "greenman.glb",
-                                           "rigged_figure.glb"),
+INSTANTIATE_TEST_SUITE_P(Assets, SharedAssetLegs, ::testing::ValuesIn(kAssets),
                          [](const auto& info) {
-                           std::string name = info.param;
+                           std::string name = info.param.file;
                            return name.substr(0, name.find('.'));
                          });
 
