@@ -16,6 +16,7 @@ constexpr HelpLine kHelp[] = {
     {"2", "skin-weight heatmap"},
     {"3", "bind pose"},
     {"4", "wireframe"},
+    {"5", "foot IK: ground rays, targets, knee planes"},
     {"C", "clip browser: play each clip in turn"},
     {"- / =", "clip browser: slower / faster"},
     {"T", "teaching view: keys, snapped twin"},

@@ -79,13 +79,16 @@ std::string UsageText() {
       "  --crowd N              N independently animated characters\n"
       "  --no-cull              draw every prop and crowd member, in view or not (for comparison)\n"
       "  --no-lod               draw every crowd member with its full mesh, however far\n"
-      "  --view VIEW            start in a debug view: skeleton, weights, bind or wireframe\n"
+      "  --view VIEW            start in a debug view: skeleton, weights, bind, wireframe or ik\n"
       "  --bone NAME            the bone the weights view shows\n"
       "  --teach-keys N         thin every clip to N evenly spaced keys at load, so the\n"
       "                         teaching view's snapped twin visibly lags (N >= 2)\n"
       "  --world-json FILE      write the world's colliders and collectibles as JSON, then exit\n"
       "  --spawn X,Z[,DEG]      start the hero at X,Z facing DEG (0 faces +Z, 90 faces +X)\n"
       "  --trace FILE.csv       write the hero's position, heading and grounded state per step\n"
+      "  --no-ik                no foot IK: the feet stay as animated, whatever the ground\n"
+      "  --ik-legs T,S,F;T,S,F  the legs' thigh, shin and foot bones, for models whose legs are\n"
+      "                         not found by name or shape\n"
       "  --help                 this text\n";
   text += "\n--input key names (case-insensitive):";
   for (int k = 0; k < engine::kKeyCount; ++k) {
@@ -186,8 +189,10 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
     } else if (flag == "--view") {
       if (!value(&text)) return std::nullopt;
       const std::string view = text;
-      if (view != "skeleton" && view != "weights" && view != "bind" && view != "wireframe") {
-        *error = "unknown --view '" + view + "' (expected skeleton, weights, bind or wireframe)";
+      if (view != "skeleton" && view != "weights" && view != "bind" && view != "wireframe" &&
+          view != "ik") {
+        *error =
+            "unknown --view '" + view + "' (expected skeleton, weights, bind, wireframe or ik)";
         return std::nullopt;
       }
       options.debugView = view;
@@ -203,6 +208,16 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
         return std::nullopt;
       }
       options.teachKeys = static_cast<int>(number);
+    } else if (flag == "--no-ik") {
+      options.footIk = false;
+    } else if (flag == "--ik-legs") {
+      if (!value(&text)) return std::nullopt;
+      options.ikLegs = text;
+      if (options.ikLegs.find(';') == std::string::npos) {
+        *error = "bad --ik-legs '" + options.ikLegs +
+                 "' (expected THIGH,SHIN,FOOT;THIGH,SHIN,FOOT, bone names)";
+        return std::nullopt;
+      }
     } else if (flag == "--no-cull") {
       options.culling = false;
     } else if (flag == "--no-lod") {

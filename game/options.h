@@ -33,6 +33,8 @@ struct Options {
   std::optional<Spawn> spawn;      // --spawn X,Z[,HEADING_DEG]
   std::string tracePath;           // --trace FILE.csv: the hero's path, one row per step
   int teachKeys = 0;               // --teach-keys N: thin every clip to N keys at load (0: off)
+  bool footIk = true;              // --no-ik leaves the feet as animated
+  std::string ikLegs;              // --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT (default: found)
   bool showHelp = false;
 };
 

@@ -53,6 +53,12 @@ std::string StatsJson(const StatsReport& report) {
        {{"enabled", report.levelsOfDetail},
         {"crowd_main", report.crowdMainPerLod},
         {"triangles", report.trianglesPerLod}}}};
+  nlohmann::json feet = nlohmann::json::array();
+  for (const StatsReport::Foot& foot : report.feet) {
+    feet.push_back({{"sole", {foot.sole.x, foot.sole.y, foot.sole.z}}, {"ground", foot.ground}});
+  }
+  json["feet"] = feet;
+  json["ik"] = {{"enabled", report.footIk}, {"weight", report.footIkWeight}, {"legs", report.legs}};
   if (report.crowd > 0) {
     json["crowd"] = {{"count", report.crowd},
                      {"threads", report.crowdThreads},

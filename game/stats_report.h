@@ -12,6 +12,8 @@
 // last frame drew: "props_main", "props_shadow" out of "props", "crowd_main", "crowd_shadow"}),
 // "lod" ({"enabled", "crowd_main": members the main pass drew at each level, "triangles": the
 // model's triangles at each level}),
+// "feet" ([{"sole": [x, y, z], "ground"}...]: each foot's sole point and the ground's height below
+// it at the last step, in metres), "ik" ({"enabled", "weight", "legs": the bones it drives}),
 // and with --crowd "crowd": {"count",
 // "threads", "update_ms"} (the crowd's multithreaded pose update per step)}. Written atomically.
 
@@ -50,6 +52,14 @@ struct StatsReport {
   size_t propCount = 0;
   bool levelsOfDetail = true;
   std::vector<size_t> crowdMainPerLod, trianglesPerLod;
+  struct Foot {
+    glm::vec3 sole{0.0f};  // world space, metres
+    float ground = 0.0f;   // the ground's height below it
+  };
+  std::vector<Foot> feet;  // empty when the model has no legs the IK found
+  bool footIk = false;
+  float footIkWeight = 0.0f;
+  std::string legs;
 };
 
 std::string StatsJson(const StatsReport& report);

@@ -48,6 +48,8 @@ const char* DebugViewName(DebugView view) {
       return "bind pose";
     case DebugView::kWireframe:
       return "wireframe";
+    case DebugView::kFootIk:
+      return "foot IK";
   }
   return "?";
 }
@@ -167,6 +169,7 @@ void WalkerGame::LoadContent() {
   if (options_.debugView == "weights") debugView_ = DebugView::kWeights;
   if (options_.debugView == "bind") debugView_ = DebugView::kBindPose;
   if (options_.debugView == "wireframe") debugView_ = DebugView::kWireframe;
+  if (options_.debugView == "ik") debugView_ = DebugView::kFootIk;
   if (!options_.debugBone.empty()) {
     debugBone_ = animation_->BoneIndex(options_.debugBone);
     if (debugBone_ < 0) {
@@ -186,7 +189,7 @@ void WalkerGame::LoadContent() {
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
   shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
-  lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
+  lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 96);
   text_ = std::make_unique<engine::TextOverlay>();
 #ifdef WALKER_HAS_IMGUI
   if (!Device().IsHeadless()) panel_ = std::make_unique<ImGuiLayer>();
@@ -205,6 +208,7 @@ void WalkerGame::LoadContent() {
     pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
   }
   collision_.Build(world_.Layout(), kWorldHalfSize);
+  if (!posing_) BindFootIk();
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
   UpdateCamera(0.0f);
@@ -233,6 +237,40 @@ void WalkerGame::PlaceHero() {
   follow_.Snap(controller_.Position());
 }
 
+void WalkerGame::BindFootIk() {
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+  engine::LegSet legs;
+  if (!options_.ikLegs.empty()) {
+    try {
+      legs = engine::LegsFromNames(skeleton, options_.ikLegs);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(model_.sourceName + ": --ik-legs: " + e.what());
+    }
+  } else {
+    legs = engine::FindLegs(skeleton);
+  }
+  if (!footIk_.Bind(skeleton, legs, model_.data->boundsMin.y)) {
+    std::fprintf(stderr,
+                 "walker: warning: %s: no legs found by name or shape; playing without foot IK "
+                 "(name them with --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT)\n",
+                 model_.sourceName.c_str());
+    return;
+  }
+  std::printf("%s: foot IK on %s%s\n", model_.sourceName.c_str(),
+              engine::DescribeLegs(skeleton, legs).c_str(),
+              options_.footIk ? "" : " (off: --no-ik)");
+  footIk_.SetGround(&ground_);
+  footIk_.SetEnabled(options_.footIk);
+  // Full weight from a walk to half-way to the run; none at the run's speed.
+  engine::FootIkSettings settings;
+  settings.fullSpeed = tuning_.walkSpeed * 1.15f;
+  settings.zeroSpeed =
+      std::max(settings.fullSpeed + 0.1f, 0.5f * (tuning_.walkSpeed + tuning_.runSpeed) + 0.5f);
+  footIk_.SetSettings(settings);
+  footIk_.SetWorld(CharacterWorld(controller_.Position(), controller_.Heading()));
+  animation_->SetPoseSolver(&footIk_);
+}
+
 void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
   trace_.Close();
@@ -259,9 +297,9 @@ void WalkerGame::HandleKeys() {
   if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
   if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
   teaching_.HandleKeys(input_, &paused_);
-  const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
-                                   engine::Key::k4};
-  for (int i = 0; i < 4; ++i) {
+  const engine::Key viewKeys[5] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
+                                   engine::Key::k4, engine::Key::k5};
+  for (int i = 0; i < 5; ++i) {
     if (!input_.Pressed(viewKeys[i])) continue;
     const DebugView view = static_cast<DebugView>(i + 1);
     debugView_ = debugView_ == view ? DebugView::kNone : view;
@@ -351,6 +389,9 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
       }
     }
     gamepadActionHeld_ = pad.action;
+    // Foot IK runs inside the hero's update below, placed where the controller left it.
+    footIk_.SetWorld(CharacterWorld(controller_.Position(), controller_.Heading()));
+    footIk_.Advance(controller_.Speed(), true, dt);
     // The cool light circles the scene once every 14 seconds of game time.
     const float angle = static_cast<float>(time.total) * (2.0f * kPi / 14.0f);
     lights_.lights[1].position =
@@ -421,6 +462,31 @@ void WalkerGame::DrawCharacter(const engine::AnimatedModel& model, const glm::ma
     effect.SetBonePaletteRows(engine::RowsOf(model.AffinePalette().data()), model.BoneCount());
   }
   gpuModel_->Draw(effect);
+}
+
+void WalkerGame::DrawFootIk() {
+  if (!footIk_.Bound()) return;
+  const glm::vec4 ray(1.0f, 0.85f, 0.2f, 1.0f), miss(0.6f, 0.6f, 0.6f, 1.0f);
+  const glm::vec4 target(1.0f, 0.25f, 0.2f, 1.0f), plane(0.2f, 0.9f, 1.0f, 1.0f);
+  const glm::vec4 sole(0.3f, 1.0f, 0.4f, 1.0f);
+  for (int leg = 0; leg < 2; ++leg) {
+    const engine::FootState& foot = footIk_.Foot(leg);
+    lines_->Line(foot.rayStart, foot.rayEnd, foot.hit ? ray : miss);
+    if (foot.hit) lines_->Line(foot.rayEnd, foot.rayEnd + 0.15f * foot.normal, ray);
+    // The knee plane: hip, knee and ankle as a triangle.
+    lines_->Line(foot.hip, foot.knee, plane);
+    lines_->Line(foot.knee, foot.ankle, plane);
+    lines_->Line(foot.ankle, foot.hip, plane);
+    const float size = 0.04f;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::vec3 offset(0.0f);
+      offset[axis] = size;
+      lines_->Line(foot.target - offset, foot.target + offset, target);
+    }
+    lines_->Point(foot.target, target);
+    lines_->Point(foot.sole, sole);
+  }
+  lines_->Flush(camera_.Projection() * camera_.View(), 9.0f, 3.0f);
 }
 
 void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world) {
@@ -606,6 +672,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
     DrawSkeleton(*animation_, world);
   }
+  if (debugView_ == DebugView::kFootIk) DrawFootIk();
 
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
@@ -677,6 +744,14 @@ void WalkerGame::WriteStatsFile() {
   }
   report.gameTime = Time().total;
   report.grounded = true;
+  report.footIk = footIk_.Bound() && options_.footIk;
+  report.footIkWeight = footIk_.Weight();
+  if (footIk_.Bound()) {
+    report.legs = engine::DescribeLegs(model_.data->skeleton, footIk_.Legs());
+    for (int leg = 0; leg < 2; ++leg) {
+      report.feet.push_back({footIk_.Foot(leg).sole, footIk_.Foot(leg).ground});
+    }
+  }
   report.maxPenetration = controller_.MaxPenetration();
   report.capsuleRadius = controller_.CollisionCapsule().radius;
   report.capsuleHeight = controller_.CollisionCapsule().height;

@@ -17,6 +17,7 @@
 #include "engine/animation/clip_bounds.h"
 #include "engine/animation/crowd.h"
 #include "engine/animation/crowd_workers.h"
+#include "engine/animation/foot_ik.h"
 #include "engine/app/game.h"
 #include "engine/core/frame_stats.h"
 #include "engine/graphics/animated_model_effect.h"
@@ -38,6 +39,7 @@
 #ifdef WALKER_HAS_IMGUI
 #include "game/imgui_layer.h"
 #endif
+#include "game/collision_ground.h"
 #include "game/collision_world.h"
 #include "game/crowd_culling.h"
 #include "game/locomotion.h"
@@ -49,7 +51,7 @@
 
 namespace walker {
 
-enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe };
+enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe, kFootIk };
 
 class WalkerGame : public engine::Game {
  public:
@@ -65,6 +67,7 @@ class WalkerGame : public engine::Game {
   const CharacterController& Character() const { return controller_; }
   const CollisionWorld& Collision() const { return collision_; }
   const Locomotion& Gaits() const { return locomotion_; }
+  const engine::FootIk& FootPlacement() const { return footIk_; }
   engine::InputState& Input() { return input_; }
 
  private:
@@ -78,6 +81,8 @@ class WalkerGame : public engine::Game {
   // The key light's view of the scene, centred on the character.
   engine::Camera LightCamera() const;
   void DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world);
+  void DrawFootIk();  // view 5: the ground rays, the ankle targets and the knee planes
+  void BindFootIk();  // finds or takes the legs; without them the hero plays without IK
   void DrawOverlay();
   void DrawStatusText();
   void UpdateTitle();
@@ -123,6 +128,8 @@ class WalkerGame : public engine::Game {
   engine::SceneLights lights_;
   World world_;
   CollisionWorld collision_;  // built from the world's layout; the controller moves through it
+  CollisionGround ground_{&collision_};
+  engine::FootIk footIk_;  // run inside the hero's update (its PoseSolver) once bound
   PathTrace trace_;
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;

@@ -93,6 +93,9 @@ bool MapKey(int glfwKey, Key* key) {
     case GLFW_KEY_4:
       *key = Key::k4;
       return true;
+    case GLFW_KEY_5:
+      *key = Key::k5;
+      return true;
     default:
       return false;
   }

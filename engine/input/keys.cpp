@@ -27,7 +27,7 @@ constexpr KeyNameEntry kNames[] = {
     {"T", Key::kT},           {"M", Key::kM},
     {"N", Key::kN},           {"LeftShift", Key::kShift},
     {"-", Key::kMinus},       {"Plus", Key::kEqual},
-    {"=", Key::kEqual},
+    {"=", Key::kEqual},       {"5", Key::k5},
 };
 
 bool EqualNoCase(std::string_view a, const char* b) {

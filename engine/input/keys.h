@@ -36,6 +36,7 @@ enum class Key : int {
   kT,  // the teaching view and its slow-motion (M) and single-step (N) controls
   kM,
   kN,
+  k5,  // the foot IK view
   kCount
 };
 
