@@ -471,12 +471,12 @@ void WalkerGame::DrawFootIk() {
   const glm::vec4 sole(0.3f, 1.0f, 0.4f, 1.0f);
   for (int leg = 0; leg < 2; ++leg) {
     const engine::FootState& foot = footIk_.Foot(leg);
-    lines_->Line(foot.rayStart, foot.rayEnd, foot.hit ? ray : miss);
-    if (foot.hit) lines_->Line(foot.rayEnd, foot.rayEnd + 0.15f * foot.normal, ray);
-    // The knee plane: hip, knee and ankle as a triangle.
+    // The knee plane: hip, knee and ankle as a triangle; the ray over it, beside the shin.
     lines_->Line(foot.hip, foot.knee, plane);
     lines_->Line(foot.knee, foot.ankle, plane);
     lines_->Line(foot.ankle, foot.hip, plane);
+    lines_->Line(foot.rayStart, foot.rayEnd, foot.hit ? ray : miss);
+    if (foot.hit) lines_->Line(foot.rayEnd, foot.rayEnd + 0.15f * foot.normal, ray);
     const float size = 0.04f;
     for (int axis = 0; axis < 3; ++axis) {
       glm::vec3 offset(0.0f);
