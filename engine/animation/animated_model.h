@@ -122,8 +122,11 @@ class AnimatedModel : public DrawableGameComponent {
   // last sampled pose and the current custom transforms: a solver's second pass over the chains it
   // changed. Does nothing out of range.
   void RefreshSubtree(int bone);
-  // One past the last bone of `bone`'s subtree (bones are depth-first, so a subtree is a range).
-  int SubtreeEnd(int bone) const { return subtreeEnd_[bone]; }
+  // One past the last bone of `bone`'s subtree (bones are depth-first, so a subtree is a range);
+  // `bone` itself out of range.
+  int SubtreeEnd(int bone) const {
+    return bone >= 0 && static_cast<size_t>(bone) < subtreeEnd_.size() ? subtreeEnd_[bone] : bone;
+  }
 
   // Model-space transform of a bone after the last UpdateAnimation (identity out of range).
   glm::mat4 BoneAbsolute(int bone) const;

@@ -184,6 +184,33 @@ TEST(FootIk, FeetLandOnBothStepsInsideTheSameUpdate) {
   EXPECT_NEAR(Joint(model, "foot_l").y, ankleBefore.y + 0.2f, 1e-3f);
 }
 
+TEST(FootIk, ReferenceSamplerGetsTheSameFeet) {
+  // The chapter's sampler bakes custom transforms into its local matrices; RefreshSubtree samples
+  // again there, and the result is the interpolating path's.
+  auto data = rig::LegsModel();
+  glm::vec3 ankles[2][2];
+  for (engine::SamplerKind kind :
+       {engine::SamplerKind::kInterpolating, engine::SamplerKind::kReference}) {
+    engine::AnimatedModel model(nullptr);
+    model.Load(data);
+    model.SetSampler(kind);
+    engine::FootIk ik;
+    ASSERT_TRUE(ik.Bind(data->skeleton, engine::FindLegs(data->skeleton), 0.0f));
+    const StepGround ground(0.2f, -0.1f);
+    ik.SetGround(&ground);
+    model.SetPoseSolver(&ik);
+    model.UpdateAnimation();
+    const int k = kind == engine::SamplerKind::kReference;
+    ankles[k][0] = Joint(model, "foot_l");
+    ankles[k][1] = Joint(model, "foot_r");
+  }
+  for (int leg = 0; leg < 2; ++leg) {
+    EXPECT_LT(glm::length(ankles[0][leg] - ankles[1][leg]), 1e-4f) << leg;
+  }
+  EXPECT_NEAR(ankles[1][0].y, 0.08f + 0.2f, 1e-3f);
+  EXPECT_NEAR(ankles[1][1].y, 0.08f - 0.1f, 1e-3f);
+}
+
 TEST(FootIk, PelvisGoesDownSoTheLowerFootReaches) {
   auto data = rig::LegsModel();
   engine::AnimatedModel model(nullptr);
