@@ -208,6 +208,7 @@ void WalkerGame::LoadContent() {
     pelvisRestHeight_ = (CharacterWorld(glm::vec3(0.0f), 0.0f) * bind[3]).y;
   }
   collision_.Build(world_.Layout(), kWorldHalfSize);
+  collectibles_.Reset(world_.Layout().collectibles);
   if (!posing_) BindFootIk();
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
@@ -222,9 +223,16 @@ void WalkerGame::PlaceHero() {
       std::max(2.0f * capsule.radius, (data.boundsMax.y - data.boundsMin.y) * modelScale_);
   if (!posing_) controller_.SetCollision(&collision_, capsule);
   const Spawn spawn = options_.spawn.value_or(Spawn{});
-  const glm::vec3 asked(spawn.x, 0.0f, spawn.z);
+  glm::vec3 asked(spawn.x, 0.0f, spawn.z);
   glm::vec3 start = asked;
-  if (!posing_) start = collision_.NearestFree(asked, capsule);
+  if (!posing_) {
+    // Dropped from 2 m onto whatever is below the spot: the ground, a step, the landing, a crate's
+    // top. Taller props (pillars, trees) are not stood on: a spot inside them is moved out.
+    constexpr float kDrop = 2.0f;
+    asked.y =
+        collision_.GroundBelow(glm::vec3(spawn.x, kDrop, spawn.z), kDrop, capsule.radius).height;
+    start = collision_.NearestFree(asked, capsule);
+  }
   if (start != asked) {
     std::fprintf(
         stderr,
@@ -233,6 +241,7 @@ void WalkerGame::PlaceHero() {
         asked.x, asked.z, start.x, start.z);
   }
   controller_.Teleport(start, spawn.heading);
+  if (!posing_) follow_.SetCollision(&collision_);
   follow_.yaw = spawn.heading;  // the camera starts behind the hero, so W walks along the heading
   follow_.Snap(controller_.Position());
 }
@@ -296,6 +305,11 @@ void WalkerGame::HandleKeys() {
   if (input_.Pressed(engine::Key::kP)) paused_ = !paused_;
   if (input_.Pressed(engine::Key::kF1)) showHelp_ = !showHelp_;
   if (input_.Pressed(engine::Key::kF12)) screenshotRequested_ = true;
+  if (!posing_ && input_.Pressed(engine::Key::kR)) {
+    // A new round: every gem back, the clock at zero, the hero at the start.
+    collectibles_.Restart();
+    PlaceHero();
+  }
   teaching_.HandleKeys(input_, &paused_);
   const engine::Key viewKeys[5] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
                                    engine::Key::k4, engine::Key::k5};
@@ -383,15 +397,17 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
         controller_.Update(MoveIntent{glm::vec2(0.0f), false, follow_.yaw}, tuning_, dt);
         animation_->SetSpeed(browseSpeed_);
       } else {
+        intent.jump = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
         controller_.Update(intent, tuning_, dt);
-        const bool action = input_.Pressed(Key::kSpace) || (pad.action && !gamepadActionHeld_);
-        locomotion_.Update(controller_.Speed(), action);
+        locomotion_.Update(controller_.Speed(), controller_.Phase(),
+                           controller_.PhaseLength(tuning_), input_.Pressed(Key::kG));
+        collectibles_.Update(controller_.Position(), controller_.CollisionCapsule(), dt);
       }
     }
     gamepadActionHeld_ = pad.action;
     // Foot IK runs inside the hero's update below, placed where the controller left it.
     footIk_.SetWorld(CharacterWorld(controller_.Position(), controller_.Heading()));
-    footIk_.Advance(controller_.Speed(), true, dt);
+    footIk_.Advance(controller_.Speed(), controller_.Grounded(), dt);
     // The cool light circles the scene once every 14 seconds of game time.
     const float angle = static_cast<float>(time.total) * (2.0f * kPi / 14.0f);
     lights_.lights[1].position =
@@ -409,7 +425,7 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
   UpdateCamera(dt);
   if (trace_.IsOpen()) {
     trace_.Record(UpdateCount() + 1, realTime.total, controller_.Position(), controller_.Heading(),
-                  true);
+                  controller_.Grounded());
   }
   input_.EndStep();
 }
@@ -570,6 +586,26 @@ void WalkerGame::DrawOverlay() {
   text_->Draw(device.Width(), device.Height());
 }
 
+void WalkerGame::DrawGemCounter() {
+  auto& device = Device();
+  if (collectibles_.Count() == 0) return;
+  if (collectibles_.Finished()) {
+    std::snprintf(gemText_, sizeof(gemText_), "all %d gems in %.1f s - R plays again",
+                  collectibles_.Count(), collectibles_.Elapsed());
+  } else {
+    std::snprintf(gemText_, sizeof(gemText_), "gems %d/%d   %.1f s", collectibles_.Collected(),
+                  collectibles_.Count(), collectibles_.Elapsed());
+  }
+  // Half size on small frames, so the line never covers the top of the view.
+  const float scale = device.Height() < 400 ? 1.0f : 2.0f;
+  const float pad = 7.0f * scale, width = engine::TextOverlay::TextWidth(gemText_, scale) + 2 * pad;
+  const float x = 0.5f * (device.Width() - width), y = 4.0f * scale;
+  text_->Clear();
+  text_->Panel(x, y, width, 7.0f * scale + 2 * pad, glm::vec4(0.05f, 0.07f, 0.1f, 0.6f));
+  text_->Print(x + pad, y + pad, gemText_, glm::vec4(1.0f, 0.85f, 0.35f, 1.0f), scale);
+  text_->Draw(device.Width(), device.Height());
+}
+
 void WalkerGame::StartBrowsing(int clip) {
   if (posing_ || clip == browsedClip_) return;
   browsedClip_ = clip;
@@ -641,6 +677,9 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // costly ground next, and the sky last, at the far plane, fills only what is left.
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   drawCounts_.propsMain = world_.DrawProps(*staticEffect_, camera_, lights_);
+  if (!posing_)
+    world_.DrawGems(*staticEffect_, camera_, lights_, collectibles_,
+                    static_cast<float>(time.total));
   world_.DrawGround(camera_, lights_, *shadowMap_, lightViewProjection);
   if (wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
@@ -651,12 +690,15 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   const float footprint =
       0.26f * (model_.data->boundsMax.y - model_.data->boundsMin.y) * modelScale_;
   const glm::mat4 world = CharacterWorld(controller_.Position(), controller_.Heading());
-  // The shadow follows the pelvis: it sways with the body and shrinks and fades as a jump lifts it.
+  // The shadow follows the pelvis: it sways with the body, lies on the surface below it (a step,
+  // a crate's top), and shrinks and fades as a jump lifts it.
   const glm::vec3 pelvis(world * animation_->BoneAbsolute(pelvisBone_)[3]);
-  const float lift = std::max(0.0f, pelvis.y - pelvisRestHeight_);
+  const GroundHit below = collision_.GroundBelow(pelvis, pelvis.y + 1.0f);
+  const float groundHeight = below.hit ? below.height : 0.0f;
+  const float lift = std::max(0.0f, pelvis.y - groundHeight - pelvisRestHeight_);
   const float shrink = 1.0f / (1.0f + 1.5f * lift);
   shadow_->Draw(viewProjection, pelvis, glm::vec2(footprint, footprint * 1.1f) * shrink,
-                0.4f * shrink);
+                0.4f * shrink, groundHeight);
   for (size_t i = 0; i < crowdPositions_.size(); ++i) {
     if (!crowdCulling_.InView(i)) continue;
     shadow_->Draw(viewProjection, crowdPositions_[i], glm::vec2(footprint), 0.5f);
@@ -677,6 +719,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
   if (!device.IsHeadless() || showHelp_) DrawOverlay();
+  if (!posing_) DrawGemCounter();
   if (debugView_ == DebugView::kWeights) {
     // The heatmap's colour key, bottom right, clear of the other panels; no timings, so headless
     // frames show it too.
@@ -743,7 +786,7 @@ void WalkerGame::WriteStatsFile() {
     report.crowdUpdateMs = crowdUpdateTimes_.Summary();
   }
   report.gameTime = Time().total;
-  report.grounded = true;
+  report.grounded = controller_.Grounded();
   report.footIk = footIk_.Bound() && options_.footIk;
   report.footIkWeight = footIk_.Weight();
   if (footIk_.Bound()) {
@@ -753,6 +796,8 @@ void WalkerGame::WriteStatsFile() {
     }
   }
   report.maxPenetration = controller_.MaxPenetration();
+  report.collected = collectibles_.Collected();
+  report.collectibles = collectibles_.Count();
   report.capsuleRadius = controller_.CollisionCapsule().radius;
   report.capsuleHeight = controller_.CollisionCapsule().height;
   report.renderer = Device().Renderer();

@@ -39,6 +39,7 @@
 #ifdef WALKER_HAS_IMGUI
 #include "game/imgui_layer.h"
 #endif
+#include "game/collectibles.h"
 #include "game/collision_ground.h"
 #include "game/collision_world.h"
 #include "game/crowd_culling.h"
@@ -84,6 +85,7 @@ class WalkerGame : public engine::Game {
   void DrawFootIk();  // view 5: the ground rays, the ankle targets and the knee planes
   void BindFootIk();  // finds or takes the legs; without them the hero plays without IK
   void DrawOverlay();
+  void DrawGemCounter();  // top centre: gems taken, the clock, the finish message
   void DrawStatusText();
   void UpdateTitle();
   void BuildPanel();
@@ -127,7 +129,8 @@ class WalkerGame : public engine::Game {
   engine::Camera camera_;
   engine::SceneLights lights_;
   World world_;
-  CollisionWorld collision_;  // built from the world's layout; the controller moves through it
+  CollisionWorld collision_;   // built from the world's layout; the controller moves through it
+  Collectibles collectibles_;  // the world's gems and the round's clock
   CollisionGround ground_{&collision_};
   engine::FootIk footIk_;  // run inside the hero's update (its PoseSolver) once bound
   PathTrace trace_;
@@ -157,6 +160,7 @@ class WalkerGame : public engine::Game {
   int framesSinceTitle_ = 0;
   char titleBuffer_[256] = {};
   char textBuffer_[1024] = {};
+  char gemText_[96] = {};
 };
 
 }  // namespace walker
