@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Foot IK from the command line: --stats reports each foot's sole and the ground below it, with IK
-# on (soles on the flat ground) and with --no-ik (still measured); --ik-legs names the legs and
+# on (soles on the flat ground and on two steps of the stairs) and with --no-ik (still measured,
+# one foot hanging over the lower step); --ik-legs names the legs and
 # its errors name the model and the bone; a model without legs plays with exactly one warning;
 # --view ik draws.
 set -euo pipefail
@@ -18,9 +19,24 @@ grep -q "foot IK on upper_leg_l > lower_leg_l > foot_l" "$WORK/on.out" ||
 "${walker[@]}" --view ik --screenshot "$WORK/ik_view.png" >/dev/null 2>&1 || fail "--view ik failed"
 [ -s "$WORK/ik_view.png" ] || fail "--view ik wrote no screenshot"
 
+# Across the first two steps of the stairs (0.25 m apart), facing +X: the left foot is over the
+# lower step, the right over the higher one the hero stands on.
+"${walker[@]}" --spawn -9,-1.6,90 --stats "$WORK/stairs.json" >/dev/null 2>&1 || fail "stairs failed"
+"${walker[@]}" --spawn -9,-1.6,90 --no-ik --stats "$WORK/stairs_off.json" >/dev/null 2>&1 ||
+  fail "stairs --no-ik failed"
+
 python3 - "$WORK" <<'PY'
 import json, sys
 work = sys.argv[1]
+stairs, stairs_off = (json.load(open(f"{work}/{n}.json")) for n in ("stairs", "stairs_off"))
+for stats in (stairs, stairs_off):
+    grounds = [foot["ground"] for foot in stats["feet"]]
+    assert abs(grounds[0] - 0.25) < 1e-3 and abs(grounds[1] - 0.5) < 1e-3, grounds
+for foot in stairs["feet"]:
+    assert abs(foot["sole"][1] - foot["ground"]) < 0.02, ("IK: a sole off its step", stairs["feet"])
+left = stairs_off["feet"][0]
+assert left["sole"][1] - left["ground"] > 0.2, ("--no-ik: the left foot should hang", left)
+
 on, off, flags = (json.load(open(f"{work}/{n}.json")) for n in ("on", "off", "flags"))
 for name, stats in (("on", on), ("off", off), ("flags", flags)):
     feet = stats["feet"]

@@ -19,10 +19,15 @@ struct GameShot {
   const char* arguments;
 };
 
-// Fixed game times: 1.5 s walking with a turn, and 2.5 s running across the avenue.
+// Fixed game times: 1.5 s walking with a turn, 2.5 s running across the avenue, and standing on
+// the stairs with and without foot IK.
 const GameShot kShots[] = {
     {"game_walk", "--frames 90 --input W:0-1.5,A:0.6-1.5"},
     {"game_run", "--frames 150 --input W:0-2.5,D:0.5-2.5,Shift:0.8-2.5"},
+    // Standing across the first two steps of the stairs, facing +X, the camera orbited to see
+    // them: with foot IK the left foot stands on the lower step, without it it hangs in the air.
+    {"game_stairs_ik", "--frames 40 --spawn -9,-1.6,90 --input Q:0-0.8"},
+    {"game_stairs_no_ik", "--frames 40 --spawn -9,-1.6,90 --input Q:0-0.8 --no-ik"},
 };
 
 bool Exists(const std::string& path) {
