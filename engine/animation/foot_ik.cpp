@@ -57,7 +57,8 @@ bool FootIk::Bind(const AnimatedModelData& skeleton, const LegSet& legs, float f
 void FootIk::Advance(float speed, bool grounded, float dt) {
   const float target =
       grounded ? 1.0f - SmoothStep(settings_.fullSpeed, settings_.zeroSpeed, speed) : 0.0f;
-  const float step = settings_.blendRate * std::max(0.0f, dt);
+  const float rate = grounded ? settings_.blendRate : settings_.airborneRate;
+  const float step = rate * std::max(0.0f, dt);
   weight_ += std::clamp(target - weight_, -step, step);
 }
 

@@ -14,7 +14,8 @@
 // absolute, and the bone's subtree is carried down again before the next. BeforePose puts the
 // custom transforms back to what they were, so every update starts from the animation alone.
 // Everything is scaled by a weight that follows the character's motion at a bounded rate: full
-// while standing and walking, fading out toward a fast run, none while airborne.
+// while standing and walking, fading out toward a fast run, none while airborne (where it fades
+// faster, or the legs would reach for the ground left below at take-off).
 // Layout: the bone indices of two legs and the pelvis, fixed per-foot state; no allocation after
 // Bind().
 
@@ -35,6 +36,7 @@ struct FootIkSettings {
   float fullSpeed = 1.6f;       // m/s: full weight at or below
   float zeroSpeed = 3.2f;       // m/s: no weight at or above
   float blendRate = 4.0f;       // weight per second, in and out
+  float airborneRate = 16.0f;   // weight per second out once airborne: legs must not reach down
 };
 
 // One foot after the last update, in world space.
@@ -66,7 +68,8 @@ class FootIk : public PoseSolver {
 
   // Per step, before the model's update: the model-to-world matrix it is drawn with (rotation,
   // uniform scale and translation; +Y up in both), and how the character moves, which moves the
-  // weight toward its target by at most blendRate * dt. SetWeight() jumps there (a placement).
+  // weight toward its target by at most blendRate * dt (airborneRate * dt in the air). SetWeight()
+  // jumps there (a placement).
   void SetWorld(const glm::mat4& modelToWorld) { world_ = modelToWorld; }
   void Advance(float speed, bool grounded, float dt);
   void SetWeight(float weight) { weight_ = weight; }

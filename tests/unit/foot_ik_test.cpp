@@ -299,6 +299,9 @@ TEST(FootIk, WeightFadesWithSpeedAndWhenAirborne) {
   EXPECT_FLOAT_EQ(ik.Weight(), 0.0f);  // running fast: none
   for (int i = 0; i < 100; ++i) ik.Advance(0.0f, false, 0.02f);
   EXPECT_FLOAT_EQ(ik.Weight(), 0.0f);  // airborne: none
+  for (int i = 0; i < 100; ++i) ik.Advance(0.0f, true, 0.02f);
+  ik.Advance(0.0f, false, 0.05f);
+  EXPECT_NEAR(ik.Weight(), 0.2f, 1e-5f);  // out of a standing jump faster than in
   ik.SetEnabled(false);
   for (int i = 0; i < 100; ++i) ik.Advance(0.0f, true, 0.02f);
   EXPECT_FLOAT_EQ(ik.Weight(), 0.0f);  // --no-ik
