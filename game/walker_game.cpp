@@ -48,6 +48,8 @@ const char* DebugViewName(DebugView view) {
       return "bind pose";
     case DebugView::kWireframe:
       return "wireframe";
+    case DebugView::kFootIk:
+      return "foot IK";
   }
   return "?";
 }
@@ -178,6 +180,7 @@ void WalkerGame::LoadContent() {
   if (options_.debugView == "weights") debugView_ = DebugView::kWeights;
   if (options_.debugView == "bind") debugView_ = DebugView::kBindPose;
   if (options_.debugView == "wireframe") debugView_ = DebugView::kWireframe;
+  if (options_.debugView == "ik") debugView_ = DebugView::kFootIk;
   if (!options_.debugBone.empty()) {
     debugBone_ = animation_->BoneIndex(options_.debugBone);
     if (debugBone_ < 0) {
@@ -199,7 +202,7 @@ void WalkerGame::LoadContent() {
   sky_ = std::make_unique<engine::SkyGradient>();
   shadow_ = std::make_unique<engine::BlobShadow>();
   shadowMap_ = std::make_unique<engine::ShadowMap>(kShadowMapSize);
-  lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 16);
+  lines_ = std::make_unique<engine::DebugDraw>(4 * skeleton.BoneCount() + 96);
   text_ = std::make_unique<engine::TextOverlay>();
 #ifdef WALKER_HAS_IMGUI
   if (!Device().IsHeadless()) panel_ = std::make_unique<ImGuiLayer>();
@@ -219,6 +222,7 @@ void WalkerGame::LoadContent() {
   }
   collision_.Build(world_.Layout(), kWorldHalfSize);
   collectibles_.Reset(world_.Layout().collectibles);
+  if (!posing_) BindFootIk();
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
   if (!options_.recordPath.empty()) recorder_.Open(options_.recordPath);
@@ -256,6 +260,40 @@ void WalkerGame::PlaceHero() {
   follow_.Snap(controller_.Position());
 }
 
+void WalkerGame::BindFootIk() {
+  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
+  engine::LegSet legs;
+  if (!options_.ikLegs.empty()) {
+    try {
+      legs = engine::LegsFromNames(skeleton, options_.ikLegs);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(model_.sourceName + ": --ik-legs: " + e.what());
+    }
+  } else {
+    legs = engine::FindLegs(skeleton);
+  }
+  if (!footIk_.Bind(skeleton, legs, model_.data->boundsMin.y)) {
+    std::fprintf(stderr,
+                 "walker: warning: %s: no legs found by name or shape; playing without foot IK "
+                 "(name them with --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT)\n",
+                 model_.sourceName.c_str());
+    return;
+  }
+  std::printf("%s: foot IK on %s%s\n", model_.sourceName.c_str(),
+              engine::DescribeLegs(skeleton, legs).c_str(),
+              options_.footIk ? "" : " (off: --no-ik)");
+  footIk_.SetGround(&ground_);
+  footIk_.SetEnabled(options_.footIk);
+  // Full weight from a walk to half-way to the run; none at the run's speed.
+  engine::FootIkSettings settings;
+  settings.fullSpeed = tuning_.walkSpeed * 1.15f;
+  settings.zeroSpeed =
+      std::max(settings.fullSpeed + 0.1f, 0.5f * (tuning_.walkSpeed + tuning_.runSpeed) + 0.5f);
+  footIk_.SetSettings(settings);
+  footIk_.SetWorld(CharacterWorld(controller_.Position(), controller_.Heading()));
+  animation_->SetPoseSolver(&footIk_);
+}
+
 void WalkerGame::UnloadContent() {
   if (!options_.statsPath.empty()) WriteStatsFile();
   trace_.Close();
@@ -288,9 +326,9 @@ void WalkerGame::HandleKeys() {
     PlaceHero();
   }
   teaching_.HandleKeys(input_, &paused_);
-  const engine::Key viewKeys[4] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
-                                   engine::Key::k4};
-  for (int i = 0; i < 4; ++i) {
+  const engine::Key viewKeys[5] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
+                                   engine::Key::k4, engine::Key::k5};
+  for (int i = 0; i < 5; ++i) {
     if (!input_.Pressed(viewKeys[i])) continue;
     const DebugView view = static_cast<DebugView>(i + 1);
     debugView_ = debugView_ == view ? DebugView::kNone : view;
@@ -385,6 +423,9 @@ void WalkerGame::Update(const engine::GameTime& realTime) {
       }
     }
     gamepadActionHeld_ = pad.action;
+    // Foot IK runs inside the hero's update below, placed where the controller left it.
+    footIk_.SetWorld(CharacterWorld(controller_.Position(), controller_.Heading()));
+    footIk_.Advance(controller_.Speed(), controller_.Grounded(), dt);
     // The cool light circles the scene once every 14 seconds of game time.
     const float angle = static_cast<float>(time.total) * (2.0f * kPi / 14.0f);
     lights_.lights[1].position =
@@ -465,6 +506,31 @@ void WalkerGame::DrawCharacter(int paletteBase, const glm::mat4& world,
   effect.SetLights(lights_, camera.position);
   effect.UsePalette(paletteBase);
   gpuModel_->Draw(effect);
+}
+
+void WalkerGame::DrawFootIk() {
+  if (!footIk_.Bound()) return;
+  const glm::vec4 ray(1.0f, 0.85f, 0.2f, 1.0f), miss(0.6f, 0.6f, 0.6f, 1.0f);
+  const glm::vec4 target(1.0f, 0.25f, 0.2f, 1.0f), plane(0.2f, 0.9f, 1.0f, 1.0f);
+  const glm::vec4 sole(0.3f, 1.0f, 0.4f, 1.0f);
+  for (int leg = 0; leg < 2; ++leg) {
+    const engine::FootState& foot = footIk_.Foot(leg);
+    // The knee plane: hip, knee and ankle as a triangle; the ray over it, beside the shin.
+    lines_->Line(foot.hip, foot.knee, plane);
+    lines_->Line(foot.knee, foot.ankle, plane);
+    lines_->Line(foot.ankle, foot.hip, plane);
+    lines_->Line(foot.rayStart, foot.rayEnd, foot.hit ? ray : miss);
+    if (foot.hit) lines_->Line(foot.rayEnd, foot.rayEnd + 0.15f * foot.normal, ray);
+    const float size = 0.04f;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::vec3 offset(0.0f);
+      offset[axis] = size;
+      lines_->Line(foot.target - offset, foot.target + offset, target);
+    }
+    lines_->Point(foot.target, target);
+    lines_->Point(foot.sole, sole);
+  }
+  lines_->Flush(camera_.Projection() * camera_.View(), 9.0f, 3.0f);
 }
 
 void WalkerGame::DrawSkeleton(const engine::AnimatedModel& model, const glm::mat4& world) {
@@ -678,6 +744,7 @@ void WalkerGame::Draw(const engine::GameTime& time) {
   if (debugView_ == DebugView::kSkeleton || debugView_ == DebugView::kWeights) {
     DrawSkeleton(*animation_, world);
   }
+  if (debugView_ == DebugView::kFootIk) DrawFootIk();
 
   // Headless frames (tests, screenshots) must be reproducible, so the panel with its timings is
   // left out there; the help overlay still shows when a script presses F1.
@@ -750,6 +817,14 @@ void WalkerGame::WriteStatsFile() {
   }
   report.gameTime = Time().total;
   report.grounded = controller_.Grounded();
+  report.footIk = footIk_.Bound() && options_.footIk;
+  report.footIkWeight = footIk_.Weight();
+  if (footIk_.Bound()) {
+    report.legs = engine::DescribeLegs(model_.data->skeleton, footIk_.Legs());
+    for (int leg = 0; leg < 2; ++leg) {
+      report.feet.push_back({footIk_.Foot(leg).sole, footIk_.Foot(leg).ground});
+    }
+  }
   report.maxPenetration = controller_.MaxPenetration();
   report.collected = collectibles_.Collected();
   report.collectibles = collectibles_.Count();

@@ -99,6 +99,9 @@ bool MapKey(int glfwKey, Key* key) {
     case GLFW_KEY_R:
       *key = Key::kR;
       return true;
+    case GLFW_KEY_5:
+      *key = Key::k5;
+      return true;
     default:
       return false;
   }

@@ -28,7 +28,7 @@ constexpr KeyNameEntry kNames[] = {
     {"N", Key::kN},           {"LeftShift", Key::kShift},
     {"-", Key::kMinus},       {"Plus", Key::kEqual},
     {"=", Key::kEqual},       {"G", Key::kG},
-    {"R", Key::kR},
+    {"R", Key::kR},           {"5", Key::k5},
 };
 
 bool EqualNoCase(std::string_view a, const char* b) {

@@ -38,6 +38,7 @@ enum class Key : int {
   kN,
   kG,  // wave
   kR,  // restart the collecting round
+  k5,  // the foot IK view
   kCount
 };
 
