@@ -17,10 +17,6 @@ enum class Role { kNone, kThigh, kShin, kFoot };
 bool StartsWith(const std::string& s, const std::string& prefix) {
   return s.size() >= prefix.size() && s.compare(0, prefix.size(), prefix) == 0;
 }
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 bool Contains(const std::string& s, const char* part) {
   return s.find(part) != std::string::npos;
 }
