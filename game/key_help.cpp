@@ -1,5 +1,9 @@
 #include "game/key_help.h"
 
+#include <vector>
+
+#include "game/debug_view.h"
+
 namespace walker {
 namespace {
 
@@ -14,11 +18,7 @@ constexpr HelpLine kHelp[] = {
     {"Q / E", "orbit (view 2: pick the heatmap bone)"},
     {"Gamepad", "left stick move, right stick orbit"},
     {"", "LB run, A jump"},
-    {"1", "skeleton overlay"},
-    {"2", "skin-weight heatmap"},
-    {"3", "bind pose"},
-    {"4", "wireframe"},
-    {"5", "foot IK: ground rays, targets, knee planes"},
+    {"1", nullptr},  // the debug views' lines come from debug_view.h's table
     {"C", "clip browser: play each clip in turn"},
     {"- / =", "clip browser: slower / faster"},
     {"T", "teaching view: keys, snapped twin"},
@@ -30,16 +30,33 @@ constexpr HelpLine kHelp[] = {
     {"Esc", "quit"},
 };
 
+// kHelp with the debug views' lines in place of its placeholder, built once.
+const std::vector<HelpLine>& AllLines() {
+  static const std::vector<HelpLine> lines = [] {
+    std::vector<HelpLine> all;
+    for (const HelpLine& line : kHelp) {
+      if (line.action) {
+        all.push_back(line);
+        continue;
+      }
+      for (int i = 1; i < kDebugViewCount; ++i)
+        all.push_back({kDebugViews[i].key, kDebugViews[i].help});
+    }
+    return all;
+  }();
+  return lines;
+}
+
 }  // namespace
 
 const HelpLine* HelpLines(size_t* count) {
-  *count = sizeof(kHelp) / sizeof(kHelp[0]);
-  return kHelp;
+  *count = AllLines().size();
+  return AllLines().data();
 }
 
 std::string KeyHelpText() {
   std::string text;
-  for (const HelpLine& line : kHelp) {
+  for (const HelpLine& line : AllLines()) {
     std::string keys = line.keys;
     keys.resize(keys.size() < 22 ? 22 : keys.size() + 1, ' ');
     text += "  " + keys + " " + line.action + "\n";

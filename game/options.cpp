@@ -82,8 +82,9 @@ std::string UsageText() {
       "  --run-clip NAME        the run clip (default: found by name, e.g. Run, RunTrack)\n"
       "  --crowd N              N independently animated characters\n"
       "  --no-cull              draw every prop and crowd member, in view or not (for comparison)\n"
-      "  --no-lod               draw every crowd member with its full mesh, however far\n"
-      "  --view VIEW            start in a debug view: skeleton, weights, bind, wireframe or ik\n"
+      "  --no-lod               draw every crowd member with its full mesh, however far\n";
+  text += "  --view VIEW            start in a debug view: " + DebugViewFlags() + "\n";
+  text +=
       "  --bone NAME            the bone the weights view shows\n"
       "  --teach-keys N         thin every clip to N evenly spaced keys at load, so the\n"
       "                         teaching view's snapped twin visibly lags (N >= 2)\n"
@@ -194,14 +195,10 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
       target = text;
     } else if (flag == "--view") {
       if (!value(&text)) return std::nullopt;
-      const std::string view = text;
-      if (view != "skeleton" && view != "weights" && view != "bind" && view != "wireframe" &&
-          view != "ik") {
-        *error =
-            "unknown --view '" + view + "' (expected skeleton, weights, bind, wireframe or ik)";
+      if (!DebugViewFromFlag(text, &options.debugView)) {
+        *error = "unknown --view '" + std::string(text) + "' (expected " + DebugViewFlags() + ")";
         return std::nullopt;
       }
-      options.debugView = view;
     } else if (flag == "--bone") {
       if (!value(&text)) return std::nullopt;
       options.debugBone = text;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/app/game.h"
+#include "game/debug_view.h"
 
 namespace walker {
 
@@ -27,16 +28,16 @@ struct Options {
   int crowd = 0;                   // --crowd N
   bool culling = true;             // --no-cull draws every prop and crowd member in every pass
   bool levelsOfDetail = true;      // --no-lod draws every crowd member with its full mesh
-  std::string debugView;           // --view skeleton|weights|bind|wireframe (as keys 1-4)
-  std::string debugBone;           // --bone NAME: the weight heatmap's bone
-  std::string worldJsonPath;       // --world-json FILE: write the colliders, then exit
-  std::optional<Spawn> spawn;      // --spawn X,Z[,HEADING_DEG]
-  std::string tracePath;           // --trace FILE.csv: the hero's path, one row per step
-  bool modelCache = true;          // --no-cache compiles a --model source in memory every run
-  std::string recordPath;          // --record FILE: what the player did, for --input FILE
-  int teachKeys = 0;               // --teach-keys N: thin every clip to N keys at load (0: off)
-  bool footIk = true;              // --no-ik leaves the feet as animated
-  std::string ikLegs;              // --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT (default: found)
+  DebugView debugView = DebugView::kNone;  // --view NAME (debug_view.h), as its number key
+  std::string debugBone;                   // --bone NAME: the weight heatmap's bone
+  std::string worldJsonPath;               // --world-json FILE: write the colliders, then exit
+  std::optional<Spawn> spawn;              // --spawn X,Z[,HEADING_DEG]
+  std::string tracePath;                   // --trace FILE.csv: the hero's path, one row per step
+  bool modelCache = true;  // --no-cache compiles a --model source in memory every run
+  std::string recordPath;  // --record FILE: what the player did, for --input FILE
+  int teachKeys = 0;       // --teach-keys N: thin every clip to N keys at load (0: off)
+  bool footIk = true;      // --no-ik leaves the feet as animated
+  std::string ikLegs;      // --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT (default: found)
   bool showHelp = false;
 };
 

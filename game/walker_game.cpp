@@ -36,24 +36,6 @@ constexpr int kShadowMapSize = 1024;
 // The warm key light sits high, to the left of and behind the starting camera.
 const glm::vec3 kKeyLightOffset(7.0f, 10.0f, -6.0f);
 
-const char* DebugViewName(DebugView view) {
-  switch (view) {
-    case DebugView::kNone:
-      return "shaded";
-    case DebugView::kSkeleton:
-      return "skeleton";
-    case DebugView::kWeights:
-      return "weights";
-    case DebugView::kBindPose:
-      return "bind pose";
-    case DebugView::kWireframe:
-      return "wireframe";
-    case DebugView::kFootIk:
-      return "foot IK";
-  }
-  return "?";
-}
-
 }  // namespace
 
 WalkerGame::WalkerGame(const Options& options)
@@ -176,11 +158,7 @@ void WalkerGame::LoadContent() {
   }
 
   // The debug view and heatmap bone asked for on the command line, resolved once here.
-  if (options_.debugView == "skeleton") debugView_ = DebugView::kSkeleton;
-  if (options_.debugView == "weights") debugView_ = DebugView::kWeights;
-  if (options_.debugView == "bind") debugView_ = DebugView::kBindPose;
-  if (options_.debugView == "wireframe") debugView_ = DebugView::kWireframe;
-  if (options_.debugView == "ik") debugView_ = DebugView::kFootIk;
+  debugView_ = options_.debugView;
   if (!options_.debugBone.empty()) {
     debugBone_ = animation_->BoneIndex(options_.debugBone);
     if (debugBone_ < 0) {
@@ -326,9 +304,10 @@ void WalkerGame::HandleKeys() {
     PlaceHero();
   }
   teaching_.HandleKeys(input_, &paused_);
-  const engine::Key viewKeys[5] = {engine::Key::k1, engine::Key::k2, engine::Key::k3,
-                                   engine::Key::k4, engine::Key::k5};
-  for (int i = 0; i < 5; ++i) {
+  static_assert(kDebugViewCount == 6, "one number key per debug view");
+  const engine::Key viewKeys[kDebugViewCount - 1] = {
+      engine::Key::k1, engine::Key::k2, engine::Key::k3, engine::Key::k4, engine::Key::k5};
+  for (int i = 0; i < kDebugViewCount - 1; ++i) {
     if (!input_.Pressed(viewKeys[i])) continue;
     const DebugView view = static_cast<DebugView>(i + 1);
     debugView_ = debugView_ == view ? DebugView::kNone : view;
@@ -553,7 +532,7 @@ void WalkerGame::DrawStatusText() {
                               "%s   %s   %.2f m/s   view: %s%s\n"
                               "frame %.2f ms   update %.3f ms\n",
                               model_.sourceName.c_str(), ModeName(), controller_.Speed(),
-                              DebugViewName(debugView_), paused_ ? "   PAUSED" : "",
+                              Info(debugView_).label, paused_ ? "   PAUSED" : "",
                               FrameTimes().Last(), UpdateTimes().Last());
   for (int i = 0; i < activeCount && written > 0 && written < static_cast<int>(sizeof(textBuffer_));
        ++i) {
@@ -892,10 +871,12 @@ void WalkerGame::BuildPanel() {
 
   if (ImGui::CollapsingHeader("Debug views", ImGuiTreeNodeFlags_DefaultOpen)) {
     int view = static_cast<int>(debugView_);
-    const char* names[] = {"shaded", "1 skeleton", "2 weights", "3 bind pose", "4 wireframe"};
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < kDebugViewCount; ++i) {
       if (i % 3 != 0) ImGui::SameLine();
-      ImGui::RadioButton(names[i], &view, i);
+      char label[48];
+      std::snprintf(label, sizeof(label), "%s%s%s", kDebugViews[i].key,
+                    *kDebugViews[i].key ? " " : "", kDebugViews[i].label);
+      ImGui::RadioButton(label, &view, i);
     }
     debugView_ = static_cast<DebugView>(view);
     const char* current = debugBone_ < static_cast<int>(skeleton.BoneCount())

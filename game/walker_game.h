@@ -53,8 +53,6 @@
 
 namespace walker {
 
-enum class DebugView { kNone, kSkeleton, kWeights, kBindPose, kWireframe, kFootIk };
-
 class WalkerGame : public engine::Game {
  public:
   explicit WalkerGame(const Options& options);
