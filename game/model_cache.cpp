@@ -102,7 +102,9 @@ CachedModel LoadThroughCache(const std::string& sourcePath, const std::string& c
   CachedModel model;
   const pipeline::CompileOptions options;
   std::error_code error;
-  if (cacheDirectory.empty() || (fs::create_directories(cacheDirectory, error), error)) {
+  // Anything but a readable regular file goes straight to the pipeline, whose errors name it.
+  if (cacheDirectory.empty() || !fs::is_regular_file(sourcePath, error) ||
+      (fs::create_directories(cacheDirectory, error), error)) {
     model.data =
         std::make_shared<const engine::ModelData>(pipeline::CompileModel(sourcePath, warnings));
     return model;
