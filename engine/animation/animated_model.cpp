@@ -239,10 +239,7 @@ void AnimatedModel::UpdateAnimation() {
   if (solver_) solver_->BeforePose(*this);
   const size_t count = palette_.size();
   if (sampler_ == SamplerKind::kReference) {
-    SampleReference();
-    for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
-    LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
-                   count, absolute_.data(), palette_.data());
+    ReferencePass();
     bonesFresh_ = true;
   } else {
     SampleInterpolated();
@@ -255,15 +252,19 @@ void AnimatedModel::UpdateAnimation() {
   if (solver_) solver_->AfterPose(*this);
 }
 
+void AnimatedModel::ReferencePass() {
+  const size_t count = palette_.size();
+  SampleReference();
+  for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
+  LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
+                 count, absolute_.data(), palette_.data());
+}
+
 void AnimatedModel::RefreshSubtree(int bone) {
   if (!skeleton_ || bone < 0 || static_cast<size_t>(bone) >= palette_.size()) return;
-  const size_t count = palette_.size();
   if (sampler_ == SamplerKind::kReference) {
     // The reference sampler bakes the custom transforms into its local matrices: sample again.
-    SampleReference();
-    for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
-    LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
-                   count, absolute_.data(), palette_.data());
+    ReferencePass();
   } else {
     const int32_t* parents = skeleton_->bonesParent.data();
     for (int i = bone; i < subtreeEnd_[bone]; ++i) {

@@ -150,6 +150,8 @@ class AnimatedModel : public DrawableGameComponent {
  private:
   void SampleInterpolated();
   void SampleReference();
+  // The chapter's path: SampleReference(), then its local matrices down the hierarchy.
+  void ReferencePass();
 
   std::shared_ptr<const ModelData> model_;
   const AnimatedModelData* skeleton_ = nullptr;
