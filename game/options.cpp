@@ -111,6 +111,9 @@ std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
   options.game.device.title = "walker";
   bool backendNamed = false;
   for (int i = 1; i < argc; ++i) {
+    options.commandLine += (i > 1 ? " " : "") + std::string(argv[i]);
+  }
+  for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     auto value = [&](const char** out) {
       if (i + 1 >= argc) {

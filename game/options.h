@@ -34,10 +34,12 @@ struct Options {
   std::optional<Spawn> spawn;              // --spawn X,Z[,HEADING_DEG]
   std::string tracePath;                   // --trace FILE.csv: the hero's path, one row per step
   bool modelCache = true;  // --no-cache compiles a --model source in memory every run
-  std::string recordPath;  // --record FILE: what the player did, for --input FILE
-  int teachKeys = 0;       // --teach-keys N: thin every clip to N keys at load (0: off)
-  bool footIk = true;      // --no-ik leaves the feet as animated
-  std::string ikLegs;      // --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT (default: found)
+  std::string recordPath;
+  std::string commandLine;  // the flags as given, for the record's header  // --record FILE: what
+                            // the player did, for --input FILE
+  int teachKeys = 0;        // --teach-keys N: thin every clip to N keys at load (0: off)
+  bool footIk = true;       // --no-ik leaves the feet as animated
+  std::string ikLegs;       // --ik-legs THIGH,SHIN,FOOT;THIGH,SHIN,FOOT (default: found)
   bool showHelp = false;
 };
 

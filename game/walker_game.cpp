@@ -203,7 +203,14 @@ void WalkerGame::LoadContent() {
   if (!posing_) BindFootIk();
   PlaceHero();
   if (!options_.tracePath.empty()) trace_.Open(options_.tracePath);
-  if (!options_.recordPath.empty()) recorder_.Open(options_.recordPath);
+  if (!options_.recordPath.empty()) {
+    // The record holds the input; where the run starts (--spawn, --model, --dt, ...) is the flags'.
+    recorder_.Open(
+        options_.recordPath,
+        "played as: walker " + options_.commandLine +
+            "\n# replay with: walker --headless --input FILE and the same --spawn, --model, "
+            "--dt, --crowd and --no-ik flags");
+  }
   UpdateCamera(0.0f);
 }
 

@@ -17,12 +17,13 @@ bool SamePad(const GamepadState& a, const GamepadState& b) {
 
 }  // namespace
 
-void InputRecorder::Open(const std::string& path) {
+void InputRecorder::Open(const std::string& path, const std::string& note) {
   file_.Open(path, "input record");
   heldSince_.fill(-1.0);
   pad_ = GamepadState{};
   std::fputs("# walker input record: replay with walker --input FILE (see docs/demo.md)\n",
              file_.Stream());
+  if (!note.empty()) std::fprintf(file_.Stream(), "# %s\n", note.c_str());
 }
 
 void InputRecorder::WriteRange(int control, double start, double end) {

@@ -22,8 +22,9 @@ namespace engine {
 
 class InputRecorder {
  public:
-  // Throws std::runtime_error naming the file when it cannot be created.
-  void Open(const std::string& path);
+  // Throws std::runtime_error naming the file when it cannot be created. `note`, when given, is
+  // written as a comment line under the header (the game names the flags it was played with).
+  void Open(const std::string& path, const std::string& note = std::string());
   bool IsOpen() const { return file_.IsOpen(); }
   // The step [stepStart, stepEnd). `mouseToGame` is false while a UI panel takes the mouse: its
   // motion and wheel then moved nothing in the game, and are left out.
