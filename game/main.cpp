@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/content/image.h"
+#include "engine/core/staged_file.h"
 #include "engine/core/steady_heap.h"
 #include "engine/input/input_script.h"
 #include "game/collision_world.h"

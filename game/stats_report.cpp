@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/content/image.h"
+#include "engine/core/staged_file.h"
 
 namespace walker {
 namespace {

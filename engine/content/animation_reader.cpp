@@ -1,12 +1,9 @@
-// Type reader for AnimationData clips: key time runs (shared by the tracks that use them) and the
-// authored tracks. Runs are copied into the clip's pools, then validated; the chapter's flat
-// keyframe list is then derived from the tracks.
+#include "engine/content/animation_reader.h"
+
 #include <cmath>
 
-#include "engine/content/content_format.h"
 #include "engine/content/finite_copy.h"
 #include "engine/content/keyframe_list.h"
-#include "engine/content/type_readers.h"
 
 namespace engine {
 
@@ -64,7 +61,7 @@ size_t CountTrackValues(ByteReader in, uint32_t trackCount, const std::vector<ui
 
 }  // namespace
 
-void ReadAnimations(ByteReader& in, AnimatedModelData& skeleton) {
+void AnimationReader::Read(ByteReader& in, AnimatedModelData& skeleton) {
   const uint32_t boneCount = uint32_t(skeleton.BoneCount());
   uint32_t clipCount = in.Count("clip count", cf::kMaxClips, 20);
   skeleton.animations.resize(clipCount);

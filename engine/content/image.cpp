@@ -5,10 +5,10 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <unistd.h>
-
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
+
+#include "engine/core/staged_file.h"
 
 namespace engine {
 namespace {
@@ -20,27 +20,6 @@ void AppendBytes(void* context, void* data, int size) {
 }
 
 }  // namespace
-
-void WriteFileAtomically(const std::string& path, const void* bytes, size_t size) {
-  const std::string temporary = path + ".tmp" + std::to_string(::getpid());
-  FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (!file) {
-    throw std::runtime_error(path + ": cannot create file: " + std::strerror(errno));
-  }
-  const bool written = std::fwrite(bytes, 1, size, file) == size;
-  const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-  const bool closed = std::fclose(file) == 0;
-  if (!written || !flushed || !closed) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": write failed: " + std::strerror(error));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot replace file: " + std::strerror(error));
-  }
-}
 
 std::vector<uint8_t> EncodePng(int width, int height, const uint8_t* rgba) {
   std::vector<uint8_t> encoded;

@@ -1,9 +1,8 @@
 #pragma once
 // Image: RGBA8 pixels in memory, top row first, and PNG reading and writing.
 //
-// Layout: width * height * 4 bytes, row-major from the top-left pixel. SavePng writes to a
-// temporary file beside the target and renames it, so a failed or interrupted write never leaves a
-// half-written PNG and never destroys an earlier good one.
+// Layout: width * height * 4 bytes, row-major from the top-left pixel. SavePng writes through
+// WriteFileAtomically (engine/core/staged_file.h), so a failed write keeps the earlier PNG.
 
 #include <cstdint>
 #include <string>
@@ -28,8 +27,5 @@ std::vector<uint8_t> EncodePng(int width, int height, const uint8_t* rgba);
 // Throws std::runtime_error naming the file on failure.
 void SavePng(const Image& image, const std::string& path);
 Image LoadPng(const std::string& path);
-
-// Writes `bytes` to `path` through a temporary file and a rename. Throws naming the file.
-void WriteFileAtomically(const std::string& path, const void* bytes, size_t size);
 
 }  // namespace engine

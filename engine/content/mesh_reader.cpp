@@ -1,16 +1,12 @@
-// Type reader for the mesh section: vertices, indices, parts and meshes.
-#include <cstring>
+#include "engine/content/mesh_reader.h"
 
-#include "engine/content/content_format.h"
-#include "engine/content/type_readers.h"
+#include <cstring>
 
 namespace engine {
 
 namespace cf = content_format;
 
-namespace {}  // namespace
-
-void ReadMeshes(ByteReader& in, ModelData& model) {
+void MeshReader::Read(ByteReader& in, ModelData& model) {
   const uint32_t boneCount = uint32_t(model.skeleton.BoneCount());
   model.boundsMin = in.FiniteVec3("bounds");
   model.boundsMax = in.FiniteVec3("bounds");

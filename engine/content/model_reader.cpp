@@ -1,26 +1,36 @@
 #include "engine/content/model_reader.h"
 
+#include "engine/content/animation_reader.h"
 #include "engine/content/content_file.h"
 #include "engine/content/content_format.h"
-#include "engine/content/type_readers.h"
+#include "engine/content/material_reader.h"
+#include "engine/content/mesh_reader.h"
+#include "engine/content/skeleton_reader.h"
+#include "engine/content/texture_reader.h"
 
 namespace engine {
 
 namespace cf = content_format;
 
+namespace {
+
+// Runs one type reader over its section; the section's tag and version come from the reader.
+template <typename Reader, typename Target>
+void ReadSection(const ContentFile& content, Target& into) {
+  ByteReader in = content.Section(Reader::kSection, Reader::kVersion);
+  Reader::Read(in, into);
+}
+
+}  // namespace
+
 ModelData ReadModel(const uint8_t* data, size_t size, const std::string& file) {
   ContentFile content = OpenContentFile(data, size, file, cf::kModelType, cf::kModelTypeVersion);
   ModelData model;
-  ByteReader textures = content.Section(cf::kTextureSection, cf::kTextureVersion);
-  ReadTextures(textures, model);
-  ByteReader materials = content.Section(cf::kMaterialSection, cf::kMaterialVersion);
-  ReadMaterials(materials, model);
-  ByteReader skeleton = content.Section(cf::kSkeletonSection, cf::kSkeletonVersion);
-  ReadSkeleton(skeleton, model.skeleton);
-  ByteReader meshes = content.Section(cf::kMeshSection, cf::kMeshVersion);
-  ReadMeshes(meshes, model);
-  ByteReader animations = content.Section(cf::kAnimationSection, cf::kAnimationVersion);
-  ReadAnimations(animations, model.skeleton);
+  ReadSection<TextureReader>(content, model);
+  ReadSection<MaterialReader>(content, model);
+  ReadSection<SkeletonReader>(content, model.skeleton);
+  ReadSection<MeshReader>(content, model);
+  ReadSection<AnimationReader>(content, model.skeleton);
   // The source section is optional: files written before it existed have none.
   for (const ContentSection& section : content.sections) {
     if (section.tag != cf::kSourceSection) continue;

@@ -1,9 +1,11 @@
 #pragma once
 // The ModelData type reader: turns the bytes of a compiled .model file back into a ModelData.
 //
-// ReadModel() checks the container (content_file.h), then runs the per-type readers
-// (type_readers.h) in dependency order. Any problem raises ContentError naming the file, the
-// problem and the byte offset; a corrupt or hostile file never reads out of bounds.
+// ReadModel() checks the container (content_file.h), then runs the type readers (TextureReader,
+// MaterialReader, SkeletonReader, MeshReader, AnimationReader: one header each, paired with the
+// pipeline's writers) in dependency order, so each index can be checked against what it refers to.
+// Any problem raises ContentError naming the file, the problem and the byte offset; a corrupt or
+// hostile file never reads out of bounds.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,9 +1,8 @@
-// Type reader for AnimatedModelData's bones (the clips have their own, animation_reader.cpp).
+#include "engine/content/skeleton_reader.h"
+
 #include <cmath>
 
-#include "engine/content/content_format.h"
 #include "engine/content/palette_limit.h"
-#include "engine/content/type_readers.h"
 
 namespace engine {
 
@@ -21,7 +20,7 @@ BoneTransform ReadTransform(ByteReader& in, const char* what) {
 
 }  // namespace
 
-void ReadSkeleton(ByteReader& in, AnimatedModelData& skeleton) {
+void SkeletonReader::Read(ByteReader& in, AnimatedModelData& skeleton) {
   // name length + parent + joint flag + TRS + matrix
   constexpr size_t kMinBoneBytes = 4 + 4 + 1 + 40 + 64;
   uint32_t count = in.Count("bone count", uint32_t(kMaxPaletteBones), kMinBoneBytes);

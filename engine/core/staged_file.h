@@ -1,14 +1,22 @@
 #pragma once
-// StagedFile: a text file written through stdio into a temporary beside its target, and moved over
-// the target only by Close(), so a run cut short never leaves a half-written file in its place.
+// Staged files: everything the engine and its tools write (compiled content, screenshots, stats,
+// traces, input records) goes into a temporary beside its target and is renamed over it only when
+// complete, so a failed or interrupted write never leaves a half-written file and never destroys an
+// earlier good one.
 //
-// Layout: the stdio stream plus the target and temporary paths. Writing through Stream() goes into
+// WriteFileAtomically writes a buffer that is ready in memory in one go. StagedFile is the streamed
+// form: the stdio stream plus the target and temporary paths; writing through Stream() goes into
 // stdio's buffer and does not allocate, so per-step writers (traces, input records) can use it.
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
 namespace engine {
+
+// Writes `size` bytes to `path` through a temporary in the same folder (flushed to disk before the
+// rename). The folder must exist. Throws std::runtime_error "PATH: problem: reason".
+void WriteFileAtomically(const std::string& path, const void* bytes, size_t size);
 
 class StagedFile {
  public:

@@ -9,6 +9,7 @@
 
 #include "content_test_model.h"
 #include "engine/content/image.h"
+#include "engine/core/staged_file.h"
 
 namespace {
 

@@ -20,8 +20,8 @@ TEST(ContentManagerNames, NormalisesSlashesDotsAndExtension) {
 
 TEST(ContentManager, SameNameGivesSameInstanceUntilUnload) {
   content_test::TempDir dir;
-  pipeline::WriteFileAtomically(pipeline::WriteModel(content_test::MakeSampleModel()),
-                                dir / "chars/hero.model");
+  pipeline::WriteModelFile(pipeline::WriteModel(content_test::MakeSampleModel()),
+                           dir / "chars/hero.model");
   ContentManager content(dir.Path().string() + "/");
   auto first = content.Load<engine::ModelData>("chars/hero");
   auto second = content.Load<engine::ModelData>("./chars\\hero.model");
@@ -51,7 +51,7 @@ TEST(ContentManager, CorruptFileRaisesContentErrorAndIsNotCached) {
   content_test::TempDir dir;
   std::vector<uint8_t> bytes = pipeline::WriteModel(content_test::MakeSampleModel());
   bytes[bytes.size() / 2] ^= 0x40;
-  pipeline::WriteFileAtomically(bytes, dir / "bad.model");
+  pipeline::WriteModelFile(bytes, dir / "bad.model");
   ContentManager content(dir.Path().string());
   EXPECT_THROW(content.Load<engine::ModelData>("bad"), engine::ContentError);
   EXPECT_EQ(content.LoadedCount(), 0u);

@@ -46,9 +46,9 @@ TEST(ContentRoundTrip, AtomicWriteReplacesAndLeavesNoTemporary) {
   content_test::TempDir dir;
   const std::string path = dir / "sub/model.model";
   std::vector<uint8_t> first = pipeline::WriteModel(MakeSampleModel());
-  pipeline::WriteFileAtomically(first, path);
+  pipeline::WriteModelFile(first, path);
   engine::ModelData empty;
-  pipeline::WriteFileAtomically(pipeline::WriteModel(empty), path);
+  pipeline::WriteModelFile(pipeline::WriteModel(empty), path);
   engine::ModelData back = engine::ReadModelFile(path);
   EXPECT_TRUE(back.vertices.empty());
   size_t files = 0;
@@ -63,10 +63,10 @@ TEST(ContentRoundTrip, AtomicWriteFailureKeepsTheOldFile) {
   content_test::TempDir dir;
   const std::string path = dir / "model.model";
   std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel());
-  pipeline::WriteFileAtomically(good, path);
+  pipeline::WriteModelFile(good, path);
   // A folder where the temporary file would go makes the write fail.
   std::filesystem::create_directories(path + ".tmp" + std::to_string(::getpid()));
-  EXPECT_THROW(pipeline::WriteFileAtomically({1, 2, 3}, path), engine::ContentError);
+  EXPECT_THROW(pipeline::WriteModelFile({1, 2, 3}, path), engine::ContentError);
   EXPECT_EQ(engine::ReadModelFile(path).vertices.size(), MakeSampleModel().vertices.size());
 }
 

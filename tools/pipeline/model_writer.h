@@ -1,10 +1,11 @@
 #pragma once
 // The type writers for ModelData: the offline half of the .model format (content_format.h).
 //
-// WriteModel() emits the header and one section per content type, each with its own version,
-// length and crc32, in the layout the runtime type readers expect. WriteFileAtomically() writes
-// bytes to a temporary file in the target's folder and renames it over the target, so a failure
-// leaves no partial file and keeps the last good one.
+// WriteModel() emits the header and one section per content type through that type's writer
+// (TextureWriter, MaterialWriter, SkeletonWriter, MeshWriter, AnimationWriter, one header each),
+// each section with its reader's tag and version, its length and its crc32. WriteModelFile()
+// creates the target's folder and writes through engine::WriteFileAtomically, so a failure leaves
+// no partial file and keeps the last good one; it throws ContentError naming the file.
 
 #include <cstdint>
 #include <string>
@@ -16,6 +17,6 @@ namespace pipeline {
 
 std::vector<uint8_t> WriteModel(const engine::ModelData& model);
 
-void WriteFileAtomically(const std::vector<uint8_t>& bytes, const std::string& path);
+void WriteModelFile(const std::vector<uint8_t>& bytes, const std::string& path);
 
 }  // namespace pipeline

@@ -49,7 +49,7 @@ void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
   } catch (const engine::ContentError& e) {
     throw engine::ContentError(inputPath, "compiled data fails its own check: " + e.Problem());
   }
-  WriteFileAtomically(bytes, outputPath);
+  WriteModelFile(bytes, outputPath);
 }
 
 }  // namespace pipeline

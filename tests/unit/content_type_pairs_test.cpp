@@ -1,0 +1,129 @@
+// Each content type's writer and reader form a named pair: the writer names its RuntimeReader, the
+// section goes out under that reader's tag and version, and what the reader makes of the writer's
+// bytes is written back byte for byte. The reader starts from a model without its own part, so a
+// reader that skipped its work would leave the part empty and fail here.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "content_test_model.h"
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/animation_writer.h"
+#include "tools/pipeline/material_writer.h"
+#include "tools/pipeline/mesh_writer.h"
+#include "tools/pipeline/model_writer.h"
+#include "tools/pipeline/skeleton_writer.h"
+#include "tools/pipeline/texture_writer.h"
+
+namespace {
+
+// The value a writer of each pair takes from a model, and the model with that part removed.
+const engine::ModelData& PartOf(const engine::ModelData& model, const engine::ModelData*) {
+  return model;
+}
+const engine::AnimatedModelData& PartOf(const engine::ModelData& model,
+                                        const engine::AnimatedModelData*) {
+  return model.skeleton;
+}
+engine::ModelData& PartOf(engine::ModelData& model, const engine::ModelData*) {
+  return model;
+}
+engine::AnimatedModelData& PartOf(engine::ModelData& model, const engine::AnimatedModelData*) {
+  return model.skeleton;
+}
+
+void RemovePart(pipeline::TextureWriter*, engine::ModelData& model) {
+  model.textures.clear();
+}
+void RemovePart(pipeline::MaterialWriter*, engine::ModelData& model) {
+  model.materials.clear();
+}
+void RemovePart(pipeline::SkeletonWriter*, engine::ModelData& model) {
+  std::vector<engine::AnimationData> clips = std::move(model.skeleton.animations);
+  model.skeleton = {};
+  model.skeleton.animations = std::move(clips);
+}
+void RemovePart(pipeline::MeshWriter*, engine::ModelData& model) {
+  model.vertices.clear();
+  model.indices.clear();
+  model.parts.clear();
+  model.meshes.clear();
+  model.boundsMin = model.boundsMax = glm::vec3(0.0f);
+}
+void RemovePart(pipeline::AnimationWriter*, engine::ModelData& model) {
+  model.skeleton.animations.clear();
+}
+
+template <typename Writer>
+struct PartType;
+template <>
+struct PartType<pipeline::TextureWriter> {
+  using Type = engine::ModelData;
+};
+template <>
+struct PartType<pipeline::MaterialWriter> {
+  using Type = engine::ModelData;
+};
+template <>
+struct PartType<pipeline::SkeletonWriter> {
+  using Type = engine::AnimatedModelData;
+};
+template <>
+struct PartType<pipeline::MeshWriter> {
+  using Type = engine::ModelData;
+};
+template <>
+struct PartType<pipeline::AnimationWriter> {
+  using Type = engine::AnimatedModelData;
+};
+
+template <typename Writer>
+class ContentTypePair : public ::testing::Test {};
+
+using Writers =
+    ::testing::Types<pipeline::TextureWriter, pipeline::MaterialWriter, pipeline::SkeletonWriter,
+                     pipeline::MeshWriter, pipeline::AnimationWriter>;
+TYPED_TEST_SUITE(ContentTypePair, Writers);
+
+TYPED_TEST(ContentTypePair, ReaderTurnsWriterBytesBackIntoTheSameSection) {
+  using Writer = TypeParam;
+  using Part = typename PartType<Writer>::Type;
+  const Part* tag = nullptr;
+  engine::ModelData model = content_test::MakeSampleModel();
+  if (model.textures.empty()) FAIL() << "the sample model needs a texture for this test";
+
+  pipeline::ByteWriter first;
+  Writer::Write(first, PartOf(model, tag));
+  ASSERT_GT(first.Size(), 4u);
+
+  engine::ModelData back = model;
+  RemovePart(static_cast<Writer*>(nullptr), back);
+  const std::string file = "pair.model";
+  engine::ByteReader in(first.Bytes().data(), first.Size(), file);
+  Writer::RuntimeReader::Read(in, PartOf(back, tag));
+  EXPECT_EQ(in.Remaining(), 0u);
+
+  pipeline::ByteWriter second;
+  Writer::Write(second, PartOf(static_cast<const engine::ModelData&>(back), tag));
+  EXPECT_EQ(first.Bytes(), second.Bytes());
+}
+
+TYPED_TEST(ContentTypePair, SectionIsWrittenUnderItsReadersTagAndVersion) {
+  using Reader = typename TypeParam::RuntimeReader;
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(content_test::MakeSampleModel());
+  const size_t payload = content_test::FindSection(bytes, Reader::kSection);
+  ASSERT_NE(payload, 0u);
+  const size_t header = payload - engine::content_format::kSectionHeaderSize;
+  EXPECT_EQ(engine::LoadU16(&bytes[header + 4]), Reader::kVersion);
+}
+
+TEST(ContentTypePairs, EachReaderHasItsOwnSection) {
+  const std::set<uint32_t> tags = {pipeline::TextureWriter::RuntimeReader::kSection,
+                                   pipeline::MaterialWriter::RuntimeReader::kSection,
+                                   pipeline::SkeletonWriter::RuntimeReader::kSection,
+                                   pipeline::MeshWriter::RuntimeReader::kSection,
+                                   pipeline::AnimationWriter::RuntimeReader::kSection};
+  EXPECT_EQ(tags.size(), 5u);
+}
+
+}  // namespace
