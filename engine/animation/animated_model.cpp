@@ -11,7 +11,7 @@
 
 namespace engine {
 
-AnimatedModel::AnimatedModel(GameHost* game) : DrawableGameComponent(game) {}
+AnimatedModel::AnimatedModel(GameHost* game) : GameComponent(game) {}
 
 void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   if (!model) throw std::invalid_argument("AnimatedModel::Load: no model");

@@ -23,6 +23,11 @@
 // default or the chapter's ReferenceSampler (which ignores fades and layers). Load() sizes every
 // buffer; Update() and UpdateAnimation() never allocate. Name look-ups (BoneIndex, ClipIndex) are
 // for set-up time, not for every frame.
+//
+// In the chapter it is a DrawableGameComponent that also draws its model. Here drawing belongs to
+// graphics, which sits above animation in the module order, so this is an updating GameComponent
+// and the skinning effect draws from its palette (AnimatedModelEffect::StagePalette with
+// AffinePalette()), once per frame for every pass.
 
 #include <memory>
 #include <string>
@@ -45,7 +50,7 @@ class ContentManager;
 
 enum class SamplerKind { kInterpolating, kReference };
 
-class AnimatedModel : public DrawableGameComponent {
+class AnimatedModel : public GameComponent {
  public:
   explicit AnimatedModel(GameHost* game);
 
@@ -144,8 +149,6 @@ class AnimatedModel : public DrawableGameComponent {
   void Update(const GameTime& time) override;
   // Samples the clips at their current times and rebuilds bones, bonesAbsolute, bonesAnimation.
   void UpdateAnimation();
-  // Rendering is connected by the graphics module (the skinning effect reads BonesAnimation()).
-  void Draw(const GameTime& time) override {}
 
  private:
   void SampleInterpolated();

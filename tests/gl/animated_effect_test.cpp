@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/animation/animated_model.h"
 #include "engine/animation/cpu_skinning.h"
 #include "engine/content/palette_limit.h"
 #include "engine/graphics/animated_model_effect.h"
@@ -13,6 +18,7 @@
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/mesh_buffer.h"
 #include "engine/graphics/static_model_effect.h"
+#include "support/allocation_counter.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/synthetic_models.h"
@@ -172,6 +178,61 @@ TEST_P(AnimatedEffect, StagedPalettesUploadOnceAndDrawAsEachAlone) {
     effect.StagePalette(full.data(), full.size());
   }
   EXPECT_THROW(effect.StagePalette(full.data(), 1), std::length_error);
+}
+
+// The per-frame path of a character, as the game runs it: update the AnimatedModel (a custom
+// transform bends the chain), stage its palette, upload once, then draw it in two passes. After a
+// first frame (which may size the driver's buffers) it allocates nothing on the C++ heap.
+TEST_P(AnimatedEffect, FrameOfUpdateStageAndDrawAllocatesNothing) {
+  constexpr int kBones = 40;
+  auto model = std::make_shared<const engine::ModelData>(
+      testing_support::MakeChainTube(kBones, 0.02f, 0.15f, glm::vec4(0.3f, 0.7f, 0.9f, 1.0f)));
+  const Scene scene = MakeScene(*model);
+  auto device = MakeDevice();
+  engine::AnimatedModel character(nullptr);
+  character.Load(model);
+  engine::AnimatedModelEffect effect;
+  engine::GpuModel gpuModel(*model, "chain");
+  effect.SetView(scene.camera.View());
+  effect.SetProjection(scene.camera.Projection());
+  effect.SetLights(scene.lights, scene.camera.position);
+  engine::GameTime step;
+  step.elapsed = 1.0 / 60.0;
+  const auto frame = [&](int index) {
+    const glm::mat4 bend =
+        glm::rotate(glm::mat4(1.0f), 0.002f * float(index % 30), glm::vec3(1.0f, 0.0f, 0.0f));
+    for (int bone = 1; bone < kBones; ++bone) character.SetBoneTransform(bone, bend);
+    character.Update(step);
+    effect.BeginPalettes();
+    const int palette = effect.StagePalette(engine::RowsOf(character.AffinePalette().data()),
+                                            character.BoneCount());
+    effect.UploadPalettes();
+    for (int pass = 0; pass < 2; ++pass) {
+      ClearFrame(*device);
+      effect.SetWorld(glm::mat4(1.0f));
+      effect.UsePalette(palette);
+      gpuModel.Draw(effect);
+    }
+  };
+  frame(0);
+  glFinish();
+  long allocations = 0;
+  {
+    testing_support::AllocationCounter counter;
+    for (int index = 1; index <= 60; ++index) frame(index);
+    glFinish();
+    allocations = counter.Count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(effect.UploadCount(), 61u);
+  // It drew: the chain covers part of the frame.
+  const engine::Image image = device->ReadPixels();
+  const engine::Image empty = [&] {
+    ClearFrame(*device);
+    return device->ReadPixels();
+  }();
+  const testing_support::Tolerance tolerance{24, 0.005};
+  EXPECT_GT(testing_support::CompareImages(image, empty, tolerance).differentFraction, 0.01);
 }
 
 TEST_P(AnimatedEffect, PaletteOverTheLimitIsRefused) {

@@ -1,10 +1,7 @@
-// Update and Draw of an AnimatedModel allocate nothing. This file replaces the global operator new
-// for the whole unit-test executable, but it only counts while `gCounting` is set, so other tests
-// are unaffected.
+// An AnimatedModel's update (sampling, blending, custom transforms, foot IK, crowds) allocates
+// nothing. Its palette's upload and draw are held to the same in the GL tests
+// (animated_effect_test).
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -14,70 +11,12 @@
 #include "engine/animation/foot_ik.h"
 #include "engine/animation/leg_finder.h"
 #include "engine/animation/pose_blend.h"
+#include "support/allocation_counter.h"
 #include "unit/animation_rig.h"
 
 namespace {
-std::atomic<bool> gCounting{false};
-std::atomic<long> gAllocations{0};
 
-void* CountedAllocate(std::size_t size) {
-  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1);
-  void* memory = std::malloc(size == 0 ? 1 : size);
-  if (!memory) throw std::bad_alloc();
-  return memory;
-}
-
-// Counts the allocations made while it is alive.
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    gAllocations = 0;
-    gCounting = true;
-  }
-  ~AllocationCounter() { gCounting = false; }
-  long Count() const { return gAllocations.load(); }
-};
-}  // namespace
-
-// Every plain form is replaced, nothrow included (the standard library's temporary buffers use it),
-// so each block is released by the replacement that matches its allocation. Aligned forms keep the
-// library's own pair.
-void* operator new(std::size_t size) {
-  return CountedAllocate(size);
-}
-void* operator new[](std::size_t size) {
-  return CountedAllocate(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return CountedAllocate(size);
-  } catch (const std::bad_alloc&) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return operator new(size, std::nothrow);
-}
-void operator delete(void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory, std::size_t) noexcept {
-  std::free(memory);
-}
-void operator delete(void* memory, const std::nothrow_t&) noexcept {
-  std::free(memory);
-}
-void operator delete[](void* memory, const std::nothrow_t&) noexcept {
-  std::free(memory);
-}
-
-namespace {
+using testing_support::AllocationCounter;
 
 engine::GameTime Step(double seconds) {
   engine::GameTime time;
@@ -96,7 +35,7 @@ TEST(AnimationAllocation, CounterSeesAllocations) {
   EXPECT_GE(count, 1);
 }
 
-TEST(AnimationAllocation, UpdateAndDrawAllocateNothing) {
+TEST(AnimationAllocation, UpdateAllocatesNothing) {
   auto data = rig::ArmModel();
   for (engine::SamplerKind kind :
        {engine::SamplerKind::kInterpolating, engine::SamplerKind::kReference}) {
@@ -113,7 +52,6 @@ TEST(AnimationAllocation, UpdateAndDrawAllocateNothing) {
     AllocationCounter counter;
     for (int frame = 0; frame < 300; ++frame) {
       model.Update(Step(1.0 / 60.0));
-      model.Draw(Step(1.0 / 60.0));
       if (frame == 100) model.Seek(0.1f);  // a seek takes the binary-search path
     }
     EXPECT_EQ(counter.Count(), 0) << "sampler " << static_cast<int>(kind);
