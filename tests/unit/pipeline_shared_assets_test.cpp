@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include "content_test_model.h"
 #include "engine/content/content_manager.h"
@@ -181,6 +183,52 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
       ASSERT_EQ(a[k].time, b[k].time) << k;
       ASSERT_EQ(a[k].bone, b[k].bone) << k;
       ASSERT_TRUE(content_test::SameTransform(a[k].transform, b[k].transform)) << k;
+    }
+  }
+}
+
+// The derived list is what the chapter's keyframes mean, checked from their definition rather than
+// against the derivation: one keyframe per animated bone per distinct key time of that bone's
+// tracks, sorted by time (bones in track order at equal times), each animated channel exactly
+// SampleTrack's value at that time and every other channel the bind pose's.
+TEST_P(SharedAssets, DerivedKeyframesAreEachBonesChannelsAtItsKeyTimes) {
+  const engine::ModelData model = pipeline::CompileModel(AssetPath(GetParam().file));
+  const engine::AnimatedModelData& s = model.skeleton;
+  for (const engine::AnimationData& clip : s.animations) {
+    std::vector<uint32_t> boneOrder;
+    std::map<uint32_t, std::set<float>> timesOf;
+    for (const engine::AnimationTrack& track : clip.tracks) {
+      if (boneOrder.empty() || boneOrder.back() != track.bone) boneOrder.push_back(track.bone);
+      const float* times = clip.Times(track);
+      timesOf[track.bone].insert(times, times + track.keyCount);
+    }
+    size_t expected = 0;
+    for (const auto& [bone, times] : timesOf) expected += times.size();
+    ASSERT_EQ(clip.keyframes.size(), expected) << clip.name;
+    std::map<uint32_t, std::set<float>> seen;
+    for (size_t k = 0; k < clip.keyframes.size(); ++k) {
+      const engine::Keyframe& key = clip.keyframes[k];
+      if (k > 0) {
+        const engine::Keyframe& before = clip.keyframes[k - 1];
+        ASSERT_LE(before.time, key.time) << clip.name << " " << k;
+        if (before.time == key.time) {
+          const auto rank = [&](uint32_t bone) {
+            return std::find(boneOrder.begin(), boneOrder.end(), bone) - boneOrder.begin();
+          };
+          ASSERT_LT(rank(before.bone), rank(key.bone)) << clip.name << " " << k;
+        }
+      }
+      ASSERT_TRUE(timesOf[key.bone].count(key.time)) << clip.name << " " << k;
+      ASSERT_TRUE(seen[key.bone].insert(key.time).second) << clip.name << " twice at " << k;
+      engine::BoneTransform want = s.bonesBindPose[key.bone];
+      for (const engine::AnimationTrack& track : clip.tracks) {
+        if (track.bone != key.bone) continue;
+        const glm::vec4 v = engine::SampleTrack(clip, track, key.time);
+        if (track.target == engine::TrackTarget::kTranslation) want.translation = glm::vec3(v);
+        if (track.target == engine::TrackTarget::kRotation) want.rotation = v;
+        if (track.target == engine::TrackTarget::kScale) want.scale = glm::vec3(v);
+      }
+      ASSERT_TRUE(content_test::SameTransform(want, key.transform)) << clip.name << " " << k;
     }
   }
 }
