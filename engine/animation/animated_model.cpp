@@ -6,7 +6,6 @@
 
 #include "engine/animation/pose.h"
 #include "engine/animation/pose_blend.h"
-#include "engine/animation/skeleton_validation.h"
 #include "engine/content/content_manager.h"
 
 namespace engine {
@@ -15,9 +14,7 @@ AnimatedModel::AnimatedModel(GameHost* game) : GameComponent(game) {}
 
 void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   if (!model) throw std::invalid_argument("AnimatedModel::Load: no model");
-  const std::string error = ValidateSkeleton(model->skeleton);
-  if (!error.empty()) throw std::invalid_argument("AnimatedModel::Load: " + error);
-
+  rig_ = PoseRig::Build(model->skeleton, "AnimatedModel::Load");
   model_ = std::move(model);
   skeleton_ = &model_->skeleton;
   const size_t count = skeleton_->BoneCount();
@@ -33,14 +30,6 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   palette_.assign(count, AffineIdentity());
   custom_.assign(count, AffineIdentity());
   local_.assign(count, AffineIdentity());
-  subtreeEnd_.resize(count);
-  for (size_t i = 0; i < count; ++i) subtreeEnd_[i] = static_cast<int>(i) + 1;
-  for (size_t i = count; i-- > 0;) {
-    const int parent = skeleton_->bonesParent[i];
-    if (parent >= 0) subtreeEnd_[parent] = std::max(subtreeEnd_[parent], subtreeEnd_[i]);
-  }
-  inverseBind_.resize(count);
-  for (size_t i = 0; i < count; ++i) inverseBind_[i] = ToAffine(skeleton_->bonesInverseBindPose[i]);
   anyCustomTransform_ = false;
   pose_.assign(skeleton_->bonesBindPose.begin(), skeleton_->bonesBindPose.end());
   scratchPose_ = pose_;
@@ -50,12 +39,8 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
 
   // Every sampler's cursors get the capacity of the largest clip, so switching clips later does
   // not allocate either.
-  size_t maxTracks = 0;
-  for (const AnimationData& clip : skeleton_->animations) {
-    maxTracks = std::max(maxTracks, clip.tracks.size());
-  }
   for (TrackSampler* sampler : {&activeSampler_, &fadeSampler_, &layerSampler_}) {
-    sampler->Reserve(maxTracks);
+    sampler->Reserve(rig_.MaxTracks());
     sampler->Bind(nullptr);
   }
   active_ = ClipState{};
@@ -243,9 +228,8 @@ void AnimatedModel::UpdateAnimation() {
     bonesFresh_ = true;
   } else {
     SampleInterpolated();
-    PoseToPalette(pose_.data(), anyCustomTransform_ ? custom_.data() : nullptr,
-                  skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(), count,
-                  absolute_.data(), palette_.data());
+    PoseToPalette(pose_.data(), anyCustomTransform_ ? custom_.data() : nullptr, rig_.Parents(),
+                  parentAffine_, rig_.InverseBind(), count, absolute_.data(), palette_.data());
     bonesFresh_ = false;
   }
   bonesAbsoluteFresh_ = bonesAnimationFresh_ = false;
@@ -256,8 +240,8 @@ void AnimatedModel::ReferencePass() {
   const size_t count = palette_.size();
   SampleReference();
   for (size_t i = 0; i < count; ++i) local_[i] = ToAffine(bones_[i]);
-  LocalToPalette(local_.data(), skeleton_->bonesParent.data(), parentAffine_, inverseBind_.data(),
-                 count, absolute_.data(), palette_.data());
+  LocalToPalette(local_.data(), rig_.Parents(), parentAffine_, rig_.InverseBind(), count,
+                 absolute_.data(), palette_.data());
 }
 
 void AnimatedModel::RefreshSubtree(int bone) {
@@ -266,12 +250,13 @@ void AnimatedModel::RefreshSubtree(int bone) {
     // The reference sampler bakes the custom transforms into its local matrices: sample again.
     ReferencePass();
   } else {
-    const int32_t* parents = skeleton_->bonesParent.data();
-    for (int i = bone; i < subtreeEnd_[bone]; ++i) {
+    const int32_t* parents = rig_.Parents();
+    const AffineTransform* inverseBind = rig_.InverseBind();
+    for (int i = bone; i < rig_.SubtreeEnds()[bone]; ++i) {
       AffineTransform local = ToAffine(pose_[i]);
       if (anyCustomTransform_) Multiply(local, custom_[i], &local);
       Multiply(parents[i] < 0 ? parentAffine_ : absolute_[parents[i]], local, &absolute_[i]);
-      Multiply(absolute_[i], inverseBind_[i], &palette_[i]);
+      Multiply(absolute_[i], inverseBind[i], &palette_[i]);
     }
     bonesFresh_ = false;
   }
@@ -280,22 +265,18 @@ void AnimatedModel::RefreshSubtree(int bone) {
 
 void AnimatedModel::SampleInterpolated() {
   const size_t count = pose_.size();
-  const BoneTransform* bind = skeleton_->bonesBindPose.data();
-  std::copy(bind, bind + count, pose_.begin());
-  if (active_.Active()) activeSampler_.Sample(active_.time, pose_.data(), count);
+  SampleClipPose(rig_, active_, activeSampler_, pose_.data());
   if (fading_) {
     const BoneTransform* from = snapshotPose_.data();
     if (!fadeFromSnapshot_) {
-      std::copy(bind, bind + count, scratchPose_.begin());
-      fadeSampler_.Sample(fadeFrom_.time, scratchPose_.data(), count);
+      SampleClipPose(rig_, fadeFrom_, fadeSampler_, scratchPose_.data());
       from = scratchPose_.data();
     }
     BlendPoses(from, pose_.data(), nullptr, FadeWeight(), count, pose_.data());
   }
   std::copy(pose_.begin(), pose_.end(), basePose_.begin());
   if (layer_.Active()) {
-    std::copy(bind, bind + count, scratchPose_.begin());
-    layerSampler_.Sample(layer_.time, scratchPose_.data(), count);
+    SampleClipPose(rig_, layer_, layerSampler_, scratchPose_.data());
     BlendPoses(pose_.data(), scratchPose_.data(), layerMask_.data(), layerWeight_, count,
                pose_.data());
   }

@@ -38,6 +38,7 @@
 
 #include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_state.h"
+#include "engine/animation/pose_rig.h"
 #include "engine/animation/pose_solver.h"
 #include "engine/animation/reference_sampler.h"
 #include "engine/animation/track_sampler.h"
@@ -130,7 +131,8 @@ class AnimatedModel : public GameComponent {
   // One past the last bone of `bone`'s subtree (bones are depth-first, so a subtree is a range);
   // `bone` itself out of range.
   int SubtreeEnd(int bone) const {
-    return bone >= 0 && static_cast<size_t>(bone) < subtreeEnd_.size() ? subtreeEnd_[bone] : bone;
+    return bone >= 0 && static_cast<size_t>(bone) < rig_.BoneCount() ? rig_.SubtreeEnds()[bone]
+                                                                     : bone;
   }
 
   // Model-space transform of a bone after the last UpdateAnimation (identity out of range).
@@ -162,10 +164,9 @@ class AnimatedModel : public GameComponent {
 
   std::vector<AffineTransform> absolute_;
   std::vector<AffineTransform> palette_;
-  std::vector<AffineTransform> inverseBind_;  // the skeleton's, in 3x4 form
-  std::vector<AffineTransform> custom_;       // bonesTransform_ in 3x4 form
-  std::vector<AffineTransform> local_;        // the reference sampler's local matrices
-  std::vector<int> subtreeEnd_;               // per bone, one past its last descendant
+  PoseRig rig_;                          // the skeleton's parents, inverse bind, subtrees
+  std::vector<AffineTransform> custom_;  // bonesTransform_ in 3x4 form
+  std::vector<AffineTransform> local_;   // the reference sampler's local matrices
   PoseSolver* solver_ = nullptr;
   std::vector<glm::mat4> bonesTransform_;
   bool anyCustomTransform_ = false;

@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "engine/animation/pose.h"
-#include "engine/animation/skeleton_validation.h"
 
 namespace engine {
 namespace {
@@ -18,19 +17,12 @@ constexpr size_t kInstancesPerChunk = 64;
 
 Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
   if (!model) throw std::invalid_argument("Crowd: no model");
-  const std::string error = ValidateSkeleton(model->skeleton);
-  if (!error.empty()) throw std::invalid_argument("Crowd: " + error);
+  rig_ = PoseRig::Build(model->skeleton, "Crowd");
   model_ = std::move(model);
-  boneCount_ = model_->skeleton.BoneCount();
-  for (const AnimationData& clip : model_->skeleton.animations) {
-    maxTracks_ = std::max(maxTracks_, clip.tracks.size());
-  }
+  boneCount_ = rig_.BoneCount();
   instances_.reserve(capacity);
   palettes_.reserve(capacity * boneCount_);
   worlds_.reserve(capacity);
-  inverseBind_.resize(boneCount_);
-  for (size_t i = 0; i < boneCount_; ++i)
-    inverseBind_[i] = ToAffine(model_->skeleton.bonesInverseBindPose[i]);
   scratch_.resize(1);
   scratch_[0].pose.resize(boneCount_);
   scratch_[0].absolute.resize(boneCount_);
@@ -39,7 +31,7 @@ Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
 size_t Crowd::Add(int clip, float time, float speed, const glm::mat4& world, bool loop) {
   const size_t index = instances_.size();
   instances_.emplace_back();
-  instances_.back().sampler.Reserve(maxTracks_);
+  instances_.back().sampler.Reserve(rig_.MaxTracks());
   palettes_.resize(palettes_.size() + boneCount_, AffineIdentity());
   worlds_.push_back(world);
   Play(index, clip, time, loop);
@@ -66,14 +58,10 @@ bool Crowd::Play(size_t instance, int clip, float time, bool loop) {
 }
 
 void Crowd::PoseInstance(size_t instance, Scratch& scratch) {
-  const AnimatedModelData& skeleton = model_->skeleton;
   CrowdInstance& target = instances_[instance];
-  std::copy(skeleton.bonesBindPose.begin(), skeleton.bonesBindPose.end(), scratch.pose.begin());
-  if (target.clip.Active())
-    target.sampler.Sample(target.clip.time, scratch.pose.data(), boneCount_);
-  PoseToPalette(scratch.pose.data(), nullptr, skeleton.bonesParent.data(), AffineIdentity(),
-                inverseBind_.data(), boneCount_, scratch.absolute.data(),
-                palettes_.data() + instance * boneCount_);
+  SampleClipPose(rig_, target.clip, target.sampler, scratch.pose.data());
+  PoseToPalette(scratch.pose.data(), nullptr, rig_.Parents(), AffineIdentity(), rig_.InverseBind(),
+                boneCount_, scratch.absolute.data(), palettes_.data() + instance * boneCount_);
 }
 
 void Crowd::UpdateChunk(void* self, size_t begin, size_t end, int thread) {
@@ -103,7 +91,7 @@ void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
 }
 
 size_t Crowd::BytesPerInstance() const {
-  return sizeof(CrowdInstance) + maxTracks_ * sizeof(uint32_t) +
+  return sizeof(CrowdInstance) + rig_.MaxTracks() * sizeof(uint32_t) +
          boneCount_ * sizeof(AffineTransform) + sizeof(glm::mat4);
 }
 

@@ -29,6 +29,7 @@
 #include "engine/animation/affine_transform.h"
 #include "engine/animation/clip_state.h"
 #include "engine/animation/crowd_workers.h"
+#include "engine/animation/pose_rig.h"
 #include "engine/animation/track_sampler.h"
 #include "engine/content/model_data.h"
 
@@ -84,9 +85,8 @@ class Crowd {
 
   std::shared_ptr<const ModelData> model_;
   size_t boneCount_ = 0;
-  size_t maxTracks_ = 0;
   std::vector<CrowdInstance> instances_;
-  std::vector<AffineTransform> inverseBind_;  // the skeleton's, in 3x4 form
+  PoseRig rig_;
   std::vector<AffineTransform> palettes_;
   std::vector<glm::mat4> worlds_;
   std::vector<Scratch> scratch_;  // one per thread of the largest pool seen

@@ -1,0 +1,57 @@
+#pragma once
+// PoseRig: what posing needs of one skeleton, derived from its AnimatedModelData once and read-only
+// afterwards, and the pose job that every character runs with it.
+//
+// Layout: per bone, in the skeleton's depth-first order, its parent, its bind pose (TRS), its
+// inverse bind matrix in 3x4 form and one past the last bone of its subtree (a subtree is a range,
+// since bones are depth-first); plus the largest clip's track count, so that samplers reserve their
+// cursors once. Build() validates the skeleton and its clips (ValidateSkeleton) and throws, so a
+// rig that exists is consistent and the jobs that read it check nothing per frame.
+//
+// The pose pipeline, shared by AnimatedModel and each Crowd instance: SampleClipPose (below) gives
+// the clip's local pose, then PoseToPalette (pose.h) turns it into model-space matrices and the
+// skinning palette in one pass. AnimatedModel adds its fades, layer, custom transforms and solver
+// between and after the two.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/animation/affine_transform.h"
+#include "engine/animation/clip_state.h"
+#include "engine/animation/track_sampler.h"
+#include "engine/content/animated_model_data.h"
+
+namespace engine {
+
+class PoseRig {
+ public:
+  PoseRig() = default;
+  // Throws std::invalid_argument "WHO: problem" when the skeleton or one of its clips is
+  // inconsistent. The rig keeps a pointer to `skeleton`, which must outlive it.
+  static PoseRig Build(const AnimatedModelData& skeleton, const std::string& who);
+
+  const AnimatedModelData& Skeleton() const { return *skeleton_; }
+  size_t BoneCount() const { return inverseBind_.size(); }
+  const int32_t* Parents() const { return skeleton_->bonesParent.data(); }
+  const BoneTransform* BindPose() const { return skeleton_->bonesBindPose.data(); }
+  const AffineTransform* InverseBind() const { return inverseBind_.data(); }
+  const int* SubtreeEnds() const { return subtreeEnd_.data(); }
+  size_t MaxTracks() const { return maxTracks_; }
+
+ private:
+  const AnimatedModelData* skeleton_ = nullptr;
+  std::vector<AffineTransform> inverseBind_;
+  std::vector<int> subtreeEnd_;
+  size_t maxTracks_ = 0;
+};
+
+// The pose job: pose = the rig's bind pose with every channel that clip `state.clip` animates
+// replaced by its value at `state.time`; just the bind pose when no clip plays.
+// Preconditions: `pose` holds rig.BoneCount() transforms; `sampler` is bound to the rig's clip
+// `state.clip` when one plays. Allocates nothing.
+void SampleClipPose(const PoseRig& rig, const ClipState& state, TrackSampler& sampler,
+                    BoneTransform* pose);
+
+}  // namespace engine
