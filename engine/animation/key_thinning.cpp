@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/animation/track_sampler.h"
+#include "engine/content/track_channel.h"
 
 namespace engine {
 
@@ -44,17 +45,7 @@ AnimationData ThinKeys(const AnimationData& clip, const AnimatedModelData& skele
     out.firstValue = uint32_t(thin.keyValues.size());
     for (int k = 0; k < keys; ++k) {
       const BoneTransform& pose = poses[k][track.bone];
-      switch (track.target) {
-        case TrackTarget::kTranslation:
-          thin.keyValues.emplace_back(pose.translation, 0.0f);
-          break;
-        case TrackTarget::kRotation:
-          thin.keyValues.push_back(pose.rotation);
-          break;
-        case TrackTarget::kScale:
-          thin.keyValues.emplace_back(pose.scale, 0.0f);
-          break;
-      }
+      thin.keyValues.push_back(ChannelOf(pose, track.target));
     }
     thin.tracks.push_back(out);
   }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/content/track_channel.h"
+
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
 #define WALKER_SAMPLER_SSE2 1
@@ -206,18 +208,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       }
     }
 
-    BoneTransform& bone = pose[track.bone];
-    switch (track.target) {
-      case TrackTarget::kTranslation:
-        bone.translation = glm::vec3(value);
-        break;
-      case TrackTarget::kRotation:
-        bone.rotation = value;
-        break;
-      case TrackTarget::kScale:
-        bone.scale = glm::vec3(value);
-        break;
-    }
+    SetChannel(pose[track.bone], track.target, value);
   }
   // What is left over from the groups of four, one at a time.
   for (int i = 0; i < rotationCount; ++i) {

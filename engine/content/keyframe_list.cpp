@@ -4,6 +4,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/content/track_channel.h"
+
 namespace engine {
 namespace {
 
@@ -44,20 +46,6 @@ glm::vec4 SampleSegment(const AnimationData& clip, const AnimationTrack& track, 
   glm::vec4 v = (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * dt * outTangent +
                 (-2 * u3 + 3 * u2) * b + (u3 - u2) * dt * inTangent;
   return finish(v);
-}
-
-void SetChannel(BoneTransform& transform, TrackTarget target, const glm::vec4& v) {
-  switch (target) {
-    case TrackTarget::kTranslation:
-      transform.translation = glm::vec3(v);
-      break;
-    case TrackTarget::kRotation:
-      transform.rotation = v;
-      break;
-    case TrackTarget::kScale:
-      transform.scale = glm::vec3(v);
-      break;
-  }
 }
 
 // Appends one bone's keyframes, tracks clip.tracks[first, last), in time order: a merge walk over
