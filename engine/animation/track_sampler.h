@@ -2,10 +2,11 @@
 // TrackSampler: the default, interpolating sampler. It evaluates a clip's authored tracks at a time
 // and writes each bone's local TRS.
 //
-// Interpolation follows the track: Linear lerps translation and scale and blends rotation by
-// normalised lerp on the shorter arc; Step holds the key it has passed; CubicSpline is the glTF
-// Hermite curve (tangents scaled by the key interval; rotations normalised afterwards). Before the
-// first key a track holds its first value, after the last key its last value.
+// Interpolation follows the track, with the formulas of track_evaluator.h (shared with the keyframe
+// list and the pipeline): Linear lerps translation and scale and follows slerp for rotation (a
+// corrected normalised lerp on the shorter arc); Step holds the key it has passed; CubicSpline is
+// the glTF Hermite curve (tangents scaled by the key interval; rotations normalised afterwards).
+// Before the first key a track holds its first value, after the last key its last value.
 //
 // Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
 // queue for rotations and one for translations and scales; everything else is evaluated as it is
@@ -17,12 +18,12 @@
 // search, O(log keys). Bind() sizes the cursors (it may allocate); Sample() never allocates.
 // One TrackSampler belongs to one playing clip of one character.
 
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "engine/content/animation_data.h"
 #include "engine/content/bone_transform.h"
+#include "engine/content/track_evaluator.h"
 
 namespace engine {
 
@@ -42,7 +43,7 @@ class TrackSampler {
   void Sample(float time, BoneTransform* pose, size_t boneCount);
 
   // Linear tracks are blended four at a time in SSE2 registers where the CPU has them (every
-  // x86-64 CPU), with the same operations as LerpKeys, so the same bits. SetSimd(false) forces the
+  // x86-64 CPU), with the same operations as BlendKeys, so the same bits. SetSimd(false) forces the
   // scalar path, for tests and benchmarks.
   static bool SimdAvailable();
   void SetSimd(bool enabled) { simd_ = enabled && SimdAvailable(); }
@@ -53,19 +54,6 @@ class TrackSampler {
   bool simd_ = SimdAvailable();
   std::vector<uint32_t> cursors_;
 };
-
-// A Linear track's value a fraction t of the way from key value a to key value b: lerp for
-// translation and scale, normalised lerp on the shorter arc for rotation. Sample() uses it; the
-// pipeline's key reduction measures dropped keys with it.
-inline glm::vec4 NormalizedLerpQuat(const glm::vec4& a, const glm::vec4& b, float t) {
-  const glm::vec4 to = glm::dot(a, b) < 0.0f ? -b : b;  // the shorter arc
-  const glm::vec4 q = a + (to - a) * t;
-  const float length2 = glm::dot(q, q);
-  return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : a;
-}
-inline glm::vec4 LerpKeys(TrackTarget target, const glm::vec4& a, const glm::vec4& b, float t) {
-  return target == TrackTarget::kRotation ? NormalizedLerpQuat(a, b, t) : a + (b - a) * t;
-}
 
 // The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first
 // key and count - 1 from the last key on. Exposed for tests.

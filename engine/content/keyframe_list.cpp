@@ -2,51 +2,11 @@
 
 #include <algorithm>
 
-#include <glm/gtc/quaternion.hpp>
-
 #include "engine/content/track_channel.h"
+#include "engine/content/track_evaluator.h"
 
 namespace engine {
 namespace {
-
-glm::vec4 Normalized(glm::vec4 q) {
-  float length = glm::length(q);
-  return length > 0.0f ? q / length : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-}
-
-glm::vec4 Value(const AnimationTrack& track, const glm::vec4* values, size_t key) {
-  return values[key * track.ValuesPerKey() + (track.ValuesPerKey() == 3 ? 1 : 0)];
-}
-
-// SampleTrack once the segment is known: `prev` is the last key at or before `time`, and
-// times[0] <= time < times[keyCount - 1].
-glm::vec4 SampleSegment(const AnimationData& clip, const AnimationTrack& track, size_t prev,
-                        float time) {
-  const bool rotation = track.target == TrackTarget::kRotation;
-  auto finish = [&](glm::vec4 v) { return rotation ? Normalized(v) : v; };
-  const float* times = clip.Times(track);
-  const glm::vec4* values = clip.Values(track);
-  const size_t next = prev + 1;
-  if (track.interpolation == Interpolation::kStep || times[prev] == time)
-    return finish(Value(track, values, prev));
-  const float t0 = times[prev];
-  const float dt = times[next] - t0;
-  const float u = dt > 0.0f ? (time - t0) / dt : 0.0f;
-  const glm::vec4 a = Value(track, values, prev);
-  const glm::vec4 b = Value(track, values, next);
-  if (track.interpolation == Interpolation::kLinear) {
-    if (!rotation) return glm::mix(a, b, u);
-    glm::quat qa(a.w, a.x, a.y, a.z), qb(b.w, b.x, b.y, b.z);
-    glm::quat q = glm::slerp(qa, qb, u);
-    return Normalized(glm::vec4(q.x, q.y, q.z, q.w));
-  }
-  const glm::vec4 outTangent = values[prev * 3 + 2];
-  const glm::vec4 inTangent = values[next * 3 + 0];
-  const float u2 = u * u, u3 = u2 * u;
-  glm::vec4 v = (2 * u3 - 3 * u2 + 1) * a + (u3 - 2 * u2 + u) * dt * outTangent +
-                (-2 * u3 + 3 * u2) * b + (u3 - u2) * dt * inTangent;
-  return finish(v);
-}
 
 // Appends one bone's keyframes, tracks clip.tracks[first, last), in time order: a merge walk over
 // the tracks' key times, each track's cursor moving forward only, so no search and no sort. Every
@@ -81,8 +41,7 @@ void AppendBoneKeyframes(const AnimationData& clip, size_t first, size_t last,
       if (after == 0 || after == track.keyCount || times[after - 1] == time) {
         // Before the first key or from the last on the track holds its end key, as SampleTrack
         // clamps; at one of its own key times it is that key.
-        v = Value(track, clip.Values(track), after == 0 ? 0 : after - 1);
-        if (track.target == TrackTarget::kRotation) v = Normalized(v);
+        v = HeldKey(track, clip.Values(track), after == 0 ? 0 : after - 1);
       } else {
         v = SampleSegment(clip, track, after - 1, time);
       }
@@ -92,23 +51,6 @@ void AppendBoneKeyframes(const AnimationData& clip, size_t first, size_t last,
 }
 
 }  // namespace
-
-glm::vec4 SampleTrack(const AnimationData& clip, const AnimationTrack& track, float time) {
-  const bool rotation = track.target == TrackTarget::kRotation;
-  const size_t keys = track.KeyCount();
-  if (keys == 0) return rotation ? glm::vec4(0, 0, 0, 1) : glm::vec4(0.0f);
-  const float* times = clip.Times(track);
-  const glm::vec4* values = clip.Values(track);
-  auto end = [&](size_t key) {
-    const glm::vec4 v = Value(track, values, key);
-    return rotation ? Normalized(v) : v;
-  };
-  if (time <= times[0]) return end(0);
-  if (time >= times[keys - 1]) return end(keys - 1);
-  // The first key after `time`; the segment is [next - 1, next].
-  const size_t next = size_t(std::upper_bound(times, times + keys, time) - times);
-  return SampleSegment(clip, track, next - 1, time);
-}
 
 void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindPose) {
   // Each bone's keyframes, bone after bone (a bone's tracks are consecutive, as clips keep them);

@@ -73,12 +73,11 @@ TEST(AnimationSampler, LinearStepAndCubicValues) {
 
   sampler.Bind(&model->skeleton.animations[0]);  // bend, linear
   sampler.Sample(0.5f, pose.data(), pose.size());
-  EXPECT_NEAR(RotationAngle(pose[1]), rig::kQuarterTurn / 2, 1e-3f);  // nlerp halfway is exact
+  EXPECT_NEAR(RotationAngle(pose[1]), rig::kQuarterTurn / 2, 1e-5f);
   sampler.Sample(0.25f, pose.data(), pose.size());
-  // nlerp at a quarter of a 90-degree arc: atan(0.25 * sin90 / (0.75 + 0.25 cos90)) per half-angle.
-  const float half = rig::kQuarterTurn / 2;
-  const float expected = 2.0f * std::atan2(0.25f * std::sin(half), 0.75f + 0.25f * std::cos(half));
-  EXPECT_NEAR(RotationAngle(pose[1]), expected, 1e-4f);
+  // Slerp's constant rate: a quarter of the way is a quarter of the turn (a plain nlerp would be
+  // 2 atan(0.25 sin45 / (0.75 + 0.25 cos45)), 1.6e-2 rad short).
+  EXPECT_NEAR(RotationAngle(pose[1]), rig::kQuarterTurn / 4, 1e-5f);
 
   sampler.Bind(&model->skeleton.animations[1]);  // slide, linear translation
   sampler.Sample(0.5f, pose.data(), pose.size());

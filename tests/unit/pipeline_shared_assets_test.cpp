@@ -14,6 +14,7 @@
 #include "engine/content/content_manager.h"
 #include "engine/content/keyframe_list.h"
 #include "engine/content/model_reader.h"
+#include "engine/content/track_evaluator.h"
 #include "tools/pipeline/gltf_importer.h"
 #include "tools/pipeline/pipeline.h"
 

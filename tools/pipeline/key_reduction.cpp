@@ -6,6 +6,7 @@
 #include "engine/animation/pose.h"
 #include "engine/animation/track_sampler.h"
 #include "engine/content/keyframe_list.h"
+#include "engine/content/track_evaluator.h"
 
 namespace pipeline {
 
@@ -97,7 +98,7 @@ std::vector<uint32_t> KeptKeys(const AnimationData& clip, const AnimationTrack& 
     bool droppable = true;
     for (uint32_t k = a + 1; k <= i && droppable; ++k) {
       const float t = interval > 0.0f ? (times[k] - times[a]) / interval : 0.0f;
-      const glm::vec4 approx = engine::LerpKeys(track.target, values[a], values[b], t);
+      const glm::vec4 approx = engine::BlendKeys(track.target, values[a], values[b], t);
       droppable = KeyError(track.target, values[k], approx, parentScale, reach) <= budget;
     }
     if (!droppable || i - a >= kMaxDroppedRun) kept.push_back(i);

@@ -8,7 +8,7 @@
 // a translation error moves everything below by the error times the parent's scale; a rotation
 // error of angle a moves a point at the reach by 2 sin(a / 2) * reach; a scale error by the
 // relative error times the reach. Each track is thinned greedily: a key is dropped when the line
-// (for rotations, the normalised lerp the runtime uses) from the last kept key to the next key
+// (BlendKeys, track_evaluator.h, as the runtime blends) from the last kept key to the next key
 // passes every dropped key within the track's budget. The errors of a chain add up, so the result
 // is then checked in model space, with the runtime's sampler, at every original key time and at
 // 60 Hz: where a bone's origin or its reach moves more than the tolerance, the budgets of that
