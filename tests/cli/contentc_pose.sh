@@ -4,21 +4,24 @@
 # compiled .model, plus clear errors for bad arguments. Skips without python3 or the shared assets.
 set -euo pipefail
 command -v python3 >/dev/null || { echo "python3 not found"; exit 77; }
-[[ -f "$ASSETS/robot.glb" ]] || { echo "shared test assets not found in $ASSETS"; exit 77; }
 mkdir -p "$WORK" && cd "$WORK"
 fail() { echo "FAIL: $*" >&2; exit 1; }
-check() {  # FILE.glb CLIP-ARGS... : pose at three times and compare
-  local file=$1; shift
-  "$BIN/contentc" pose "$ASSETS/$file" "$@" --time 0 --time 0.37 --time 0.81 > "$file.json" ||
+check() {  # PATH CLIP-ARGS... : pose at three times and compare
+  local path=$1 file; file=$(basename "$1"); shift
+  "$BIN/contentc" pose "$path" "$@" --time 0 --time 0.37 --time 0.81 > "$file.json" ||
     fail "contentc pose $file $*"
-  python3 "$SRC/tests/cli/pose_reference.py" "$ASSETS/$file" "$file.json" || fail "$file $*: pose differs"
+  python3 "$SRC/tests/cli/pose_reference.py" "$path" "$file.json" || fail "$file $*: pose differs"
 }
 
-check robot.glb --clip Robot_Walking
-check robot.glb --clip Robot_Dance
-check greenman.glb --clip 2_move
-check girl.glb --clip RunTrack
-check rigged_figure.glb  # a single unnamed clip: --clip may be left out
+# Rotation keys 30 and 60 degrees apart, a second long: the sampler must follow slerp.
+check "$SRC/tests/data/two_bone.gltf" --clip Bend
+
+[[ -f "$ASSETS/robot.glb" ]] || { echo "shared test assets not found in $ASSETS"; exit 77; }
+check "$ASSETS/robot.glb" --clip Robot_Walking
+check "$ASSETS/robot.glb" --clip Robot_Dance
+check "$ASSETS/greenman.glb" --clip 2_move
+check "$ASSETS/girl.glb" --clip RunTrack
+check "$ASSETS/rigged_figure.glb"  # a single unnamed clip: --clip may be left out
 
 # A compiled file gives the same report as its source.
 "$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model

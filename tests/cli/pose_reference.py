@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""An independent glTF evaluator for `contentc pose`: reads a .glb, poses one clip at the times of a
+"""An independent glTF evaluator for `contentc pose`: reads a .glb or a .gltf, poses one clip at the times of a
 pose report (linear: lerp/slerp, step, cubic Hermite), and checks the report's joint matrices and
 skinned vertex positions against its own, in the source file's vertex order. Pure Python on purpose:
-it shares no code with the engine. Usage: pose_reference.py FILE.glb REPORT.json"""
+it shares no code with the engine. Usage: pose_reference.py FILE.glb|FILE.gltf REPORT.json"""
+import base64
 import json
 import math
+import os
 import struct
 import sys
 
@@ -23,6 +25,15 @@ def read_glb(path):
             binary = chunk
         offset += 8 + size
     return doc, binary
+
+
+def read_gltf(path):
+    """A .gltf with one buffer, embedded as a data URI or in a file beside it."""
+    doc = json.load(open(path))
+    uri = doc["buffers"][0]["uri"]
+    if uri.startswith("data:"):
+        return doc, base64.b64decode(uri.split(",", 1)[1])
+    return doc, open(os.path.join(os.path.dirname(path), uri), "rb").read()
 
 
 COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
@@ -102,7 +113,7 @@ def sample(times, values, interpolation, path, t):
 
 
 def main():
-    doc, binary = read_glb(sys.argv[1])
+    doc, binary = read_gltf(sys.argv[1]) if sys.argv[1].endswith(".gltf") else read_glb(sys.argv[1])
     report = json.load(open(sys.argv[2]))
     animations = doc.get("animations", [])
     named = [a for a in animations if a.get("name", "") == report["clip"]]
@@ -144,7 +155,10 @@ def main():
         for skin in doc.get("skins", []):
             for j in skin["joints"]:
                 extent = max(extent, max(abs(v) for v in world[j][12:15]))
-        tolerance = 2e-3 * max(1.0, extent)
+        # Slerp-matched rotations and key reduction (2e-5 of the model's size) leave a few 1e-5
+        # units; a plain nlerp between sparse keys is off by 3e-4 to 6e-3 and fails.
+        tolerance = 1e-4 * max(1.0, extent)
+        worst_joint = 0.0
         for skin in doc.get("skins", []):
             for j in skin["joints"]:
                 name = nodes[j].get("name", "")
@@ -152,6 +166,7 @@ def main():
                 if got is None:
                     print(f"t={t}: joint {name} missing from the report"); failures += 1; continue
                 worst = max(abs(a - b) for a, b in zip(got, world[j]))
+                worst_joint = max(worst_joint, worst)
                 if worst > tolerance:
                     print(f"t={t}: joint {name} differs by {worst}"); failures += 1
         expected = []
@@ -187,7 +202,9 @@ def main():
         worst = max(max(abs(a - b) for a, b in zip(g, e)) for g, e in zip(got, expected))
         if worst > tolerance:
             print(f"t={t}: a skinned vertex differs by {worst}"); failures += 1
-        print(f"t={t}: {len(pose['joints'])} joints, {len(got)} vertices, worst vertex error {worst:.2e}")
+        print(f"t={t}: {len(pose['joints'])} joints, {len(got)} vertices, worst joint error "
+              f"{worst_joint:.2e}, worst vertex error {worst:.2e} ({worst / extent:.2e} of the joints' "
+              f"extent {extent:.3g})")
     sys.exit(1 if failures else 0)
 
 
