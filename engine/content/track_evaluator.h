@@ -72,8 +72,8 @@ inline glm::vec4 NormalizedQuat(const glm::vec4& q) {
   return length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : glm::vec4(0, 0, 0, 1);
 }
 
-// The plain normalised lerp on the shorter arc at fraction s; the first key when the blend is
-// zero (zero keys).
+// The plain normalised lerp from a to b at fraction s (b already on a's side, for the shorter
+// arc); the first key when the blend is zero (zero keys).
 inline glm::vec4 NormalizedLerpQuat(const glm::vec4& a, const glm::vec4& b, float s) {
   const glm::vec4 q = a + (b - a) * s;
   const float length2 = glm::dot(q, q);
