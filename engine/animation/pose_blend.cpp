@@ -1,6 +1,6 @@
 #include "engine/animation/pose_blend.h"
 
-#include <cmath>
+#include "engine/content/track_evaluator.h"
 
 namespace engine {
 
@@ -10,11 +10,10 @@ BoneTransform BlendBone(const BoneTransform& a, const BoneTransform& b, float we
   BoneTransform out;
   out.translation = a.translation + (b.translation - a.translation) * weight;
   out.scale = a.scale + (b.scale - a.scale) * weight;
-  glm::vec4 target = b.rotation;
-  if (glm::dot(a.rotation, target) < 0.0f) target = -target;
-  const glm::vec4 q = a.rotation + (target - a.rotation) * weight;
-  const float length2 = glm::dot(q, q);
-  out.rotation = length2 > 0.0f ? q * (1.0f / std::sqrt(length2)) : a.rotation;
+  // A weight between two poses, not a time between keys: the plain nlerp (no slerp correction)
+  // is what pose blending uses, and is what the fades and layers have always done.
+  const glm::vec4 target = glm::dot(a.rotation, b.rotation) < 0.0f ? -b.rotation : b.rotation;
+  out.rotation = NormalizedLerpQuat(a.rotation, target, weight);
   return out;
 }
 
