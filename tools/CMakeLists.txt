@@ -6,7 +6,7 @@ if(PIPELINE_SOURCES)
   add_library(pipeline STATIC ${PIPELINE_SOURCES})
   # Content, and animation for key reduction (which measures with the runtime's own sampler and
   # pose jobs): the pipeline writes what the runtime reads and needs no GL.
-  target_link_libraries(pipeline PUBLIC walker_content TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp PRIVATE walker_core walker_animation PkgConfig::STB ZLIB::ZLIB)
+  target_link_libraries(pipeline PUBLIC walker_content TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json assimp::assimp PRIVATE walker_core walker_animation meshoptimizer::meshoptimizer PkgConfig::STB ZLIB::ZLIB)
 endif()
 
 # Pictures and reports of posed models (contact sheets, pose reports) for contentc and the tests;

@@ -9,6 +9,7 @@
 #include "engine/content/keyframe_list.h"
 #include "engine/content/palette_limit.h"
 #include "tools/pipeline/influence_reduction.h"
+#include "tools/pipeline/triangle_order.h"
 
 namespace pipeline {
 
@@ -337,6 +338,7 @@ void AnimatedModelProcessor::ProcessMeshes(ModelData& model) {
         }
         model.vertices.push_back(vertex);
       }
+      OptimizeTriangleOrder(model, part);
       model.parts.push_back(part);
     }
     meshData.partCount = uint32_t(model.parts.size()) - meshData.firstPart;
