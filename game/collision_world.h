@@ -18,7 +18,6 @@
 // Layout: one flat vector of colliders with a bounding radius each for a cheap reject. No
 // allocation after Build().
 
-#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -101,14 +100,5 @@ class CollisionWorld {
   float boundary_ = 1e9f;
   float maxSubstep_ = 0.1f;
 };
-
-// "crate", "pillar", "trunk", "rock", "step", "ramp" (the kinds of the world JSON); caps and crowns
-// are parts of pillars and trees: PropPartName() tells them apart.
-const char* PropKindName(PropKind kind);
-const char* PropPartName(PropKind kind);
-
-// The world JSON of `walker --world-json`: every collider, the boundary, and the collectibles'
-// positions.
-std::string WorldJson(const CollisionWorld& world, const std::vector<glm::vec3>& collectibles);
 
 }  // namespace walker

@@ -10,6 +10,7 @@
 #include "game/collision_world.h"
 #include "game/options.h"
 #include "game/walker_game.h"
+#include "game/world_json.h"
 
 int main(int argc, char** argv) {
   engine::KeepFreedMemoryInProcess();  // steady frame times under drivers that allocate per draw
