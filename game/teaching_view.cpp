@@ -16,6 +16,7 @@ const glm::vec4 kTitle(1.0f, 0.85f, 0.5f, 1.0f);
 const glm::vec4 kText(0.88f, 0.92f, 1.0f, 1.0f);
 const glm::vec4 kStill(0.72f, 0.76f, 0.82f, 1.0f);  // bone names
 const glm::vec4 kNote(0.62f, 0.8f, 0.95f, 1.0f);    // how to read the panel
+constexpr float kPanelWidth = 375.0f;
 
 }  // namespace
 
@@ -136,11 +137,29 @@ glm::mat4 TeachingView::SnappedWorld(const glm::mat4& characterWorld) const {
   return characterWorld * glm::translate(glm::mat4(1.0f), glm::vec3(side, 0.0f, 0.0f));
 }
 
+// One pass over the key panel's rows: the measuring pass only moves down; the printing pass also
+// prints each row that fits above `bottom`.
+struct TeachingView::PanelRows {
+  engine::TextOverlay& text;
+  float x, bottom;
+  bool print;
+  float y = 14.0f;
+  void Line(const char* content, const glm::vec4& colour, float indent = 0.0f) {
+    if (print && y <= bottom) text.Print(x + 8 + indent, y, content, colour, kTextScale);
+    y += kLineHeight;
+  }
+};
+
 void TeachingView::AddText(engine::TextOverlay& text, int width, int height,
                            const engine::Camera& camera, const glm::mat4& characterWorld) {
   if (!active_ || !model_) return;
-  const engine::AnimatedModelData& skeleton = model_->skeleton;
+  AddHeadLabels(text, width, height, camera, characterWorld);
+  AddKeyPanel(text, width, height);
+}
 
+void TeachingView::AddHeadLabels(engine::TextOverlay& text, int width, int height,
+                                 const engine::Camera& camera,
+                                 const glm::mat4& characterWorld) const {
   // Labels over both heads, projected from the top of the bind-pose bounds.
   const glm::mat4 viewProjection = camera.Projection() * camera.View();
   const glm::vec3 top(0.5f * (model_->boundsMin.x + model_->boundsMax.x), model_->boundsMax.y,
@@ -157,85 +176,85 @@ void TeachingView::AddText(engine::TextOverlay& text, int width, int height,
                glm::vec4(0.03f, 0.035f, 0.05f, 1.0f));
     text.Print(x - 0.5f * labelWidth, y, labels[i], kTitle, kTextScale);
   }
+}
 
+void TeachingView::AddKeyPanel(engine::TextOverlay& text, int width, int height) {
   // The panel on the right: clip, time scale, then one row per group of bones sharing key times,
   // each followed by its bones' names. Opaque, so the text reads the same over any scene.
-  constexpr float kPanelWidth = 375.0f, kTextWidth = kPanelWidth - 24.0f;
   const float x = width - kPanelWidth - 8.0f;
   const float bottom = height - 8.0f - kLineHeight;
+  // Two passes over the same rows: the first measures the panel's height, the second prints.
+  PanelRows measure{text, x, bottom, false};
+  AddKeyRows(measure);
+  const float panelBottom = measure.y < bottom + kLineHeight ? measure.y : bottom + kLineHeight;
+  text.Panel(x, 8.0f, kPanelWidth, panelBottom - 8.0f + 6.0f,
+             glm::vec4(0.03f, 0.035f, 0.05f, 1.0f));
+  PanelRows print{text, x, bottom, true};
+  AddKeyRows(print);
+}
+
+void TeachingView::AddKeyRows(PanelRows& rows) {
+  const engine::AnimatedModelData& skeleton = model_->skeleton;
   const engine::AnimationData* clip = clip_ >= 0 ? &skeleton.animations[clip_] : nullptr;
-  const int bones = static_cast<int>(skeleton.BoneCount());
-
-  // Two passes over the same layout: the first measures the panel's height, the second prints.
-  float panelBottom = 0.0f;
-  for (int pass = 0; pass < 2; ++pass) {
-    const bool print = pass == 1;
-    if (print) {
-      text.Panel(x, 8.0f, kPanelWidth, panelBottom - 8.0f + 6.0f,
-                 glm::vec4(0.03f, 0.035f, 0.05f, 1.0f));
+  std::snprintf(line_, sizeof(line_), "teaching view (T)   speed x%g", TimeScale());
+  rows.Line(line_, kTitle);
+  rows.Line("M slower   N single step   P resume", kNote);
+  std::snprintf(line_, sizeof(line_), "clip %s   t = %.4f s of %.3f s",
+                clip ? clip->name.c_str() : "(bind pose)", time_, clip ? clip->duration : 0.0f);
+  rows.Line(line_, kText);
+  rows.Line("key: the last key passed (index/count)", kNote);
+  rows.Line("u: 0 at that key, 1 at the next one", kNote);
+  for (size_t g = 0; clip && g < groupBone_.size(); ++g) {
+    const int b = groupBone_[g];
+    const engine::AnimationTrack& track = clip->tracks[track_[b]];
+    const float* times = clip->Times(track);
+    const int key = key_[b] < 0 ? 0 : key_[b];
+    float u = 0.0f;
+    if (static_cast<size_t>(key) + 1 < track.KeyCount()) {
+      const float span = times[key + 1] - times[key];
+      u = span > 0.0f ? (time_ - times[key]) / span : 0.0f;
+      u = u < 0.0f ? 0.0f : (u > 1.0f ? 1.0f : u);
     }
-    float y = 14.0f;
-    auto line = [&](const char* content, const glm::vec4& colour, float indent = 0.0f) {
-      if (print && y <= bottom) text.Print(x + 8 + indent, y, content, colour, kTextScale);
-      y += kLineHeight;
-    };
-    // The names of the bones in `group` (-1: the bones without tracks), wrapped to the panel.
-    auto names = [&](int group) {
-      line_[0] = '\0';
-      size_t used = 0;
-      for (int b = 0; b < bones; ++b) {
-        const int32_t g = b < static_cast<int>(group_.size()) && clip ? group_[b] : -1;
-        if (g != group) continue;
-        const char* name = skeleton.boneNames[b].c_str();
-        char* end = line_ + used;
-        const int written = std::snprintf(end, sizeof(line_) - used, "%s%s", used ? " " : "", name);
-        if (written < 0 || used + written >= sizeof(line_) ||
-            engine::TextOverlay::TextWidth(line_, kTextScale) > kTextWidth - 12.0f) {
-          *end = '\0';
-          if (used) line(line_, kStill, 12.0f);
-          std::snprintf(line_, sizeof(line_), "%s", name);
-          used = std::strlen(line_);
-        } else {
-          used += static_cast<size_t>(written);
-        }
-      }
-      if (used) line(line_, kStill, 12.0f);
-    };
-
-    std::snprintf(line_, sizeof(line_), "teaching view (T)   speed x%g", TimeScale());
-    line(line_, kTitle);
-    line("M slower   N single step   P resume", kNote);
-    std::snprintf(line_, sizeof(line_), "clip %s   t = %.4f s of %.3f s",
-                  clip ? clip->name.c_str() : "(bind pose)", time_, clip ? clip->duration : 0.0f);
-    line(line_, kText);
-    line("key: the last key passed (index/count)", kNote);
-    line("u: 0 at that key, 1 at the next one", kNote);
-    for (size_t g = 0; clip && g < groupBone_.size(); ++g) {
-      const int b = groupBone_[g];
-      const engine::AnimationTrack& track = clip->tracks[track_[b]];
-      const float* times = clip->Times(track);
-      const int key = key_[b] < 0 ? 0 : key_[b];
-      float u = 0.0f;
-      if (static_cast<size_t>(key) + 1 < track.KeyCount()) {
-        const float span = times[key + 1] - times[key];
-        u = span > 0.0f ? (time_ - times[key]) / span : 0.0f;
-        u = u < 0.0f ? 0.0f : (u > 1.0f ? 1.0f : u);
-      }
-      int members = 0;
-      for (int32_t member : group_) members += member == static_cast<int32_t>(g);
-      std::snprintf(line_, sizeof(line_), "key %d/%zu at %.3f s   u %.2f   %d bone%s", key,
-                    track.KeyCount(), times[key], u, members, members == 1 ? "" : "s");
-      line(line_, kText);
-      names(static_cast<int>(g));
-    }
-    bool still = !clip;
-    for (int b = 0; b < bones && !still; ++b) still = group_[b] < 0;
-    if (still) {
-      line(clip ? "not animated by this clip:" : "bones:", kNote);
-      names(-1);
-    }
-    panelBottom = y < bottom + kLineHeight ? y : bottom + kLineHeight;
+    int members = 0;
+    for (int32_t member : group_) members += member == static_cast<int32_t>(g);
+    std::snprintf(line_, sizeof(line_), "key %d/%zu at %.3f s   u %.2f   %d bone%s", key,
+                  track.KeyCount(), times[key], u, members, members == 1 ? "" : "s");
+    rows.Line(line_, kText);
+    AddBoneNames(rows, static_cast<int>(g), clip != nullptr);
   }
+  const int bones = static_cast<int>(skeleton.BoneCount());
+  bool still = !clip;
+  for (int b = 0; b < bones && !still; ++b) still = group_[b] < 0;
+  if (still) {
+    rows.Line(clip ? "not animated by this clip:" : "bones:", kNote);
+    AddBoneNames(rows, -1, clip != nullptr);
+  }
+}
+
+void TeachingView::AddBoneNames(PanelRows& rows, int group, bool hasClip) {
+  // The names of the bones in `group` (-1: the bones without tracks), wrapped to the panel.
+  constexpr float kTextWidth = kPanelWidth - 24.0f;
+  const engine::AnimatedModelData& skeleton = model_->skeleton;
+  const int bones = static_cast<int>(skeleton.BoneCount());
+  line_[0] = '\0';
+  size_t used = 0;
+  for (int b = 0; b < bones; ++b) {
+    const int32_t g = b < static_cast<int>(group_.size()) && hasClip ? group_[b] : -1;
+    if (g != group) continue;
+    const char* name = skeleton.boneNames[b].c_str();
+    char* end = line_ + used;
+    const int written = std::snprintf(end, sizeof(line_) - used, "%s%s", used ? " " : "", name);
+    if (written < 0 || used + written >= sizeof(line_) ||
+        engine::TextOverlay::TextWidth(line_, kTextScale) > kTextWidth - 12.0f) {
+      *end = '\0';
+      if (used) rows.Line(line_, kStill, 12.0f);
+      std::snprintf(line_, sizeof(line_), "%s", name);
+      used = std::strlen(line_);
+    } else {
+      used += static_cast<size_t>(written);
+    }
+  }
+  if (used) rows.Line(line_, kStill, 12.0f);
 }
 
 }  // namespace walker

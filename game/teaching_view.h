@@ -66,7 +66,13 @@ class TeachingView {
   static constexpr float kTimeScales[4] = {1.0f, 0.5f, 0.25f, 0.1f};
 
  private:
+  struct PanelRows;  // one pass over the key panel's rows
   void ChooseTracks(int clip);
+  void AddHeadLabels(engine::TextOverlay& text, int width, int height, const engine::Camera& camera,
+                     const glm::mat4& characterWorld) const;
+  void AddKeyPanel(engine::TextOverlay& text, int width, int height);
+  void AddKeyRows(PanelRows& rows);
+  void AddBoneNames(PanelRows& rows, int group, bool hasClip);
 
   std::shared_ptr<const engine::ModelData> model_;
   engine::AnimatedModel snapped_;
