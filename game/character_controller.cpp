@@ -58,6 +58,9 @@ glm::vec3 CharacterController::Forward() const {
   return glm::vec3(std::sin(heading_), 0.0f, std::cos(heading_));
 }
 
+// One step in a fixed order: steer, the jump's take-off, gravity, the move through the world, the
+// phase the move leaves, then the turn. Each stage reads what the one before it left, so it is kept
+// as one function rather than split where the order would no longer show.
 void CharacterController::Update(const MoveIntent& intent, const MovementTuning& tuning, float dt) {
   glm::vec2 move = intent.move;
   const float amount = glm::length(move);

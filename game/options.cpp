@@ -106,6 +106,8 @@ std::string UsageText() {
   return text;
 }
 
+// Long by design: one branch per flag, so each flag's parse, its enum and its error message read
+// in one place.
 std::optional<Options> ParseOptions(int argc, char** argv, std::string* error) {
   Options options;
   options.game.device.title = "walker";

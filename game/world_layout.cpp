@@ -50,6 +50,8 @@ glm::mat4 PropWorldMatrix(const PropPlacement& prop) {
   return glm::scale(m, prop.shape == PropShape::kSphere ? prop.size * 0.5f : prop.size);
 }
 
+// Long by design: the world is data, every prop once, grouped by kind and read top to bottom like
+// a level file.
 WorldLayout MakeWorldLayout() {
   WorldLayout layout;
   auto& props = layout.props;
