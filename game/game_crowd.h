@@ -29,9 +29,10 @@ namespace walker {
 class GameCrowd {
  public:
   // `count` members of `rig`'s model on its gait clips (any clips when it has none); none when
-  // `count` is 0. `culling` and `levelsOfDetail` are --no-culling's and --no-lod's switches.
+  // `count` is 0. `culling` and `levelsOfDetail` are --no-cull's and --no-lod's switches, inverted.
   void Load(const CharacterRig& rig, int count, bool culling, bool levelsOfDetail);
-  // The GL side: the instanced effect. After the game's own effects, as before the split.
+  // The GL side, the instanced effect: made with the scene's other GL objects
+  // (SceneRenderer::Load).
   void LoadGraphics();
   void Unload();
 
