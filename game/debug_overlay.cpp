@@ -136,19 +136,21 @@ void DebugOverlay::DrawStatusAndHelp(const engine::GraphicsDevice& device,
   if (textStatus) DrawStatusText(timings, choices);
 
   if (choices.showHelp) {
-    constexpr float kLine = 25.0f, kKeyColumn = 200.0f, kWidth = 660.0f;
+    if (helpFrameWidth_ != device.Width() || helpFrameHeight_ != device.Height()) {
+      help_ = FitHelpPanel(device.Width(), device.Height());
+      helpFrameWidth_ = device.Width();
+      helpFrameHeight_ = device.Height();
+    }
     size_t lineCount = 0;
     const HelpLine* help = HelpLines(&lineCount);
-    const int lines = static_cast<int>(lineCount);
-    const float height = lines * kLine + 70.0f;
-    // Top right, clear of the status panel on a 1280-pixel-wide window.
-    const float x = std::max(8.0f, device.Width() - kWidth - 16.0f), y = 16.0f;
-    text_->Panel(x, y, kWidth, height, glm::vec4(0.04f, 0.05f, 0.08f, 0.78f));
-    text_->Print(x + 24, y + 16, "walker - controls", glm::vec4(1.0f, 0.85f, 0.5f, 1.0f));
-    for (int i = 0; i < lines; ++i) {
-      const float lineY = y + 54 + i * kLine;
-      text_->Print(x + 24, lineY, help[i].keys, glm::vec4(0.6f, 0.85f, 1.0f, 1.0f));
-      text_->Print(x + 24 + kKeyColumn, lineY, help[i].action, dim);
+    text_->Panel(help_.x, help_.y, help_.width, help_.height,
+                 glm::vec4(0.04f, 0.05f, 0.08f, 0.78f));
+    const float left = help_.x + help_.pad;
+    text_->Print(left, help_.titleY, kHelpTitle, glm::vec4(1.0f, 0.85f, 0.5f, 1.0f), help_.scale);
+    for (size_t i = 0; i < lineCount; ++i) {
+      const float lineY = help_.firstLineY + float(i) * help_.line;
+      text_->Print(left, lineY, help[i].keys, glm::vec4(0.6f, 0.85f, 1.0f, 1.0f), help_.scale);
+      text_->Print(left + help_.keyColumn, lineY, help[i].action, dim, help_.scale);
     }
   } else {
     text_->Print(18, device.Height() - 30.0f, "F1 help", dim);

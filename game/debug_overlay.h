@@ -22,6 +22,7 @@
 #include "game/character_rig.h"
 #include "game/collectibles.h"
 #include "game/debug_view.h"
+#include "game/key_help.h"
 #include "game/teaching_view.h"
 #ifdef WALKER_HAS_IMGUI
 #include "game/imgui_layer.h"
@@ -88,6 +89,10 @@ class DebugOverlay {
   char titleBuffer_[256] = {};
   char textBuffer_[1024] = {};
   char gemText_[96] = {};
+  // The F1 panel's layout for the frame size it was measured at (FitHelpPanel), measured again
+  // only when the size changes.
+  HelpPanel help_;
+  int helpFrameWidth_ = 0, helpFrameHeight_ = 0;
 };
 
 }  // namespace walker

@@ -1,7 +1,9 @@
 #include "game/key_help.h"
 
+#include <algorithm>
 #include <vector>
 
+#include "engine/graphics/text_overlay.h"
 #include "game/debug_view.h"
 
 namespace walker {
@@ -62,6 +64,47 @@ std::string KeyHelpText() {
     text += "  " + keys + " " + line.action + "\n";
   }
   return text;
+}
+
+float GemCounterBottom(int frameHeight) {
+  // DrawGemCounter's panel: 4 glyph units from the top, 7 of text and 7 of padding each side, at
+  // half size on small frames.
+  const float scale = frameHeight < 400 ? 1.0f : 2.0f;
+  return 25.0f * scale;
+}
+
+HelpPanel FitHelpPanel(int frameWidth, int frameHeight) {
+  // The measures at text scale 1 (stb_easy_font's 7-pixel glyphs); all of them scale with it.
+  constexpr float kPad = 12.0f, kGap = 20.0f, kLine = 12.5f, kMinLine = 9.0f, kTitle = 8.0f,
+                  kFirstLine = 27.0f;
+  constexpr float kMargin = 8.0f;  // from the frame's edges and the gem counter, in pixels
+  float keys = 0.0f, actions = engine::TextOverlay::TextWidth(kHelpTitle, 1.0f);
+  for (const HelpLine& line : AllLines()) {
+    keys = std::max(keys, engine::TextOverlay::TextWidth(line.keys, 1.0f));
+    actions = std::max(actions, engine::TextOverlay::TextWidth(line.action, 1.0f));
+  }
+  const float rows = float(AllLines().size());
+  const float width = kPad + keys + kGap + actions + kPad;
+  const float top = GemCounterBottom(frameHeight) + kMargin;
+  const float room = float(frameHeight) - top - kMargin;
+  const float fit = std::min((float(frameWidth) - 2.0f * kMargin) / width,
+                             room / (kFirstLine + rows * kLine + kPad));
+  HelpPanel panel;
+  panel.scale = std::max(1.0f, std::min(2.0f, fit));
+  const float s = panel.scale;
+  // At the smallest scale the rows close up, down to 9 pixels for 7-pixel glyphs, before the panel
+  // runs off the frame.
+  const float line = std::max(kMinLine, std::min(kLine, (room / s - kFirstLine - kPad) / rows));
+  panel.width = width * s;
+  panel.height = (kFirstLine + rows * line + kPad) * s;
+  panel.x = std::max(kMargin, float(frameWidth) - panel.width - kMargin);
+  panel.y = top;
+  panel.pad = kPad * s;
+  panel.titleY = panel.y + kTitle * s;
+  panel.firstLineY = panel.y + kFirstLine * s;
+  panel.line = line * s;
+  panel.keyColumn = (keys + kGap) * s;
+  return panel;
 }
 
 }  // namespace walker

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "engine/graphics/text_overlay.h"
 #include "engine/input/keys.h"
 #include "game/key_help.h"
 #include "game/options.h"
@@ -124,6 +125,41 @@ TEST(GameKeys, DemoPageNamesEveryHandledKey) {
   const size_t start = keys + 7;
   ExpectAllNamed(HandledKeys(), KeysNamed(page.substr(start, page.find('`', start) - start)),
                  "docs/demo.md's --input key names");
+}
+
+}  // namespace
+
+namespace {
+
+// The F1 panel fits the frame at every size a player is likely to use, sits under the gem
+// counter, keeps the overlay's full text size where it has room, and each row's action fits inside
+// it (the 960x540 window once cut the longest rows off on the right).
+TEST(GameKeys, HelpPanelFitsTheFrame) {
+  const int sizes[][2] = {{640, 360}, {800, 600}, {960, 540}, {1280, 720}, {1920, 1080}};
+  size_t count = 0;
+  const walker::HelpLine* lines = walker::HelpLines(&count);
+  for (const auto& size : sizes) {
+    const int width = size[0], height = size[1];
+    const walker::HelpPanel panel = walker::FitHelpPanel(width, height);
+    SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
+    EXPECT_GE(panel.scale, 1.0f);
+    EXPECT_LE(panel.scale, 2.0f);
+    EXPECT_GE(panel.x, 0.0f);
+    EXPECT_LE(panel.x + panel.width, float(width));
+    EXPECT_GE(panel.y, walker::GemCounterBottom(height));
+    EXPECT_LE(panel.y + panel.height, float(height));
+    EXPECT_LE(panel.firstLineY + float(count) * panel.line, panel.y + panel.height);
+    for (size_t i = 0; i < count; ++i) {
+      const float keysRight =
+          panel.x + panel.pad + engine::TextOverlay::TextWidth(lines[i].keys, panel.scale);
+      const float actionLeft = panel.x + panel.pad + panel.keyColumn;
+      const float actionRight =
+          actionLeft + engine::TextOverlay::TextWidth(lines[i].action, panel.scale);
+      EXPECT_LT(keysRight, actionLeft) << lines[i].keys;
+      EXPECT_LE(actionRight, panel.x + panel.width) << lines[i].action;
+    }
+  }
+  EXPECT_EQ(walker::FitHelpPanel(1920, 1080).scale, 2.0f);
 }
 
 }  // namespace
