@@ -22,23 +22,10 @@
 
 #include <glm/glm.hpp>
 
+#include "game/collider_geometry.h"
 #include "game/world_layout.h"
 
 namespace walker {
-
-enum class ColliderShape { kBox, kSphere };
-
-struct Collider {
-  PropKind kind = PropKind::kCrate;
-  ColliderShape shape = ColliderShape::kBox;
-  glm::vec3 center{0.0f};
-  glm::vec3 halfSize{0.5f};   // boxes, in the box's own frame
-  float yaw = 0.0f;           // boxes: radians about +Y
-  float pitch = 0.0f;         // boxes: radians about the box's own X axis, after the yaw (ramps)
-  glm::vec3 footprint{0.5f};  // boxes: half extents in the yawed frame, enclosing any pitch
-  float radius = 0.0f;        // spheres
-  float reach = 0.0f;         // horizontal bounding radius about the centre, for the reject
-};
 
 struct Capsule {
   float radius = 0.3f;
