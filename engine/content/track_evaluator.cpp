@@ -4,12 +4,6 @@
 
 namespace engine {
 
-glm::vec4 HeldKey(const AnimationTrack& track, const glm::vec4* values, uint32_t key) {
-  const bool cubic = track.interpolation == Interpolation::kCubicSpline;
-  const glm::vec4 v = cubic ? values[key * 3 + 1] : values[key];  // after the in-tangent
-  return track.target == TrackTarget::kRotation ? NormalizedQuat(v) : v;
-}
-
 glm::vec4 SampleSegment(const AnimationData& clip, const AnimationTrack& track, uint32_t key,
                         float time) {
   const float* times = clip.Times(track);

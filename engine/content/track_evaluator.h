@@ -127,7 +127,11 @@ inline glm::vec4 EvaluateSegment(const AnimationTrack& track, const glm::vec4* v
 
 // Key `key`'s value of `track` (values: its run; a cubic key's value, not its tangents), held as
 // it is; rotations normalised.
-glm::vec4 HeldKey(const AnimationTrack& track, const glm::vec4* values, uint32_t key);
+inline glm::vec4 HeldKey(const AnimationTrack& track, const glm::vec4* values, uint32_t key) {
+  const bool cubic = track.interpolation == Interpolation::kCubicSpline;
+  const glm::vec4 v = cubic ? values[key * 3 + 1] : values[key];  // after the in-tangent
+  return track.target == TrackTarget::kRotation ? NormalizedQuat(v) : v;
+}
 
 // `track`'s value at `time` in the segment from key `key`: times[key] <= time < times[key + 1].
 // At the key's own time, and for Step, the held key; otherwise EvaluateSegment, with the fraction
