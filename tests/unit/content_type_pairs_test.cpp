@@ -17,64 +17,43 @@
 
 namespace {
 
-// The value a writer of each pair takes from a model, and the model with that part removed.
-const engine::ModelData& PartOf(const engine::ModelData& model, const engine::ModelData*) {
-  return model;
-}
-const engine::AnimatedModelData& PartOf(const engine::ModelData& model,
-                                        const engine::AnimatedModelData*) {
-  return model.skeleton;
-}
-engine::ModelData& PartOf(engine::ModelData& model, const engine::ModelData*) {
-  return model;
-}
-engine::AnimatedModelData& PartOf(engine::ModelData& model, const engine::AnimatedModelData*) {
-  return model.skeleton;
-}
-
-void RemovePart(pipeline::TextureWriter*, engine::ModelData& model) {
-  model.textures.clear();
-}
-void RemovePart(pipeline::MaterialWriter*, engine::ModelData& model) {
-  model.materials.clear();
-}
-void RemovePart(pipeline::SkeletonWriter*, engine::ModelData& model) {
-  std::vector<engine::AnimationData> clips = std::move(model.skeleton.animations);
-  model.skeleton = {};
-  model.skeleton.animations = std::move(clips);
-}
-void RemovePart(pipeline::MeshWriter*, engine::ModelData& model) {
-  model.vertices.clear();
-  model.indices.clear();
-  model.parts.clear();
-  model.meshes.clear();
-  model.boundsMin = model.boundsMax = glm::vec3(0.0f);
-}
-void RemovePart(pipeline::AnimationWriter*, engine::ModelData& model) {
-  model.skeleton.animations.clear();
-}
-
+// Per pair: what its writer takes from a model (Of), and the model with that part removed.
 template <typename Writer>
-struct PartType;
+struct Part;
 template <>
-struct PartType<pipeline::TextureWriter> {
-  using Type = engine::ModelData;
+struct Part<pipeline::TextureWriter> {
+  static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static void Remove(engine::ModelData& model) { model.textures.clear(); }
 };
 template <>
-struct PartType<pipeline::MaterialWriter> {
-  using Type = engine::ModelData;
+struct Part<pipeline::MaterialWriter> {
+  static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static void Remove(engine::ModelData& model) { model.materials.clear(); }
 };
 template <>
-struct PartType<pipeline::SkeletonWriter> {
-  using Type = engine::AnimatedModelData;
+struct Part<pipeline::SkeletonWriter> {
+  static engine::AnimatedModelData& Of(engine::ModelData& model) { return model.skeleton; }
+  static void Remove(engine::ModelData& model) {
+    std::vector<engine::AnimationData> clips = std::move(model.skeleton.animations);
+    model.skeleton = {};
+    model.skeleton.animations = std::move(clips);
+  }
 };
 template <>
-struct PartType<pipeline::MeshWriter> {
-  using Type = engine::ModelData;
+struct Part<pipeline::MeshWriter> {
+  static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static void Remove(engine::ModelData& model) {
+    model.vertices.clear();
+    model.indices.clear();
+    model.parts.clear();
+    model.meshes.clear();
+    model.boundsMin = model.boundsMax = glm::vec3(0.0f);
+  }
 };
 template <>
-struct PartType<pipeline::AnimationWriter> {
-  using Type = engine::AnimatedModelData;
+struct Part<pipeline::AnimationWriter> {
+  static engine::AnimatedModelData& Of(engine::ModelData& model) { return model.skeleton; }
+  static void Remove(engine::ModelData& model) { model.skeleton.animations.clear(); }
 };
 
 template <typename Writer>
@@ -87,24 +66,22 @@ TYPED_TEST_SUITE(ContentTypePair, Writers);
 
 TYPED_TEST(ContentTypePair, ReaderTurnsWriterBytesBackIntoTheSameSection) {
   using Writer = TypeParam;
-  using Part = typename PartType<Writer>::Type;
-  const Part* tag = nullptr;
   engine::ModelData model = content_test::MakeSampleModel();
   if (model.textures.empty()) FAIL() << "the sample model needs a texture for this test";
 
   pipeline::ByteWriter first;
-  Writer::Write(first, PartOf(model, tag));
+  Writer::Write(first, Part<Writer>::Of(model));
   ASSERT_GT(first.Size(), 4u);
 
   engine::ModelData back = model;
-  RemovePart(static_cast<Writer*>(nullptr), back);
+  Part<Writer>::Remove(back);
   const std::string file = "pair.model";
   engine::ByteReader in(first.Bytes().data(), first.Size(), file);
-  Writer::RuntimeReader::Read(in, PartOf(back, tag));
+  Writer::RuntimeReader::Read(in, Part<Writer>::Of(back));
   EXPECT_EQ(in.Remaining(), 0u);
 
   pipeline::ByteWriter second;
-  Writer::Write(second, PartOf(static_cast<const engine::ModelData&>(back), tag));
+  Writer::Write(second, Part<Writer>::Of(back));
   EXPECT_EQ(first.Bytes(), second.Bytes());
 }
 
