@@ -80,9 +80,9 @@ void CharacterRig::MeasureGroundSpeeds() {
     tuning_.runSpeed = kHeroRunSpeed;
     return;
   }
-  const engine::AnimatedModelData& skeleton = model_.data->skeleton;
-  tuning_.walkSpeed = EstimateGroundSpeed(skeleton, clips_.walk, kHeroWalkSpeed / scale_) * scale_;
-  tuning_.runSpeed = EstimateGroundSpeed(skeleton, clips_.run, kHeroRunSpeed / scale_) * scale_;
+  const engine::PoseRig& rig = animation_->Rig();
+  tuning_.walkSpeed = EstimateGroundSpeed(rig, clips_.walk, kHeroWalkSpeed / scale_) * scale_;
+  tuning_.runSpeed = EstimateGroundSpeed(rig, clips_.run, kHeroRunSpeed / scale_) * scale_;
   // A run no faster than half again the walk is a failed estimate; assume a usual ratio.
   if (clips_.run < 0 || tuning_.runSpeed < 1.5f * tuning_.walkSpeed) {
     tuning_.runSpeed = tuning_.walkSpeed * (kHeroRunSpeed / kHeroWalkSpeed);

@@ -61,11 +61,12 @@ std::vector<int32_t> FindFootBones(const engine::AnimatedModelData& skeleton) {
   return feet;
 }
 
-float EstimateGroundSpeed(const engine::AnimatedModelData& skeleton, int clip, float fallback) {
+float EstimateGroundSpeed(const engine::PoseRig& rig, int clip, float fallback) {
+  const engine::AnimatedModelData& skeleton = rig.Skeleton();
   if (clip < 0 || clip >= static_cast<int>(skeleton.animations.size())) return fallback;
   const std::vector<int32_t> feet = FindFootBones(skeleton);
   if (feet.empty()) return fallback;
-  const float speed = engine::FootContactSpeed(skeleton, clip, feet.data(), feet.size());
+  const float speed = engine::FootContactSpeed(rig, clip, feet.data(), feet.size());
   if (!std::isfinite(speed) || speed < 0.1f * fallback || speed > 5.0f * fallback) return fallback;
   return speed;
 }

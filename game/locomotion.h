@@ -72,6 +72,6 @@ std::vector<int32_t> FindFootBones(const engine::AnimatedModelData& skeleton);
 
 // A clip's ground speed in model units per second, from its feet, or `fallback` when the clip is
 // missing or the estimate is implausible (below a tenth or above five times `fallback`).
-float EstimateGroundSpeed(const engine::AnimatedModelData& skeleton, int clip, float fallback);
+float EstimateGroundSpeed(const engine::PoseRig& rig, int clip, float fallback);
 
 }  // namespace walker

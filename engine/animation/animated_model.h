@@ -64,6 +64,8 @@ class AnimatedModel : public GameComponent {
   void Load(const std::string& name);
   void Load(ContentManager& content, const std::string& name);
   const ModelData* Model() const { return model_.get(); }
+  // The loaded skeleton as posing reads it, validated once by Load().
+  const PoseRig& Rig() const { return rig_; }
   size_t BoneCount() const { return bones_.size(); }
 
   // -1 when there is no such bone or clip.

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "engine/animation/pose.h"
-#include "engine/animation/skeleton_validation.h"
 #include "engine/animation/track_sampler.h"
 
 namespace engine {
@@ -17,10 +16,9 @@ glm::vec3 Horizontal(const glm::vec3& v, const glm::vec3& up) {
 
 }  // namespace
 
-float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
-                      const glm::vec3& up) {
+float RootMotionSpeed(const PoseRig& rig, int clip, int32_t rootBone, const glm::vec3& up) {
+  const AnimatedModelData& skeleton = rig.Skeleton();
   if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
-  if (!ValidateSkeleton(skeleton).empty()) return 0.0f;
   const AnimationData& data = skeleton.animations[clip];
   if (!(data.duration > 0.0f)) return 0.0f;
   const glm::vec3 upAxis = glm::normalize(up);
@@ -39,10 +37,10 @@ float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootB
   return 0.0f;
 }
 
-float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_t* feet,
-                       size_t footCount, const glm::vec3& up, int samples) {
+float FootContactSpeed(const PoseRig& rig, int clip, const int32_t* feet, size_t footCount,
+                       const glm::vec3& up, int samples) {
+  const AnimatedModelData& skeleton = rig.Skeleton();
   if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
-  if (!ValidateSkeleton(skeleton).empty()) return 0.0f;
   const AnimationData& data = skeleton.animations[clip];
   const size_t count = skeleton.BoneCount();
   if (!(data.duration > 0.0f) || footCount == 0 || samples < 2) return 0.0f;
@@ -86,10 +84,10 @@ float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_
   return speeds[speeds.size() / 2];
 }
 
-float EstimateGroundSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
-                          const int32_t* feet, size_t footCount, const glm::vec3& up) {
-  const float root = RootMotionSpeed(skeleton, clip, rootBone, up);
-  const float planted = FootContactSpeed(skeleton, clip, feet, footCount, up);
+float EstimateGroundSpeed(const PoseRig& rig, int clip, int32_t rootBone, const int32_t* feet,
+                          size_t footCount, const glm::vec3& up) {
+  const float root = RootMotionSpeed(rig, clip, rootBone, up);
+  const float planted = FootContactSpeed(rig, clip, feet, footCount, up);
   return root > 0.01f * planted ? root : planted;
 }
 

@@ -9,31 +9,30 @@
 //   backwards; at each sample the lowest foot is taken as planted, and the speed is the median of
 //   its horizontal speed over the clip.
 // Both are in model units per second, in the skeleton's model space (the parent matrix is
-// identity); `up` names the vertical axis (glTF: +Y). An invalid skeleton, clip or foot gives 0.
+// identity); `up` names the vertical axis (glTF: +Y). The rig's skeleton was validated when the rig
+// was built (an AnimatedModel's Rig(), for one); an unknown clip or foot gives 0.
 
 #include <cstddef>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
-#include "engine/content/animated_model_data.h"
+#include "engine/animation/pose_rig.h"
 
 namespace engine {
 
-float RootMotionSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
+float RootMotionSpeed(const PoseRig& rig, int clip, int32_t rootBone,
                       const glm::vec3& up = glm::vec3(0, 1, 0));
 
 // feet: bone indices of the feet (toes or ankles); samples: intervals the clip is cut into.
-float FootContactSpeed(const AnimatedModelData& skeleton, int clip, const int32_t* feet,
-                       size_t footCount, const glm::vec3& up = glm::vec3(0, 1, 0),
-                       int samples = 120);
+float FootContactSpeed(const PoseRig& rig, int clip, const int32_t* feet, size_t footCount,
+                       const glm::vec3& up = glm::vec3(0, 1, 0), int samples = 120);
 
 // The speed a game should move the character at while `clip` plays at speed 1: root motion when
 // `rootBone` travels (more than 1% of a foot-based estimate, or at all when there are no feet),
 // otherwise the planted-foot estimate. Content that records an explicit ground speed per clip
 // should be preferred over both.
-float EstimateGroundSpeed(const AnimatedModelData& skeleton, int clip, int32_t rootBone,
-                          const int32_t* feet, size_t footCount,
-                          const glm::vec3& up = glm::vec3(0, 1, 0));
+float EstimateGroundSpeed(const PoseRig& rig, int clip, int32_t rootBone, const int32_t* feet,
+                          size_t footCount, const glm::vec3& up = glm::vec3(0, 1, 0));
 
 }  // namespace engine

@@ -176,16 +176,17 @@ engine::AnimatedModelData WalkingFeet() {
 
 TEST(AnimationGroundSpeed, FromPlantedFootAndFromRootMotion) {
   const engine::AnimatedModelData skeleton = WalkingFeet();
+  const engine::PoseRig rig = engine::PoseRig::Build(skeleton, "WalkingFeet");
   const int32_t feet[] = {1, 2};
-  EXPECT_NEAR(engine::FootContactSpeed(skeleton, 0, feet, 2), 1.0f, 0.02f);
-  EXPECT_NEAR(engine::RootMotionSpeed(skeleton, 1, 0), 1.5f, 1e-5f);
-  EXPECT_EQ(engine::RootMotionSpeed(skeleton, 0, 0), 0.0f);  // walk does not move the hips
-  EXPECT_EQ(engine::FootContactSpeed(skeleton, 5, feet, 2), 0.0f);
+  EXPECT_NEAR(engine::FootContactSpeed(rig, 0, feet, 2), 1.0f, 0.02f);
+  EXPECT_NEAR(engine::RootMotionSpeed(rig, 1, 0), 1.5f, 1e-5f);
+  EXPECT_EQ(engine::RootMotionSpeed(rig, 0, 0), 0.0f);  // walk does not move the hips
+  EXPECT_EQ(engine::FootContactSpeed(rig, 5, feet, 2), 0.0f);
   // In place, the feet give the speed; travelling, the root's displacement does.
-  EXPECT_NEAR(engine::EstimateGroundSpeed(skeleton, 0, 0, feet, 2), 1.0f, 0.02f);
-  EXPECT_NEAR(engine::EstimateGroundSpeed(skeleton, 1, 0, feet, 2), 1.5f, 1e-5f);
+  EXPECT_NEAR(engine::EstimateGroundSpeed(rig, 0, 0, feet, 2), 1.0f, 0.02f);
+  EXPECT_NEAR(engine::EstimateGroundSpeed(rig, 1, 0, feet, 2), 1.5f, 1e-5f);
   const int32_t badFoot[] = {1, 40};
-  EXPECT_EQ(engine::FootContactSpeed(skeleton, 0, badFoot, 2), 0.0f);
+  EXPECT_EQ(engine::FootContactSpeed(rig, 0, badFoot, 2), 0.0f);
 }
 
 }  // namespace

@@ -103,14 +103,14 @@ TEST(AnimationRealFiles, RobotWalkingFeetAlternateAndHipsStayUp) {
 
   const int32_t feet[] = {left, right};
   const float speed =
-      engine::FootContactSpeed(robot->skeleton, model.CurrentClip(), feet, 2, glm::vec3(0, 1, 0));
+      engine::FootContactSpeed(model.Rig(), model.CurrentClip(), feet, 2, glm::vec3(0, 1, 0));
   EXPECT_GT(speed, 0.1f * height);  // a walk covers between a tenth and two heights a second
   EXPECT_LT(speed, 2.0f * height);
   // Running covers more ground than walking; idling covers none.
   const float running =
-      engine::EstimateGroundSpeed(robot->skeleton, model.ClipIndex("Robot_Running"), hips, feet, 2);
+      engine::EstimateGroundSpeed(model.Rig(), model.ClipIndex("Robot_Running"), hips, feet, 2);
   const float idle =
-      engine::EstimateGroundSpeed(robot->skeleton, model.ClipIndex("Robot_Idle"), hips, feet, 2);
+      engine::EstimateGroundSpeed(model.Rig(), model.ClipIndex("Robot_Idle"), hips, feet, 2);
   EXPECT_GT(running, speed);
   EXPECT_LT(idle, 0.05f * height);
 }
