@@ -122,6 +122,20 @@ void DebugOverlay::DrawFootIk(const engine::Camera& camera) {
   lines_->Flush(camera.Projection() * camera.View(), 9.0f, 3.0f);
 }
 
+namespace {
+
+// The gem counter's text scale and vertical extent: half size on small frames, so the line never
+// covers the top of the view; 7 glyph units of padding round one 7-unit line.
+struct GemBox {
+  float scale, top, bottom;
+};
+GemBox GemCounterBox(const engine::GraphicsDevice& device) {
+  const float scale = device.Height() < 400 ? 1.0f : 2.0f;
+  return {scale, 4.0f * scale, 4.0f * scale + 21.0f * scale};
+}
+
+}  // namespace
+
 void DebugOverlay::DrawStatusAndHelp(const engine::GraphicsDevice& device,
                                      const FrameTimings& timings, const ViewChoices& choices) {
   text_->Clear();
@@ -137,7 +151,7 @@ void DebugOverlay::DrawStatusAndHelp(const engine::GraphicsDevice& device,
 
   if (choices.showHelp) {
     if (helpFrameWidth_ != device.Width() || helpFrameHeight_ != device.Height()) {
-      help_ = FitHelpPanel(device.Width(), device.Height());
+      help_ = FitHelpPanel(device.Width(), device.Height(), GemCounterBox(device).bottom + 8.0f);
       helpFrameWidth_ = device.Width();
       helpFrameHeight_ = device.Height();
     }
@@ -202,12 +216,12 @@ void DebugOverlay::DrawGemCounter(const engine::GraphicsDevice& device) {
     std::snprintf(gemText_, sizeof(gemText_), "gems %d/%d   %.1f s", gems.Collected(), gems.Count(),
                   gems.Elapsed());
   }
-  // Half size on small frames, so the line never covers the top of the view.
-  const float scale = device.Height() < 400 ? 1.0f : 2.0f;
-  const float pad = 7.0f * scale, width = engine::TextOverlay::TextWidth(gemText_, scale) + 2 * pad;
-  const float x = 0.5f * (device.Width() - width), y = 4.0f * scale;
+  const GemBox box = GemCounterBox(device);
+  const float scale = box.scale, pad = 7.0f * scale;
+  const float width = engine::TextOverlay::TextWidth(gemText_, scale) + 2 * pad;
+  const float x = 0.5f * (device.Width() - width), y = box.top;
   text_->Clear();
-  text_->Panel(x, y, width, 7.0f * scale + 2 * pad, glm::vec4(0.05f, 0.07f, 0.1f, 0.6f));
+  text_->Panel(x, y, width, box.bottom - box.top, glm::vec4(0.05f, 0.07f, 0.1f, 0.6f));
   text_->Print(x + pad, y + pad, gemText_, glm::vec4(1.0f, 0.85f, 0.35f, 1.0f), scale);
   text_->Draw(device.Width(), device.Height());
 }

@@ -66,18 +66,11 @@ std::string KeyHelpText() {
   return text;
 }
 
-float GemCounterBottom(int frameHeight) {
-  // DrawGemCounter's panel: 4 glyph units from the top, 7 of text and 7 of padding each side, at
-  // half size on small frames.
-  const float scale = frameHeight < 400 ? 1.0f : 2.0f;
-  return 25.0f * scale;
-}
-
-HelpPanel FitHelpPanel(int frameWidth, int frameHeight) {
+HelpPanel FitHelpPanel(int frameWidth, int frameHeight, float top) {
   // The measures at text scale 1 (stb_easy_font's 7-pixel glyphs); all of them scale with it.
   constexpr float kPad = 12.0f, kGap = 20.0f, kLine = 12.5f, kMinLine = 9.0f, kTitle = 8.0f,
                   kFirstLine = 27.0f;
-  constexpr float kMargin = 8.0f;  // from the frame's edges and the gem counter, in pixels
+  constexpr float kMargin = 8.0f;  // from the frame's edges, in pixels
   float keys = 0.0f, actions = engine::TextOverlay::TextWidth(kHelpTitle, 1.0f);
   for (const HelpLine& line : AllLines()) {
     keys = std::max(keys, engine::TextOverlay::TextWidth(line.keys, 1.0f));
@@ -85,7 +78,6 @@ HelpPanel FitHelpPanel(int frameWidth, int frameHeight) {
   }
   const float rows = float(AllLines().size());
   const float width = kPad + keys + kGap + actions + kPad;
-  const float top = GemCounterBottom(frameHeight) + kMargin;
   const float room = float(frameHeight) - top - kMargin;
   const float fit = std::min((float(frameWidth) - 2.0f * kMargin) / width,
                              room / (kFirstLine + rows * kLine + kPad));

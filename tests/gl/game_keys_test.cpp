@@ -131,22 +131,24 @@ TEST(GameKeys, DemoPageNamesEveryHandledKey) {
 
 namespace {
 
-// The F1 panel fits the frame at every size a player is likely to use, sits under the gem
-// counter, keeps the overlay's full text size where it has room, and each row's action fits inside
-// it (the 960x540 window once cut the longest rows off on the right).
+// The F1 panel fits the frame at every size a player is likely to use, starts where it is told
+// (under the gem counter, 58 pixels down on frames 400 or more high, 33 below), keeps the overlay's
+// full text size where it has room, and each row's action fits inside it (the 960x540 window once
+// cut the longest rows off on the right).
 TEST(GameKeys, HelpPanelFitsTheFrame) {
   const int sizes[][2] = {{640, 360}, {800, 600}, {960, 540}, {1280, 720}, {1920, 1080}};
   size_t count = 0;
   const walker::HelpLine* lines = walker::HelpLines(&count);
   for (const auto& size : sizes) {
     const int width = size[0], height = size[1];
-    const walker::HelpPanel panel = walker::FitHelpPanel(width, height);
+    const float top = height < 400 ? 33.0f : 58.0f;
+    const walker::HelpPanel panel = walker::FitHelpPanel(width, height, top);
     SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
     EXPECT_GE(panel.scale, 1.0f);
     EXPECT_LE(panel.scale, 2.0f);
     EXPECT_GE(panel.x, 0.0f);
     EXPECT_LE(panel.x + panel.width, float(width));
-    EXPECT_GE(panel.y, walker::GemCounterBottom(height));
+    EXPECT_GE(panel.y, top);
     EXPECT_LE(panel.y + panel.height, float(height));
     EXPECT_LE(panel.firstLineY + float(count) * panel.line, panel.y + panel.height);
     for (size_t i = 0; i < count; ++i) {
@@ -159,7 +161,7 @@ TEST(GameKeys, HelpPanelFitsTheFrame) {
       EXPECT_LE(actionRight, panel.x + panel.width) << lines[i].action;
     }
   }
-  EXPECT_EQ(walker::FitHelpPanel(1920, 1080).scale, 2.0f);
+  EXPECT_EQ(walker::FitHelpPanel(1920, 1080, 58.0f).scale, 2.0f);
 }
 
 }  // namespace
