@@ -29,9 +29,8 @@ float RootMotionSpeed(const PoseRig& rig, int clip, int32_t rootBone, const glm:
     }
     const size_t stride = track.ValuesPerKey();
     const size_t offset = stride == 3 ? 1 : 0;
-    const glm::vec4* values = data.Values(track);
-    const glm::vec3 first(values[offset]);
-    const glm::vec3 last(values[(track.KeyCount() - 1) * stride + offset]);
+    const glm::vec3 first(KeyValue(data, track, offset));
+    const glm::vec3 last(KeyValue(data, track, (track.KeyCount() - 1) * stride + offset));
     return glm::length(Horizontal(last - first, upAxis)) / data.duration;
   }
   return 0.0f;

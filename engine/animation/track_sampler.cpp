@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "engine/content/key_quantisation.h"
 #include "engine/content/track_channel.h"
 
 namespace engine {
@@ -96,6 +97,24 @@ uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) 
 void TrackSampler::Bind(const AnimationData* clip) {
   clip_ = clip;
   cursors_.assign(clip ? clip->tracks.size() : 0, 0u);
+  decoded_.assign(clip ? clip->tracks.size() : 0, DecodedKeys{});
+}
+
+const glm::vec4* TrackSampler::DecodedPair(const AnimationTrack& track, size_t index,
+                                           uint32_t key) {
+  DecodedKeys& d = decoded_[index];
+  if (d.key == key) return d.value;
+  const uint16_t* words = clip_->Words(track);
+  const glm::vec4* ranges = clip_->Ranges(track);
+  auto decode = [&](uint32_t k) {
+    return track.target == TrackTarget::kRotation ? DecodeRotation(words + k * kValueWords, ranges)
+                                                  : DecodeWords(words + k * kValueWords, ranges, 3);
+  };
+  // Playing forward, the next key is already decoded.
+  d.value[0] = d.key != kNoKey && d.key + 1 == key ? d.value[1] : decode(key);
+  d.value[1] = key + 1 < track.keyCount ? decode(key + 1) : d.value[0];
+  d.key = key;
+  return d.value;
 }
 
 void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
@@ -114,7 +133,6 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     const uint32_t count = track.keyCount;
     if (count == 0 || track.bone >= boneCount) continue;
     const float* times = clip_->Times(track);
-    const glm::vec4* values = clip_->Values(track);
 
     // The common case, inline: time is still inside the cursor's key interval.
     uint32_t key = cursors_[i];
@@ -127,8 +145,24 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     const bool cubic = track.interpolation == Interpolation::kCubicSpline;
     const uint32_t stride = cubic ? 3 : 1;
     const uint32_t valueOffset = cubic ? 1 : 0;  // skip the in-tangent
+    // The values from key `key` on: a float track's own, or a quantised Step or Linear track's
+    // two current keys, decoded when its cursor moved (then `at` is 0). A quantised cubic track,
+    // which no exporter in the tests writes, decodes its segment from the clip each time.
+    const glm::vec4* values;
+    uint32_t at = key;
+    if (!track.Quantised()) {
+      values = clip_->Values(track);
+    } else if (!cubic) {
+      values = DecodedPair(track, i, key);
+      at = 0;
+    } else {
+      SetChannel(pose[track.bone], track.target,
+                 key + 1 >= count || time <= times[key] ? HeldKey(*clip_, track, key)
+                                                        : SampleSegment(*clip_, track, key, time));
+      continue;
+    }
     if (key + 1 >= count || time <= times[key] || track.interpolation == Interpolation::kStep) {
-      value = values[key * stride + valueOffset];
+      value = values[at * stride + valueOffset];
     } else {
       const float interval = times[key + 1] - times[key];
       const float offset = time - times[key];
@@ -136,7 +170,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       if (batch && !cubic) {
         BoneTransform& bone = pose[track.bone];
         if (track.target == TrackTarget::kRotation) {
-          rotations[rotationCount++] = {&values[key], &values[key + 1], offset, interval,
+          rotations[rotationCount++] = {&values[at], &values[at + 1], offset, interval,
                                         &bone.rotation.x};
           if (rotationCount == 4) {
             BlendRotations4(rotations);
@@ -145,7 +179,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
         } else {
           float* out =
               track.target == TrackTarget::kTranslation ? &bone.translation.x : &bone.scale.x;
-          vectors[vectorCount++] = {&values[key], &values[key + 1], offset, interval, out};
+          vectors[vectorCount++] = {&values[at], &values[at + 1], offset, interval, out};
           if (vectorCount == 4) {
             LerpVectors4(vectors);
             vectorCount = 0;
@@ -155,7 +189,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       }
 #endif
       const float t = interval > 0.0f ? offset / interval : 0.0f;
-      value = EvaluateSegment(track, values, key, interval, t);
+      value = EvaluateSegment(track, values, at, interval, t);
     }
 
     SetChannel(pose[track.bone], track.target, value);

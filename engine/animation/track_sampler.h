@@ -7,6 +7,8 @@
 // corrected normalised lerp on the shorter arc); Step holds the key it has passed; CubicSpline is
 // the glTF Hermite curve (tangents scaled by the key interval; rotations normalised afterwards).
 // Before the first key a track holds its first value, after the last key its last value.
+// Quantised tracks (key_quantisation.h) are decoded here: a Step or Linear track's two current keys
+// when its cursor moves (one, playing forward), kept per track until it moves again.
 //
 // Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
 // queue for rotations and one for translations and scales; everything else is evaluated as it is
@@ -15,7 +17,8 @@
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
 // O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
-// search, O(log keys). Bind() sizes the cursors (it may allocate); Sample() never allocates.
+// search, O(log keys). Per track too, the decoded keys of a quantised track's cursor. Bind()
+// sizes both (it may allocate); Sample() never allocates.
 // One TrackSampler belongs to one playing clip of one character.
 
 #include <cstdint>
@@ -35,7 +38,10 @@ class TrackSampler {
   const AnimationData* Clip() const { return clip_; }
   // Sizes the cursor storage for clips of up to `tracks` tracks, so later Bind() calls do not
   // allocate.
-  void Reserve(size_t tracks) { cursors_.reserve(tracks); }
+  void Reserve(size_t tracks) {
+    cursors_.reserve(tracks);
+    decoded_.reserve(tracks);
+  }
 
   // Overwrites the channels that the clip animates in `pose` (indexed by bone; `boneCount` long)
   // with their values at `time` seconds. Channels the clip does not animate are left untouched, so
@@ -50,9 +56,18 @@ class TrackSampler {
   bool Simd() const { return simd_; }
 
  private:
+  static constexpr uint32_t kNoKey = UINT32_MAX;
+  // A quantised track's keys `key` and key + 1 (or key again at the last key), decoded.
+  struct DecodedKeys {
+    uint32_t key = kNoKey;
+    glm::vec4 value[2];
+  };
+  const glm::vec4* DecodedPair(const AnimationTrack& track, size_t index, uint32_t key);
+
   const AnimationData* clip_ = nullptr;
   bool simd_ = SimdAvailable();
   std::vector<uint32_t> cursors_;
+  std::vector<DecodedKeys> decoded_;
 };
 
 // The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first

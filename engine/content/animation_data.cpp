@@ -1,6 +1,29 @@
 #include "engine/content/animation_data.h"
 
+#include "engine/content/key_quantisation.h"
+
 namespace engine {
+
+bool AnimationData::RunsInRange(const AnimationTrack& track) const {
+  if (uint64_t(track.firstTime) + track.keyCount > keyTimes.size()) return false;
+  if (!track.Quantised())
+    return uint64_t(track.firstValue) + track.ValueCount() <= keyValues.size();
+  return uint64_t(track.firstValue) + uint64_t(track.keyCount) *
+                                          QuantisedWordsPerKey(track.target, track.interpolation) <=
+             keyWords.size() &&
+         uint64_t(track.firstRange) + QuantisedRangeCount(track.interpolation) <= keyRanges.size();
+}
+
+glm::vec4 KeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index) {
+  if (!track.Quantised()) return clip.Values(track)[index];
+  return DecodeQuantisedValue(track, clip.Words(track), clip.Ranges(track), index);
+}
+
+std::vector<glm::vec4> TrackValues(const AnimationData& clip, const AnimationTrack& track) {
+  std::vector<glm::vec4> values(track.ValueCount());
+  for (size_t v = 0; v < values.size(); ++v) values[v] = KeyValue(clip, track, v);
+  return values;
+}
 
 AnimationTrack& AddTrack(AnimationData& clip, uint32_t bone, TrackTarget target,
                          Interpolation interpolation, const std::vector<float>& times,

@@ -7,8 +7,10 @@
 // sorted by bone, then by target.
 //
 // Layout: the tracks' keys are pooled per clip. keyTimes holds every run of key times back to
-// back and keyValues every track's values; a track names its runs by index (animation_track.h).
-// Times(track) and Values(track) give a track's runs; AddTrack() appends a track with its own keys.
+// back and keyValues every float track's values; quantised tracks keep their 16-bit words in
+// keyWords and their ranges in keyRanges (key_quantisation.h). A track names its runs by index
+// (animation_track.h). Times(track) and Values(track) give a float track's runs, KeyValue() any
+// track's value, decoded; AddTrack() appends a float track with its own keys.
 
 #include <string>
 #include <vector>
@@ -26,7 +28,9 @@ struct AnimationData {
   std::vector<Keyframe> keyframes;
   std::vector<AnimationTrack> tracks;
   std::vector<float> keyTimes;       // pooled key time runs of all tracks
-  std::vector<glm::vec4> keyValues;  // pooled key values of all tracks
+  std::vector<glm::vec4> keyValues;  // pooled key values of the float tracks
+  std::vector<uint16_t> keyWords;    // pooled key words of the quantised tracks
+  std::vector<glm::vec4> keyRanges;  // pooled ranges of the quantised tracks
 
   // A track's runs; the track must be one of this clip's and its runs in range (the reader and
   // ValidateSkeleton check that).
@@ -39,12 +43,22 @@ struct AnimationData {
   }
   glm::vec4* Values(const AnimationTrack& track) { return keyValues.data() + track.firstValue; }
 
-  // True when the track's runs lie inside the pools.
-  bool RunsInRange(const AnimationTrack& track) const {
-    return uint64_t(track.firstTime) + track.keyCount <= keyTimes.size() &&
-           uint64_t(track.firstValue) + track.ValueCount() <= keyValues.size();
+  const uint16_t* Words(const AnimationTrack& track) const {
+    return keyWords.data() + track.firstValue;
   }
+  const glm::vec4* Ranges(const AnimationTrack& track) const {
+    return keyRanges.data() + track.firstRange;
+  }
+
+  // True when the track's runs lie inside the pools.
+  bool RunsInRange(const AnimationTrack& track) const;
 };
+
+// Value `index` of the track (0 to ValueCount() - 1, ValuesPerKey() per key), decoded when the
+// track is quantised. For code off the sampling path: the sampler keeps decoded keys of its own.
+glm::vec4 KeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index);
+// All of the track's values, decoded (allocates; for offline code and tests).
+std::vector<glm::vec4> TrackValues(const AnimationData& clip, const AnimationTrack& track);
 
 // Appends a track whose keys are `times` (keyCount of them) and `values` (ValuesPerKey() per key),
 // copying both into the clip's pools; returns the new track. Offline and test code use it to build

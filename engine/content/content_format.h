@@ -17,10 +17,11 @@
 // before anything is decoded.
 //
 // The animation section stores, per clip, the distinct key time arrays once, then each track with
-// the index of its time array and its values: 4 floats per rotation value, 3 per translation or
-// scale value (read back with w = 0). The chapter's keyframe list is not stored: the reader derives
-// it from the tracks (keyframe_list.h). Fixed-size records match the in-memory structs on
-// little-endian hosts, so readers copy them in bulk and then validate every field.
+// the index of its time array, its key encoding and its values: quantised, the track's ranges
+// (floats) then its 16-bit words (key_quantisation.h); as floats, 4 per rotation value and 3 per
+// translation or scale value (read back with w = 0). The chapter's keyframe list is not stored: the
+// reader derives it from the tracks (keyframe_list.h). Fixed-size records match the in-memory
+// structs on little-endian hosts, so readers copy them in bulk and then validate every field.
 
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +34,8 @@ constexpr uint32_t FourCC(char a, char b, char c, char d) {
 }
 
 constexpr uint32_t kMagic = FourCC('W', 'K', 'C', 'F');
-constexpr uint16_t kFormatVersion = 2;       // 2: textures hold their PNG/JPEG file
+constexpr uint16_t kFormatVersion =
+    3;  // 2: textures hold their PNG/JPEG file; 3: quantised mesh and clip keys
 constexpr uint16_t kByteOrderMark = 0xFEFF;  // reads back as 0xFFFE if the byte order is wrong
 constexpr size_t kHeaderSize = 16;
 constexpr size_t kSectionHeaderSize = 16;
@@ -56,7 +58,7 @@ constexpr uint32_t kJpegEncoding = FourCC('J', 'P', 'E', 'G');
 constexpr uint32_t kSkeletonSection = FourCC('S', 'K', 'E', 'L');  // AnimatedModelData bones
 constexpr uint16_t kSkeletonVersion = 1;
 constexpr uint32_t kAnimationSection = FourCC('A', 'N', 'I', 'M');  // AnimationData clips
-constexpr uint16_t kAnimationVersion = 2;                           // 2: no keyframe records
+constexpr uint16_t kAnimationVersion = 3;  // 2: no keyframe records; 3: quantised tracks
 // Optional: where the content came from (the importer's name). Older files lack it; old readers
 // skip it as an unknown tag.
 constexpr uint32_t kSourceSection = FourCC('S', 'R', 'C', 'E');

@@ -51,7 +51,7 @@ BoneTransform PoseAt(const AnimationData& clip, size_t first, size_t last,
     if (after == 0 || after == track.keyCount || times[after - 1] == time) {
       // Before the first key or from the last on the track holds its end key, as SampleTrack
       // clamps; at one of its own key times it is that key.
-      v = HeldKey(track, clip.Values(track), after == 0 ? 0 : after - 1);
+      v = HeldKey(clip, track, after == 0 ? 0 : after - 1);
     } else {
       v = SampleSegment(clip, track, after - 1, time);
     }

@@ -133,9 +133,13 @@ inline glm::vec4 HeldKey(const AnimationTrack& track, const glm::vec4* values, u
   return track.target == TrackTarget::kRotation ? NormalizedQuat(v) : v;
 }
 
+// The same for any track of `clip`, decoding a quantised one's key.
+glm::vec4 HeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key);
+
 // `track`'s value at `time` in the segment from key `key`: times[key] <= time < times[key + 1].
 // At the key's own time, and for Step, the held key; otherwise EvaluateSegment, with the fraction
-// computed as TrackSampler computes it. Rotations come back unit.
+// computed as TrackSampler computes it. Rotations come back unit. A quantised track's keys are
+// decoded as the sampler decodes them.
 glm::vec4 SampleSegment(const AnimationData& clip, const AnimationTrack& track, uint32_t key,
                         float time);
 

@@ -6,7 +6,8 @@
 // linear keys each (10 s at 30 keys per second), and the matching keyframe list for the reference.
 // Each iteration is one 60 Hz Update of a looping clip. When the content pipeline is built and the
 // shared test assets are present, the same runs on robot.glb (44 bones, Robot_Walking), compiled
-// with the default key reduction and, for comparison, with every key.
+// with the default key reduction and, for comparison, with every key, then written and read back
+// as the runtime loads it (its keys quantised where the writer chose to).
 
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,8 @@
 #include "engine/animation/animated_model.h"
 #include "engine/animation/pose.h"
 #if __has_include("tools/pipeline/pipeline.h")
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/model_writer.h"
 #include "tools/pipeline/pipeline.h"
 #define WALKER_BENCH_HAS_PIPELINE 1
 #endif
@@ -156,8 +159,11 @@ std::shared_ptr<const engine::ModelData> CompileRobot(float keyTolerance) {
   if (!std::filesystem::exists(path)) return nullptr;
   pipeline::CompileOptions options;
   options.keyTolerance = keyTolerance;
+  // Written and read back, so the clips are what the runtime loads (quantised keys).
+  const std::vector<uint8_t> bytes =
+      pipeline::WriteModel(pipeline::CompileModel(path.string(), nullptr, options));
   return std::make_shared<const engine::ModelData>(
-      pipeline::CompileModel(path.string(), nullptr, options));
+      engine::ReadModel(bytes.data(), bytes.size(), "robot.model"));
 }
 
 const std::shared_ptr<const engine::ModelData>& Robot(bool reduced) {

@@ -67,10 +67,9 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   for (size_t t = 0; t < clip.tracks.size(); ++t) {
     const engine::AnimationData& from = clip.tracks[t].bone % 2 ? thin : clip;
     const engine::AnimationTrack& track = from.tracks[t];
-    engine::AddTrack(
-        mixed, track.bone, track.target, track.interpolation,
-        std::vector<float>(from.Times(track), from.Times(track) + track.KeyCount()),
-        std::vector<glm::vec4>(from.Values(track), from.Values(track) + track.ValueCount()));
+    engine::AddTrack(mixed, track.bone, track.target, track.interpolation,
+                     std::vector<float>(from.Times(track), from.Times(track) + track.KeyCount()),
+                     engine::TrackValues(from, track));
   }
   hero->skeleton.animations.push_back(mixed);
   engine::AnimatedModel other(nullptr);

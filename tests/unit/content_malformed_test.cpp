@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "content_test_model.h"
+#include "engine/content/animation_track.h"
 #include "engine/content/content_format.h"
+#include "engine/content/keyframe_list.h"
 #include "engine/content/model_reader.h"
 #include "tools/pipeline/model_writer.h"
 
@@ -246,16 +249,102 @@ TEST(ContentMalformed, TextureImagesAreChecked) {
 TEST(ContentMalformed, OlderFilesAreRefusedNamingBothVersions) {
   std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
   bytes[4] = 1;  // the format before textures kept their image files
-  EXPECT_EQ(ExpectError(bytes, "unsupported format version 1 (this build reads 2)"), 4u);
+  EXPECT_EQ(ExpectError(bytes, "unsupported format version 1 (this build reads 3)"), 4u);
+  bytes[4] = 2;  // the format before keys were quantised
+  EXPECT_EQ(ExpectError(bytes, "unsupported format version 2 (this build reads 3)"), 4u);
   bytes = pipeline::WriteModel(MakeSampleModel());
   const size_t textures = FindSection(bytes, cf::kTextureSection);
   bytes[textures - 12] = 1;
   EXPECT_EQ(ExpectError(bytes, "'TEXR' section version 1 (this build reads 2)"), textures);
-  // Version 1 animation sections also held the keyframe list; version 2 derives it.
+  // Version 1 animation sections also held the keyframe list; version 2 held float keys.
   bytes = pipeline::WriteModel(MakeSampleModel());
   const size_t animations = FindSection(bytes, cf::kAnimationSection);
   bytes[animations - 12] = 1;
-  EXPECT_EQ(ExpectError(bytes, "'ANIM' section version 1 (this build reads 2)"), animations);
+  EXPECT_EQ(ExpectError(bytes, "'ANIM' section version 1 (this build reads 3)"), animations);
+  bytes[animations - 12] = 2;
+  EXPECT_EQ(ExpectError(bytes, "'ANIM' section version 2 (this build reads 3)"), animations);
+}
+
+// The sample model with its first clip keyed 12 times (so the writer quantises it): one key time
+// run, a linear rotation about y (w the largest component throughout), and a cubic translation.
+engine::ModelData KeyedSampleModel() {
+  engine::ModelData m = MakeSampleModel();
+  engine::AnimationData& clip = m.skeleton.animations[0];
+  clip = engine::AnimationData();
+  clip.name = "wave";
+  clip.duration = 11.0f;
+  std::vector<float> times;
+  std::vector<glm::vec4> rotations, translations;
+  for (int k = 0; k < 12; ++k) {
+    times.push_back(float(k));
+    const float half = 0.01f * k;  // a small turn, so quantising it moves the mesh little
+    rotations.emplace_back(0.0f, std::sin(half), 0.0f, std::cos(half));
+    translations.emplace_back(0.1f * k, 0.0f, 0.0f, 0.0f);  // in-tangent
+    translations.emplace_back(0.1f * k, 2.0f, 0.05f * k, 0.0f);
+    translations.emplace_back(0.0f, 0.1f * k, 0.0f, 0.0f);  // out-tangent
+  }
+  engine::AddTrack(clip, 1, engine::TrackTarget::kRotation, engine::Interpolation::kLinear, times,
+                   rotations);
+  engine::AddTrack(clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline,
+                   times, translations);
+  engine::BuildKeyframes(clip, m.skeleton.bonesBindPose);
+  return m;
+}
+
+// KeyedSampleModel's animation section (key_quantisation.h): clip "wave", its key time run, then
+// the rotation track (record, 4 minima and 4 steps, 3 words per key) and the translation track.
+constexpr size_t kRotationTrackAt = 4 + 8 + 4 + 4 + (4 + 48) + 4;
+constexpr size_t kRotationRangeAt = kRotationTrackAt + 12;
+constexpr size_t kRotationWordsAt = kRotationRangeAt + 32;
+constexpr size_t kTranslationTrackAt = kRotationWordsAt + 12 * 3 * 2;
+
+TEST(ContentMalformed, QuantisedKeysAreChecked) {
+  const engine::ModelData keyed = KeyedSampleModel();
+  const std::vector<uint8_t> good = pipeline::WriteModel(keyed);
+  const size_t a = FindSection(good, cf::kAnimationSection);
+  ASSERT_EQ(good[a + kRotationTrackAt + 6], uint8_t(engine::KeyEncoding::kQuantised));
+  ASSERT_EQ(good[a + kTranslationTrackAt + 6], uint8_t(engine::KeyEncoding::kQuantised));
+  content_test::ExpectSameModel(keyed, Read(good));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto putF32 = [](std::vector<uint8_t>& bytes, size_t at, float v) {
+    uint32_t bits;
+    std::memcpy(&bits, &v, 4);
+    PutU32(bytes, at, bits);
+  };
+  std::vector<uint8_t> bytes = good;
+  bytes[a + kRotationTrackAt + 6] = 2;
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "unknown track key encoding"), a + kRotationTrackAt + 6);
+  // Ranges that are not finite, step backwards, or let a rotation component leave [-1, 1].
+  for (size_t at : {kRotationRangeAt, kRotationRangeAt + 20, kTranslationTrackAt + 12 + 12}) {
+    bytes = good;
+    putF32(bytes, a + at, nan);
+    Reseal(bytes);
+    EXPECT_EQ(ExpectError(bytes, "is not finite"),
+              a + (at < kTranslationTrackAt ? kRotationRangeAt : kTranslationTrackAt + 12))
+        << at;
+  }
+  bytes = good;
+  putF32(bytes, a + kRotationRangeAt + 16, -1e-3f);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "negative step"), a + kRotationRangeAt);
+  bytes = good;
+  putF32(bytes, a + kRotationRangeAt + 4, -2.0f);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "outside [-1, 1]"), a + kRotationRangeAt);
+  // Key 0, (0, 0, 0, 1), made to drop x and keep w at 0.9: x, rebuilt, is smaller than w.
+  bytes = good;
+  putF32(bytes, a + kRotationRangeAt + 12, 0.9f);  // w's minimum
+  putF32(bytes, a + kRotationRangeAt + 28, 0.0f);  // w's step
+  const size_t indexWord = a + kRotationWordsAt + 4;
+  bytes[indexWord + 1] &= uint8_t(~0x60);  // bits 45-46: the dropped component's index
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "bad smallest-three index"), a + kRotationWordsAt);
+  // Every truncation of a quantised section is refused too.
+  for (size_t cut = a + kRotationTrackAt; cut < a + kTranslationTrackAt + 40; cut += 7) {
+    bytes.assign(good.begin(), good.begin() + long(cut));
+    EXPECT_THROW(Read(bytes), engine::ContentError) << cut;
+  }
 }
 
 TEST(ContentMalformed, TrailingAndDuplicateSections) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -87,6 +88,22 @@ inline bool SameTransform(const engine::BoneTransform& a, const engine::BoneTran
   return a.translation == b.translation && a.rotation == b.rotation && a.scale == b.scale;
 }
 
+// True when the two transforms differ by no more than a quantised key's error (key_quantisation.h)
+// per component, relative to the component's size.
+inline bool NearTransform(const engine::BoneTransform& a, const engine::BoneTransform& b,
+                          float tolerance = 1e-4f) {
+  auto near = [&](float x, float y) {
+    return std::fabs(x - y) <= tolerance * (1.0f + std::fabs(x));
+  };
+  for (int c = 0; c < 3; ++c) {
+    if (!near(a.translation[c], b.translation[c]) || !near(a.scale[c], b.scale[c])) return false;
+  }
+  for (int c = 0; c < 4; ++c)
+    if (!near(a.rotation[c], b.rotation[c])) return false;
+  return true;
+}
+
+// The same model, but for quantised key values, which match within their error.
 inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData& b) {
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   for (size_t i = 0; i < a.vertices.size(); ++i) {
@@ -148,7 +165,7 @@ inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData&
     for (size_t k = 0; k < x.keyframes.size(); ++k) {
       EXPECT_EQ(x.keyframes[k].time, y.keyframes[k].time);
       EXPECT_EQ(x.keyframes[k].bone, y.keyframes[k].bone);
-      EXPECT_TRUE(SameTransform(x.keyframes[k].transform, y.keyframes[k].transform));
+      EXPECT_TRUE(NearTransform(x.keyframes[k].transform, y.keyframes[k].transform)) << k;
     }
     ASSERT_EQ(x.tracks.size(), y.tracks.size());
     for (size_t k = 0; k < x.tracks.size(); ++k) {
@@ -159,8 +176,13 @@ inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData&
       ASSERT_TRUE(x.RunsInRange(x.tracks[k]) && y.RunsInRange(y.tracks[k]));
       for (size_t i = 0; i < x.tracks[k].KeyCount(); ++i)
         EXPECT_EQ(x.Times(x.tracks[k])[i], y.Times(y.tracks[k])[i]);
-      for (size_t i = 0; i < x.tracks[k].ValueCount(); ++i)
-        EXPECT_EQ(x.Values(x.tracks[k])[i], y.Values(y.tracks[k])[i]);
+      for (size_t i = 0; i < x.tracks[k].ValueCount(); ++i) {
+        const glm::vec4 a = engine::KeyValue(x, x.tracks[k], i);
+        const glm::vec4 b = engine::KeyValue(y, y.tracks[k], i);
+        for (int c = 0; c < 4; ++c)
+          EXPECT_NEAR(a[c], b[c], 1e-4f * (1.0f + std::fabs(a[c])))
+              << "track " << k << " value " << i;
+      }
     }
   }
 }

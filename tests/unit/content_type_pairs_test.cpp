@@ -17,22 +17,26 @@
 
 namespace {
 
-// Per pair: what its writer takes from a model (Of), and the model with that part removed.
+// Per pair: what its writer takes from a model (Of), what its reader fills (Into), and the model
+// with that part removed.
 template <typename Writer>
 struct Part;
 template <>
 struct Part<pipeline::TextureWriter> {
   static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static auto& Into(engine::ModelData& model) { return Of(model); }
   static void Remove(engine::ModelData& model) { model.textures.clear(); }
 };
 template <>
 struct Part<pipeline::MaterialWriter> {
   static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static auto& Into(engine::ModelData& model) { return Of(model); }
   static void Remove(engine::ModelData& model) { model.materials.clear(); }
 };
 template <>
 struct Part<pipeline::SkeletonWriter> {
   static engine::AnimatedModelData& Of(engine::ModelData& model) { return model.skeleton; }
+  static auto& Into(engine::ModelData& model) { return Of(model); }
   static void Remove(engine::ModelData& model) {
     std::vector<engine::AnimationData> clips = std::move(model.skeleton.animations);
     model.skeleton = {};
@@ -42,6 +46,7 @@ struct Part<pipeline::SkeletonWriter> {
 template <>
 struct Part<pipeline::MeshWriter> {
   static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static auto& Into(engine::ModelData& model) { return Of(model); }
   static void Remove(engine::ModelData& model) {
     model.vertices.clear();
     model.indices.clear();
@@ -52,7 +57,8 @@ struct Part<pipeline::MeshWriter> {
 };
 template <>
 struct Part<pipeline::AnimationWriter> {
-  static engine::AnimatedModelData& Of(engine::ModelData& model) { return model.skeleton; }
+  static engine::ModelData& Of(engine::ModelData& model) { return model; }
+  static engine::AnimatedModelData& Into(engine::ModelData& model) { return model.skeleton; }
   static void Remove(engine::ModelData& model) { model.skeleton.animations.clear(); }
 };
 
@@ -77,7 +83,7 @@ TYPED_TEST(ContentTypePair, ReaderTurnsWriterBytesBackIntoTheSameSection) {
   Part<Writer>::Remove(back);
   const std::string file = "pair.model";
   engine::ByteReader in(first.Bytes().data(), first.Size(), file);
-  Writer::RuntimeReader::Read(in, Part<Writer>::Of(back));
+  Writer::RuntimeReader::Read(in, Part<Writer>::Into(back));
   EXPECT_EQ(in.Remaining(), 0u);
 
   pipeline::ByteWriter second;

@@ -183,7 +183,7 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
     for (size_t k = 0; k < a.size(); ++k) {
       ASSERT_EQ(a[k].time, b[k].time) << k;
       ASSERT_EQ(a[k].bone, b[k].bone) << k;
-      ASSERT_TRUE(content_test::SameTransform(a[k].transform, b[k].transform)) << k;
+      ASSERT_TRUE(content_test::NearTransform(a[k].transform, b[k].transform)) << k;
     }
   }
 }

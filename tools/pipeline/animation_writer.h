@@ -4,7 +4,9 @@
 // the layout. The writer names its reader (RuntimeReader), as the chapter's ContentTypeWriter names
 // its ContentTypeReader, and the section is written under that reader's tag and version.
 //
-// Tracks that share their key times share one stored run.
+// Tracks that share their key times share one stored run. Each track's keys are quantised
+// (key_quantiser.h) where that keeps the pose within budget and is smaller, else kept as floats;
+// the budget needs the model's size and each bone's reach, so the writer takes the whole model.
 
 #include "engine/content/animation_reader.h"
 #include "engine/content/model_data.h"
@@ -14,7 +16,7 @@ namespace pipeline {
 
 struct AnimationWriter {
   using RuntimeReader = engine::AnimationReader;
-  static void Write(ByteWriter& out, const engine::AnimatedModelData& skeleton);
+  static void Write(ByteWriter& out, const engine::ModelData& model);
 };
 
 }  // namespace pipeline

@@ -149,7 +149,7 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
   const size_t bones = skeleton.BoneCount();
   bool valid = !original.tracks.empty() && original.duration >= 0.0f;
   for (const AnimationTrack& track : original.tracks)
-    valid = valid && track.bone < bones && original.RunsInRange(track);
+    valid = valid && track.bone < bones && !track.Quantised() && original.RunsInRange(track);
   if (!valid) return original;  // nothing to thin, or ValidateSkeleton's to report
   const double grid = std::ceil(double(original.duration) * kSampleRate) + 1.0;
   if ((grid + double(original.keyTimes.size())) * double(bones) > kMaxCheckedBoneSamples)
@@ -224,6 +224,11 @@ float ModelSize(const engine::ModelData& model) {
 std::vector<float> BoneReach(const engine::ModelData& model) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const size_t bones = skeleton.BoneCount();
+  // A hierarchy that is not a forest (which the readers refuse) cannot be walked up: every bone
+  // then reaches the whole model.
+  if (skeleton.bonesParent.size() != bones || skeleton.bonesBindPose.size() != bones ||
+      !engine::ValidateHierarchy(skeleton.bonesParent.data(), bones).empty())
+    return std::vector<float>(bones, ModelSize(model));
   const std::vector<glm::mat4> absolute = BindAbsolute(skeleton);
   std::vector<float> reach(bones, kMinReachOfSize * ModelSize(model));
   auto carry = [&](size_t bone, const glm::vec3& point) {

@@ -39,7 +39,8 @@ struct KeyReductionCounts {
 // it has no vertices; at least a tiny positive number.
 float ModelSize(const engine::ModelData& model);
 
-// Per bone, the farthest bind-pose joint or skinned vertex of its subtree, in model units.
+// Per bone, the farthest bind-pose joint or skinned vertex of its subtree, in model units (the
+// model's size for every bone when the hierarchy is not valid).
 std::vector<float> BoneReach(const engine::ModelData& model);
 
 // Thins every clip of `model` with a model-space tolerance of `tolerance` units (a tolerance of 0

@@ -63,7 +63,7 @@ std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
   WriteSection<MaterialWriter>(out, model);
   WriteSection<SkeletonWriter>(out, model.skeleton);
   WriteSection<MeshWriter>(out, model);
-  WriteSection<AnimationWriter>(out, model.skeleton);
+  WriteSection<AnimationWriter>(out, model);
   if (hasSource) WriteSection<SourceWriter>(out, model.importer);
   return out.Take();
 }

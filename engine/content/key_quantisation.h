@@ -1,0 +1,109 @@
+#pragma once
+// Key quantisation: a track's key values as 16-bit words within the track's own ranges, the form
+// compiled files and loaded clips keep; the sampler decodes a key when its cursor reaches it,
+// and nothing holds a float copy of the clip. The encoder is the pipeline's
+// (tools/pipeline/key_quantiser.h).
+//
+// Layout of a quantised track (KeyEncoding::kQuantised), per key in glTF order:
+//   Step and Linear:  value
+//   CubicSpline:      in-tangent, value, out-tangent
+// A rotation value is smallest-three in 3 words (48 bits, little-endian word order): bit 47 the
+// sign of the dropped component, bits 45-46 its index (the largest component), then the three
+// kept components in increasing component order, 15 bits each (bits 30-44, 15-29, 0-14). A kept
+// component is min + q * step with the track's per-component range, so a track that turns little
+// keeps fine steps; the dropped one is sqrt(1 - sum of the kept squared), with its sign.
+// Translation and scale values are 3 words, one per component, min + q * step. Tangents are not
+// unit quaternions, so they are plain words too: 4 for a rotation tangent, 3 for a translation or
+// scale tangent, with a range of their own shared by in- and out-tangents.
+// The track's ranges are vec4 pairs (min, step; w = 0 for translation and scale): the values'
+// pair, then for CubicSpline the tangents' pair.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "engine/content/animation_track.h"
+
+namespace engine {
+
+constexpr uint32_t kRotationQuantumMax = 0x7FFF;  // 15-bit kept components
+constexpr uint32_t kVectorQuantumMax = 0xFFFF;    // 16-bit components and tangents
+
+constexpr size_t kValueWords = 3;
+constexpr size_t TangentWords(TrackTarget target) {
+  return target == TrackTarget::kRotation ? 4 : 3;
+}
+constexpr size_t QuantisedWordsPerKey(TrackTarget target, Interpolation interpolation) {
+  return interpolation == Interpolation::kCubicSpline ? kValueWords + 2 * TangentWords(target)
+                                                      : kValueWords;
+}
+constexpr size_t QuantisedRangeCount(Interpolation interpolation) {
+  return interpolation == Interpolation::kCubicSpline ? 4 : 2;
+}
+// Components stored per range (rotation 4, translation and scale 3).
+constexpr size_t RangeComponents(TrackTarget target) {
+  return target == TrackTarget::kRotation ? 4 : 3;
+}
+
+// The kept components of a smallest-three rotation, per dropped index.
+constexpr uint8_t kKeptComponents[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+// The smallest-three layout's fields of one rotation value.
+struct SmallestThree {
+  uint32_t dropped;  // 0-3
+  bool negative;     // the dropped component's sign
+  uint32_t kept[3];  // 15-bit quanta
+};
+inline SmallestThree UnpackSmallestThree(const uint16_t* words) {
+  const uint64_t bits = uint64_t(words[0]) | uint64_t(words[1]) << 16 | uint64_t(words[2]) << 32;
+  return {uint32_t(bits >> 45) & 3u,
+          (bits >> 47) != 0,
+          {uint32_t(bits >> 30) & kRotationQuantumMax, uint32_t(bits >> 15) & kRotationQuantumMax,
+           uint32_t(bits) & kRotationQuantumMax}};
+}
+
+// One rotation value; `range` is the track's values pair (min, step). Branch-free: the three
+// quanta are spread over four lanes (the dropped lane 0), so each lane is min + q * step.
+inline glm::vec4 DecodeRotation(const uint16_t* words, const glm::vec4* range) {
+  const uint64_t bits = uint64_t(words[0]) | uint64_t(words[1]) << 16 | uint64_t(words[2]) << 32;
+  const uint32_t d = uint32_t(bits >> 45) & 3u;
+  const uint32_t k0 = uint32_t(bits >> 30) & kRotationQuantumMax;
+  const uint32_t k1 = uint32_t(bits >> 15) & kRotationQuantumMax;
+  const uint32_t k2 = uint32_t(bits) & kRotationQuantumMax;
+  const glm::vec4 q(float(d == 0 ? 0 : k0), float(d == 1 ? 0 : (d == 0 ? k0 : k1)),
+                    float(d == 2 ? 0 : (d <= 1 ? k1 : k2)), float(d == 3 ? 0 : k2));
+  const glm::vec4 lane(d == 0, d == 1, d == 2, d == 3);  // 1 in the dropped lane
+  const glm::vec4 kept = (range[0] + q * range[1]) * (1.0f - lane);
+  const float dropped = std::sqrt(std::fmax(1.0f - glm::dot(kept, kept), 0.0f));
+  return kept + lane * ((bits >> 47) != 0 ? -dropped : dropped);
+}
+
+// One value of `components` plain words (a translation, scale or tangent); w = 0 unless 4.
+inline glm::vec4 DecodeWords(const uint16_t* words, const glm::vec4* range, size_t components) {
+  glm::vec4 v(range[0].x + float(words[0]) * range[1].x, range[0].y + float(words[1]) * range[1].y,
+              range[0].z + float(words[2]) * range[1].z, 0.0f);
+  if (components == 4) v.w = range[0].w + float(words[3]) * range[1].w;
+  return v;
+}
+
+// Value `index` of a quantised track (the track's ValueCount() order); `words` and `ranges` are
+// the track's own.
+inline glm::vec4 DecodeQuantisedValue(const AnimationTrack& track, const uint16_t* words,
+                                      const glm::vec4* ranges, size_t index) {
+  if (track.interpolation != Interpolation::kCubicSpline) {
+    return track.target == TrackTarget::kRotation ? DecodeRotation(words + index * 3, ranges)
+                                                  : DecodeWords(words + index * 3, ranges, 3);
+  }
+  const size_t tangent = TangentWords(track.target);
+  const size_t slot = index % 3;
+  const uint16_t* key = words + (index / 3) * (kValueWords + 2 * tangent);
+  if (slot == 1) {
+    return track.target == TrackTarget::kRotation ? DecodeRotation(key + tangent, ranges)
+                                                  : DecodeWords(key + tangent, ranges, 3);
+  }
+  return DecodeWords(key + (slot == 0 ? 0 : tangent + kValueWords), ranges + 2, tangent);
+}
+
+}  // namespace engine

@@ -1,0 +1,175 @@
+// Quantised keys (key_quantisation.h): what a compiled file's quantised tracks decode to, and the
+// poses they give against the pipeline's float tracks. Every clip of every animated model in
+// ../shared/assets (skipped when the folder is absent) and the generated hero is compiled once,
+// written and read back; both clips are sampled at 30 Hz by the runtime's sampler, and every
+// joint and skinned vertex must stay within 5e-5 of the model's size of the float result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "engine/animation/cpu_skinning.h"
+#include "engine/animation/pose.h"
+#include "engine/animation/track_sampler.h"
+#include "engine/content/key_quantisation.h"
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/key_quantiser.h"
+#include "tools/pipeline/key_reduction.h"
+#include "tools/pipeline/model_writer.h"
+#include "tools/pipeline/pipeline.h"
+
+namespace {
+
+constexpr float kPoseTolerance = 5e-5f;  // of the model's size
+
+glm::vec4 Unit(glm::vec4 q) {
+  return q / glm::length(q);
+}
+
+TEST(QuantisedKeys, RotationsDecodeWithinAQuantumOfTheirRange) {
+  std::vector<glm::vec4> values;
+  for (int k = 0; k < 50; ++k) {
+    const float a = 0.07f * k;
+    // Every component takes a turn as the largest, with both signs.
+    values.push_back(Unit(glm::vec4(std::sin(a), -std::cos(1.3f * a), 0.3f * std::sin(2 * a),
+                                    std::cos(a) * (k % 2 ? -1.0f : 1.0f))));
+  }
+  const pipeline::QuantisedTrack q = pipeline::QuantiseTrack(
+      engine::TrackTarget::kRotation, engine::Interpolation::kLinear, values.data(), values.size());
+  ASSERT_EQ(q.words.size(), values.size() * 3);
+  ASSERT_EQ(q.ranges.size(), 2u);
+  engine::AnimationTrack track;
+  track.target = engine::TrackTarget::kRotation;
+  float worst = 0.0f;
+  for (size_t k = 0; k < values.size(); ++k) {
+    const glm::vec4 d = engine::DecodeQuantisedValue(track, q.words.data(), q.ranges.data(), k);
+    EXPECT_NEAR(glm::length(d), 1.0f, 1e-5f) << k;
+    for (int c = 0; c < 4; ++c) worst = std::max(worst, std::fabs(d[c] - values[k][c]));
+  }
+  EXPECT_LE(worst, 1e-4f);
+  EXPECT_EQ(worst, q.valueError);  // the error it reports is the error it has
+}
+
+TEST(QuantisedKeys, CubicTracksKeepTheirTangentsInTheirOwnRange) {
+  std::vector<glm::vec4> values;  // in-tangent, value, out-tangent per key
+  for (int k = 0; k < 20; ++k) {
+    values.emplace_back(40.0f * std::sin(0.3f * k), -25.0f, 3.0f, 0.0f);
+    values.emplace_back(0.01f * k, 2.0f + 0.001f * k, -1.0f, 0.0f);
+    values.emplace_back(-40.0f * std::cos(0.3f * k), 25.0f, 3.0f, 0.0f);
+  }
+  const pipeline::QuantisedTrack q = pipeline::QuantiseTrack(
+      engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline, values.data(), 20);
+  ASSERT_EQ(q.words.size(), 20u * 9);
+  ASSERT_EQ(q.ranges.size(), 4u);
+  EXPECT_LE(q.valueError, 0.2f / 65535);  // the values' own range, not the tangents'
+  EXPECT_LE(q.tangentError, 80.0f / 65535);
+  engine::AnimationTrack track;
+  track.interpolation = engine::Interpolation::kCubicSpline;
+  for (size_t v = 0; v < values.size(); ++v) {
+    const glm::vec4 d = engine::DecodeQuantisedValue(track, q.words.data(), q.ranges.data(), v);
+    EXPECT_NEAR(d.x, values[v].x, 1e-3f) << v;
+    EXPECT_NEAR(d.y, values[v].y, 1e-3f) << v;
+  }
+}
+
+TEST(QuantisedKeys, ValuesThatAreNotFiniteAreReportedAsUnquantisable) {
+  std::vector<glm::vec4> values = {glm::vec4(1.0f), glm::vec4(NAN, 0, 0, 0)};
+  const pipeline::QuantisedTrack q = pipeline::QuantiseTrack(
+      engine::TrackTarget::kScale, engine::Interpolation::kLinear, values.data(), values.size());
+  EXPECT_FALSE(q.valueError <= 1.0f);
+}
+
+// Joint origins and skinned vertices of the clip at `time`.
+struct Posed {
+  std::vector<glm::vec3> joints, vertices;
+};
+void Pose(const engine::ModelData& model, engine::TrackSampler& sampler, float time, Posed& out) {
+  const engine::AnimatedModelData& skeleton = model.skeleton;
+  const size_t bones = skeleton.BoneCount();
+  std::vector<engine::BoneTransform> pose(skeleton.bonesBindPose);
+  sampler.Sample(time, pose.data(), bones);
+  std::vector<glm::mat4> local(bones), absolute(bones), palette(bones);
+  engine::PoseToMatrices(pose.data(), nullptr, bones, local.data());
+  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), bones, glm::mat4(1.0f),
+                          absolute.data());
+  engine::ComputePalette(absolute.data(), skeleton.bonesInverseBindPose.data(), bones,
+                         palette.data());
+  out.joints.resize(bones);
+  for (size_t b = 0; b < bones; ++b) out.joints[b] = glm::vec3(absolute[b][3]);
+  out.vertices.resize(model.vertices.size());
+  engine::SkinVertices(model.vertices.data(), model.vertices.size(), palette.data(), bones,
+                       out.vertices.data(), nullptr);
+}
+
+// The largest distance, over every clip at 30 Hz, between the float and the quantised poses, as a
+// fraction of the model's size; also how many tracks the file quantised.
+struct Comparison {
+  float worst = 0.0f;
+  size_t quantised = 0, tracks = 0;
+};
+Comparison CompareClips(const engine::ModelData& floats, const engine::ModelData& quantised) {
+  Comparison result;
+  const float size = pipeline::ModelSize(floats);
+  EXPECT_EQ(floats.skeleton.animations.size(), quantised.skeleton.animations.size());
+  for (size_t c = 0; c < floats.skeleton.animations.size(); ++c) {
+    const engine::AnimationData& a = floats.skeleton.animations[c];
+    const engine::AnimationData& b = quantised.skeleton.animations[c];
+    for (const engine::AnimationTrack& track : b.tracks) result.quantised += track.Quantised();
+    result.tracks += b.tracks.size();
+    engine::TrackSampler sa, sb;
+    sa.Bind(&a);
+    sb.Bind(&b);
+    Posed pa, pb;
+    const int samples = int(std::floor(a.duration * 30.0f));
+    for (int s = 0; s <= samples; ++s) {
+      const float time = s / 30.0f;
+      Pose(floats, sa, time, pa);
+      Pose(quantised, sb, time, pb);
+      for (size_t j = 0; j < pa.joints.size(); ++j)
+        result.worst = std::max(result.worst, glm::length(pa.joints[j] - pb.joints[j]) / size);
+      for (size_t v = 0; v < pa.vertices.size(); ++v)
+        result.worst = std::max(result.worst, glm::length(pa.vertices[v] - pb.vertices[v]) / size);
+    }
+  }
+  return result;
+}
+
+// Returns how many tracks were quantised.
+size_t ExpectPosesKept(const std::filesystem::path& source, const char* label) {
+  const engine::ModelData floats = pipeline::CompileModel(source.string());
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(floats);
+  const engine::ModelData quantised = engine::ReadModel(bytes.data(), bytes.size(), label);
+  const Comparison c = CompareClips(floats, quantised);
+  std::printf("%s: %zu of %zu tracks quantised, worst pose error %.3g of the model's size\n", label,
+              c.quantised, c.tracks, c.worst);
+  EXPECT_LE(c.worst, kPoseTolerance) << label;
+  return c.quantised;
+}
+
+TEST(QuantisedKeys, SharedAssetPosesStayWithinTheirBudget) {
+  const std::filesystem::path assets(WALKER_SHARED_ASSETS);
+  if (!std::filesystem::is_directory(assets)) {
+    GTEST_SKIP() << "shared test assets not found at " << assets;
+  }
+  size_t quantised = 0;
+  for (const char* name : {"robot", "girl", "greenman", "rigged_figure"}) {
+    const std::filesystem::path source = assets / (std::string(name) + ".glb");
+    if (!std::filesystem::exists(source)) {
+      ADD_FAILURE() << source << " is missing from the shared assets";
+      continue;
+    }
+    quantised += ExpectPosesKept(source, name);
+  }
+  EXPECT_GT(quantised, 100u);  // else the comparison measured floats against floats
+}
+
+TEST(QuantisedKeys, HeroPosesStayWithinTheirBudget) {
+  const std::filesystem::path hero = std::filesystem::path(WALKER_CONTENT_DIR) / "src" / "hero.glb";
+  if (!std::filesystem::exists(hero)) {
+    GTEST_SKIP() << "the generated hero is not at " << hero;
+  }
+  EXPECT_GT(ExpectPosesKept(hero, "hero"), 0u);
+}
+
+}  // namespace
