@@ -23,10 +23,32 @@ check "$ASSETS/greenman.glb" --clip 2_move
 check "$ASSETS/girl.glb" --clip RunTrack
 check "$ASSETS/rigged_figure.glb"  # a single unnamed clip: --clip may be left out
 
-# A compiled file gives the same report as its source.
+# A compiled file gives the same report as its source, to its quantised keys' error: every number
+# within 5e-5 of the largest number in the report (about the model's size).
 "$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model
 "$BIN/contentc" pose greenman.model --clip 2_move --time 0 --time 0.37 --time 0.81 > compiled.json
-cmp -s compiled.json greenman.glb.json || fail "the compiled .model poses differently from its .glb"
+python3 - compiled.json greenman.glb.json <<'PY' || fail "the compiled .model poses differently from its .glb"
+import json, sys
+def numbers(node):
+    if isinstance(node, dict):
+        for key in sorted(node):
+            yield from numbers(node[key])
+    elif isinstance(node, list):
+        for item in node:
+            yield from numbers(item)
+    elif isinstance(node, (int, float)) and not isinstance(node, bool):
+        yield float(node)
+    else:
+        yield node
+a, b = (list(numbers(json.load(open(f)))) for f in sys.argv[1:3])
+if len(a) != len(b):
+    sys.exit("the reports differ in shape")
+scale = max([abs(x) for x in b if isinstance(x, float)] + [1.0])
+worst = max([abs(x - y) for x, y in zip(a, b) if isinstance(x, float)] + [0.0])
+if any(x != y for x, y in zip(a, b) if not isinstance(x, float)) or worst > 5e-5 * scale:
+    sys.exit("worst difference %.3g against a tolerance of %.3g" % (worst, 5e-5 * scale))
+print("compiled against source: worst difference %.3g (scale %.3g)" % (worst, scale))
+PY
 
 # Bad arguments fail with a message naming the problem.
 if "$BIN/contentc" pose "$ASSETS/robot.glb" --clip NoSuchClip --time 0 > /dev/null 2> err.txt; then
