@@ -7,21 +7,6 @@
 
 namespace engine {
 
-namespace {
-
-// Whether a part's index range and indices lie inside the model, so it can be simplified.
-bool PartInRange(const ModelData& model, const MeshPart& part) {
-  if (static_cast<size_t>(part.firstIndex) + part.indexCount > model.indices.size()) return false;
-  if (static_cast<size_t>(part.firstVertex) + part.vertexCount > model.vertices.size())
-    return false;
-  for (uint32_t i = 0; i < part.indexCount; ++i) {
-    if (model.indices[part.firstIndex + i] >= part.vertexCount) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool levelsOfDetail) {
   // The coarser levels' indices follow the model's own in one index buffer.
   std::vector<uint32_t> indices = model.indices;
@@ -31,8 +16,7 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool l
     levels.fill({part.firstIndex, part.indexCount});
     if (levelsOfDetail && PartInRange(model, part)) {
       for (int level = 1; level < kLodLevels; ++level) {
-        const std::vector<uint32_t> simplified =
-            SimplifyPart(model, part, kLodTriangleRatio[level], kLodKeepsBoneRegions[level]);
+        const std::vector<uint32_t> simplified = PartAtLod(model, part, level);
         levels[level] = {static_cast<uint32_t>(indices.size()),
                          static_cast<uint32_t>(simplified.size())};
         indices.insert(indices.end(), simplified.begin(), simplified.end());

@@ -1,7 +1,6 @@
 #include "engine/graphics/mesh_lod.h"
 
 #include <algorithm>
-#include <map>
 
 #include <meshoptimizer.h>
 
@@ -37,19 +36,28 @@ std::vector<int> TriangleRegions(const ModelData& model, const MeshPart& part) {
   return regions;
 }
 
+std::map<int, std::vector<uint32_t>> IndicesByRegion(const ModelData& model, const MeshPart& part) {
+  const std::vector<int> regions = TriangleRegions(model, part);
+  const uint32_t* partIndices = model.indices.data() + part.firstIndex;
+  std::map<int, std::vector<uint32_t>> regionIndices;
+  for (size_t t = 0; t < regions.size(); ++t) {
+    std::vector<uint32_t>& list = regionIndices[regions[t]];
+    list.insert(list.end(), partIndices + 3 * t, partIndices + 3 * t + 3);
+  }
+  return regionIndices;
+}
+
 std::vector<uint32_t> SimplifyPart(const ModelData& model, const MeshPart& part,
                                    float triangleRatio, bool boneRegions, float maxError) {
   const uint32_t* partIndices = model.indices.data() + part.firstIndex;
   if (triangleRatio >= 1.0f || part.indexCount < 3 || part.vertexCount == 0) {
     return std::vector<uint32_t>(partIndices, partIndices + part.indexCount);
   }
-  const std::vector<int> regions =
-      boneRegions ? TriangleRegions(model, part) : std::vector<int>(part.indexCount / 3, 0);
-  std::map<int, std::vector<uint32_t>> regionIndices;
-  for (size_t t = 0; t < regions.size(); ++t) {
-    std::vector<uint32_t>& list = regionIndices[regions[t]];
-    list.insert(list.end(), partIndices + 3 * t, partIndices + 3 * t + 3);
-  }
+  const std::map<int, std::vector<uint32_t>> regionIndices =
+      boneRegions
+          ? IndicesByRegion(model, part)
+          : std::map<int, std::vector<uint32_t>>{
+                {0, std::vector<uint32_t>(partIndices, partIndices + part.indexCount / 3 * 3)}};
   const float* positions = &model.vertices[part.firstVertex].position.x;
   std::vector<uint32_t> result, simplified;
   for (const auto& [region, indices] : regionIndices) {
@@ -65,6 +73,21 @@ std::vector<uint32_t> SimplifyPart(const ModelData& model, const MeshPart& part,
   // every cache miss.
   meshopt_optimizeVertexCache(result.data(), result.data(), result.size(), part.vertexCount);
   return result;
+}
+
+bool PartInRange(const ModelData& model, const MeshPart& part) {
+  if (static_cast<size_t>(part.firstIndex) + part.indexCount > model.indices.size()) return false;
+  if (static_cast<size_t>(part.firstVertex) + part.vertexCount > model.vertices.size())
+    return false;
+  for (uint32_t i = 0; i < part.indexCount; ++i) {
+    if (model.indices[part.firstIndex + i] >= part.vertexCount) return false;
+  }
+  return true;
+}
+
+std::vector<uint32_t> PartAtLod(const ModelData& model, const MeshPart& part, int level) {
+  level = level < 0 ? 0 : (level >= kLodLevels ? kLodLevels - 1 : level);
+  return SimplifyPart(model, part, kLodTriangleRatio[level], kLodKeepsBoneRegions[level]);
 }
 
 }  // namespace engine

@@ -11,6 +11,7 @@
 // vertex, like the part's indices.
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "engine/content/model_data.h"
@@ -34,5 +35,16 @@ std::vector<uint32_t> SimplifyPart(const ModelData& model, const MeshPart& part,
 
 // The dominant bone of each of the part's triangles, the regions SimplifyPart keeps apart.
 std::vector<int> TriangleRegions(const ModelData& model, const MeshPart& part);
+
+// The part's triangles (their indices) grouped by TriangleRegions, keyed by bone.
+std::map<int, std::vector<uint32_t>> IndicesByRegion(const ModelData& model, const MeshPart& part);
+
+// Whether the part's index and vertex ranges, and its indices, lie inside the model, so that it
+// can be simplified.
+bool PartInRange(const ModelData& model, const MeshPart& part);
+
+// The part's indices at `level` (0 to kLodLevels - 1): the authored ones at level 0, otherwise
+// SimplifyPart with that level's ratio and regions. The part must be in range.
+std::vector<uint32_t> PartAtLod(const ModelData& model, const MeshPart& part, int level);
 
 }  // namespace engine

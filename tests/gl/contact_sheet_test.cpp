@@ -1,12 +1,13 @@
 // Contact sheets of the project's hero: the sheet's size follows the cells, every cell holds a
 // drawn character, the label strip carries text, frames at different times differ, and the
-// teaching variants (skeleton, heatmap) change the picture.
+// teaching variants (skeleton, heatmap) and the levels of detail change the picture.
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 
 #include "engine/content/content_manager.h"
+#include "engine/graphics/mesh_lod.h"
 #include "tools/inspect/contact_sheet.h"
 
 namespace {
@@ -126,6 +127,37 @@ TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {
   EXPECT_GT(differing(plain, heatmap), 300);
 }
 
+// Levels of detail: every cell holds a character, level 2 (a few hundred triangles) is a
+// different picture from level 0, the regions' flat colours and edges differ from the textured
+// mesh, and each label names the level and the triangles it drew.
+TEST(ContactSheet, LevelsOfDetailAndRegionsChangeThePicture) {
+  Fixture f = Open();
+  inspect::ContactSheetRequest request;
+  request.model = f.hero;
+  request.cellWidth = request.cellHeight = kCell;
+  request.labels = false;
+  for (bool regions : {false, true}) {
+    for (int lod : {0, 2}) request.frames.push_back({"", 0.0f, lod, regions});
+  }
+  const engine::Image sheet = inspect::RenderContactSheet(*f.device, request);
+  ASSERT_EQ(sheet.width, 4 * kCell);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GT(ForegroundPixels(sheet, i * kCell, 0, kCell, kCell), 300)
+        << "cell " << i << " shows no character";
+  }
+  EXPECT_GT(CellDifference(sheet, 0, 1, 4), 50) << "level 2 looks like level 0";
+  EXPECT_GT(CellDifference(sheet, 2, 3, 4), 50) << "level 2's edges look like level 0's";
+  EXPECT_GT(CellDifference(sheet, 0, 2, 4), 300) << "the regions look like the textured mesh";
+
+  // The authored model draws the same as its level 0.
+  request.frames = {inspect::SheetFrame{}, inspect::SheetFrame{"", 0.0f, 0, false}};
+  const engine::Image same = inspect::RenderContactSheet(*f.device, request);
+  EXPECT_EQ(CellDifference(same, 0, 1, 2), 0);
+
+  request.frames = {inspect::SheetFrame{"", 0.0f, engine::kLodLevels, false}};
+  EXPECT_THROW(inspect::RenderContactSheet(*f.device, request), std::runtime_error);
+}
+
 TEST(ContactSheet, RejectsBadRequests) {
   Fixture f = Open();
   inspect::ContactSheetRequest request;
@@ -147,6 +179,7 @@ TEST(ContactSheet, FrameLabelsAndEvenTimes) {
   EXPECT_FLOAT_EQ(frames[3].time, 0.75f);
   EXPECT_EQ(inspect::FrameLabel(frames[1]), "walk  0.250 s");
   EXPECT_EQ(inspect::FrameLabel(inspect::SheetFrame{}), "bind pose");
+  EXPECT_EQ(inspect::FrameLabel(inspect::SheetFrame{"walk", 0.25f, 1, true}, 1800), "L1 1800 tris");
 }
 
 }  // namespace

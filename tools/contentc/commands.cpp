@@ -17,9 +17,10 @@ const std::vector<Command>& Commands() {
        &RunPose},
       {"contact-sheet",
        "FILE [--clip NAME] [--frames N | --time T ...] [--bind] [--skeleton] [--heatmap BONE] "
-       "[--view three-quarter|side|front] [--columns N] [--size WxH] [--no-labels] [--backend "
-       "egl|osmesa] -o OUT.png",
-       "render poses of a model headless into one PNG, each frame labelled with clip and time",
+       "[--lod] [--view three-quarter|side|front] [--columns N] [--size WxH] [--no-labels] "
+       "[--backend egl|osmesa] -o OUT.png",
+       "render poses of a model headless into one PNG, each frame labelled with clip and time; "
+       "--lod: each pose at every level of detail, textured, then as bone regions with edges",
        &RunContactSheet},
       {"plot",
        "FILE --clip NAME --bone NAME [--teach-keys N] [--axis x|y|z] [--size WxH] -o OUT.png",

@@ -1,7 +1,9 @@
 // contentc contact-sheet FILE [--clip NAME] [--frames N | --time T ...] [--bind] -o OUT.png:
 // poses of a model rendered headless into one labelled PNG (tools/inspect/contact_sheet.h).
 // FILE is a .gltf/.glb (compiled in memory) or a compiled .model. --skeleton draws the bones on
-// top, --heatmap BONE shades the mesh by that bone's weight, --view picks the camera direction.
+// top, --heatmap BONE shades the mesh by that bone's weight, --view picks the camera direction,
+// --lod shows each pose at every level of detail, textured and then as bone regions with their
+// triangles' edges.
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include "engine/content/content_error.h"
 #include "engine/content/model_reader.h"
 #include "engine/graphics/graphics_device.h"
+#include "engine/graphics/mesh_lod.h"
 #include "tools/contentc/commands.h"
 #include "tools/inspect/contact_sheet.h"
 #include "tools/pipeline/pipeline.h"
@@ -84,7 +87,7 @@ int RunContactSheet(const Args& args) {
   for (const Command& command : Commands())
     if (std::string(command.name) == "contact-sheet") self = &command;
   std::string file, output, clipName, heatmapBone;
-  bool clipGiven = false, bind = false;
+  bool clipGiven = false, bind = false, lod = false;
   int frameCount = 8;
   std::vector<float> times;
   inspect::ContactSheetRequest request;
@@ -123,6 +126,8 @@ int RunContactSheet(const Args& args) {
       output = args[++i];
     } else if (arg == "--bind") {
       bind = true;
+    } else if (arg == "--lod") {
+      lod = true;
     } else if (arg == "--skeleton") {
       request.picture.skeleton = true;
     } else if (arg == "--no-labels") {
@@ -157,6 +162,21 @@ int RunContactSheet(const Args& args) {
     }
     // Without a clip, a sheet of the bind pose alone.
     if (request.frames.empty()) request.frames.push_back({});
+    if (lod) {
+      // Each pose at every level, textured, then the same as regions with their edges.
+      std::vector<inspect::SheetFrame> levels;
+      for (const inspect::SheetFrame& frame : request.frames) {
+        for (int regions = 0; regions < 2; ++regions) {
+          for (int level = 0; level < engine::kLodLevels; ++level) {
+            inspect::SheetFrame cell = frame;
+            cell.lod = level;
+            cell.regions = regions == 1;
+            levels.push_back(cell);
+          }
+        }
+      }
+      request.frames = levels;
+    }
     if (!heatmapBone.empty()) {
       for (size_t b = 0; b < skeleton.BoneCount() && request.picture.heatmapBone < 0; ++b)
         if (skeleton.boneNames[b] == heatmapBone) request.picture.heatmapBone = static_cast<int>(b);

@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "engine/graphics/gl.h"
 #include "engine/graphics/heatmap_palette.h"
+#include "engine/graphics/mesh_lod.h"
 #include "engine/graphics/text_overlay.h"
+#include "tools/inspect/lod_views.h"
 
 namespace inspect {
 namespace {
@@ -27,7 +30,12 @@ std::vector<SheetFrame> EvenFrames(const engine::AnimationData& clip, int count)
   return frames;
 }
 
-std::string FrameLabel(const SheetFrame& frame) {
+std::string FrameLabel(const SheetFrame& frame, size_t triangles) {
+  char text[48];
+  if (frame.lod >= 0) {
+    std::snprintf(text, sizeof(text), "L%d %zu tris", frame.lod, triangles);
+    return text;
+  }
   if (frame.clip.empty()) return "bind pose";
   char time[32];
   std::snprintf(time, sizeof(time), "  %.3f s", frame.time);
@@ -54,10 +62,33 @@ engine::Image RenderContactSheet(engine::GraphicsDevice& device,
     throw std::runtime_error("contact sheet: the device does not match the cell size");
   }
 
-  PosedModelRenderer renderer(request.model);
-  engine::Bounds framing = renderer.Pose(request.frames[0].clip, request.frames[0].time);
+  // One renderer per kind of cell: the model as authored, or at a level of detail, and either
+  // textured or as regions. Every kind has the same vertices, so one framing fits all.
+  struct CellKind {
+    std::unique_ptr<PosedModelRenderer> renderer;
+    size_t triangles = 0;
+  };
+  std::vector<CellKind> kinds(2 * (engine::kLodLevels + 1));
+  auto kindOf = [&](const SheetFrame& frame) -> CellKind& {
+    if (frame.lod >= engine::kLodLevels) {
+      throw std::runtime_error("contact sheet: no level of detail " + std::to_string(frame.lod) +
+                               " (levels 0 to " + std::to_string(engine::kLodLevels - 1) + ")");
+    }
+    const int lod = frame.lod < 0 ? -1 : frame.lod;
+    CellKind& kind = kinds[2 * (lod + 1) + (frame.regions ? 1 : 0)];
+    if (!kind.renderer) {
+      std::shared_ptr<const engine::ModelData> model = request.model;
+      if (lod >= 0) model = std::make_shared<const engine::ModelData>(ModelAtLod(*model, lod));
+      kind.triangles = model->indices.size() / 3;
+      if (frame.regions) model = std::make_shared<const engine::ModelData>(RegionModel(*model));
+      kind.renderer = std::make_unique<PosedModelRenderer>(std::move(model));
+    }
+    return kind;
+  };
+  PosedModelRenderer& first = *kindOf(request.frames[0]).renderer;
+  engine::Bounds framing = first.Pose(request.frames[0].clip, request.frames[0].time);
   for (const SheetFrame& frame : request.frames)
-    framing = engine::Union(framing, renderer.Pose(frame.clip, frame.time));
+    framing = engine::Union(framing, first.Pose(frame.clip, frame.time));
 
   engine::Image sheet;
   sheet.width = columns * request.cellWidth;
@@ -74,9 +105,12 @@ engine::Image RenderContactSheet(engine::GraphicsDevice& device,
   engine::TextOverlay text(1024);
   for (int i = 0; i < count; ++i) {
     const SheetFrame& frame = request.frames[i];
-    renderer.Pose(frame.clip, frame.time);
+    CellKind& kind = kindOf(frame);
+    kind.renderer->Pose(frame.clip, frame.time);
     device.BeginFrame();
-    renderer.Draw(request.cellWidth, request.cellHeight, framing, request.picture);
+    PosePictureOptions picture = request.picture;
+    picture.wireframe = picture.wireframe || frame.regions;
+    kind.renderer->Draw(request.cellWidth, request.cellHeight, framing, picture);
     text.Clear();
     if (request.picture.heatmapBone >= 0) {
       // The colour key, in the cell's right margin.
@@ -86,7 +120,7 @@ engine::Image RenderContactSheet(engine::GraphicsDevice& device,
                             barHeight);
     }
     if (request.labels) {
-      const std::string label = FrameLabel(frame);
+      const std::string label = FrameLabel(frame, kind.triangles);
       text.Panel(0.0f, 0.0f, static_cast<float>(request.cellWidth), 7.0f * kLabelScale + 8.0f,
                  glm::vec4(0.0f, 0.0f, 0.0f, 0.6f));
       text.Print(5.0f, 5.0f, label.c_str(), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), kLabelScale);

@@ -52,7 +52,24 @@ void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& frami
   effect_.SetBonePaletteRows(RowsOf(character_.AffinePalette().data()), character_.BoneCount());
   effect_.SetDebugBone(options.heatmapBone);
   effect_.SetLights(lights, camera_.position);
+  if (options.wireframe) {
+    // The filled mesh goes a little back in depth so that its own edges pass the depth test and
+    // hidden ones do not.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+  }
   gpuModel_.Draw(effect_);
+  if (options.wireframe) {
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    // Edges lit by ambient light alone: about a third of each surface's own colour.
+    engine::SceneLights edgeLights;
+    edgeLights.ambient = glm::vec3(0.35f);
+    edgeLights.lights[0].color = edgeLights.lights[1].color = glm::vec3(0.0f);
+    effect_.SetLights(edgeLights, camera_.position);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    gpuModel_.Draw(effect_);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
 
   if (options.skeleton) {
     const engine::AnimatedModelData& skeleton = model_->skeleton;

@@ -6,7 +6,7 @@
 // samples a clip (or the bind pose) and returns the bounds of the skinned vertices, computed on the
 // CPU so that several poses can share one framing; Draw() clears the target, frames `framing` from
 // a fixed three-quarter view, draws the skinned mesh and, on request, the skeleton on top or the
-// weight heatmap of one bone instead of the lit colours.
+// weight heatmap of one bone instead of the lit colours, or its triangles' edges.
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,8 +24,9 @@
 namespace inspect {
 
 struct PosePictureOptions {
-  bool skeleton = false;  // bone lines and joint points over the mesh
-  int heatmapBone = -1;   // >= 0: shade by how much this bone moves each pixel
+  bool skeleton = false;   // bone lines and joint points over the mesh
+  int heatmapBone = -1;    // >= 0: shade by how much this bone moves each pixel
+  bool wireframe = false;  // the triangles' edges drawn over the mesh, in a darker shade of it
   glm::vec3 viewDirection{-0.45f, -0.25f, -1.0f};  // towards the model
   glm::vec4 background{0.16f, 0.18f, 0.22f, 1.0f};
 };
