@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "engine/graphics/mesh_lod.h"
@@ -42,6 +43,16 @@ std::set<uint32_t> RegionBorderVertices(const engine::ModelData& model,
   return border;
 }
 
+// The bone with the vertex's largest weight, by name.
+std::string DominantBone(const engine::ModelData& model, uint32_t vertex) {
+  const engine::SkinnedVertex& v = model.vertices[vertex];
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (v.weights[i] > v.weights[best]) best = i;
+  const size_t bone = v.joints[best];
+  return bone < model.skeleton.boneNames.size() ? model.skeleton.boneNames[bone] : "?";
+}
+
 TEST(MeshLod, LevelsShrinkStayInThePartAndKeepEveryRegionBorder) {
   int checked = 0;
   for (const char* name : {"robot.glb", "girl.glb", "greenman.glb"}) {
@@ -51,6 +62,7 @@ TEST(MeshLod, LevelsShrinkStayInThePartAndKeepEveryRegionBorder) {
     const engine::ModelData model = pipeline::CompileModel(path.string());
     size_t full = 0, coarse[engine::kLodLevels] = {}, borderVertices = 0, lostBorder = 0,
            lostPlain = 0;
+    std::map<std::string, int> lostByBone;  // level 1's lost border vertices, by dominant bone
     for (const engine::MeshPart& part : model.parts) {
       full += part.indexCount / 3;
       const std::set<uint32_t> border = RegionBorderVertices(model, part);
@@ -65,7 +77,11 @@ TEST(MeshLod, LevelsShrinkStayInThePartAndKeepEveryRegionBorder) {
         for (uint32_t index : lod) ASSERT_LT(index, part.vertexCount);
         if (!engine::kLodKeepsBoneRegions[level]) continue;
         const std::set<uint32_t> kept(lod.begin(), lod.end());
-        for (uint32_t vertex : border) lostBorder += !kept.count(vertex);
+        for (uint32_t vertex : border) {
+          if (kept.count(vertex)) continue;
+          ++lostBorder;
+          if (level == 1) ++lostByBone[DominantBone(model, part.firstVertex + vertex)];
+        }
         borderVertices += border.size();
         // The same level simplified as one region, the way meshoptimizer alone would do it.
         const std::vector<uint32_t> plain =
@@ -74,10 +90,14 @@ TEST(MeshLod, LevelsShrinkStayInThePartAndKeepEveryRegionBorder) {
         for (uint32_t vertex : border) lostPlain += !keptPlain.count(vertex);
       }
     }
+    std::string where;
+    for (const auto& [bone, count] : lostByBone)
+      where += (where.empty() ? "" : ", ") + bone + " " + std::to_string(count);
     std::printf(
         "%s: triangles %zu -> %zu -> %zu; region border vertices %zu, lost %zu "
-        "(%zu simplified as one region)\n",
-        name, full, coarse[1], coarse[2], borderVertices, lostBorder, lostPlain);
+        "(%zu simplified as one region); lost at level 1, by dominant bone: %s\n",
+        name, full, coarse[1], coarse[2], borderVertices, lostBorder, lostPlain,
+        where.empty() ? "none" : where.c_str());
     // A flat-shaded mesh (every face its own vertices, as robot.glb's) is all border: the
     // position-only simplifier can only keep it. Smooth meshes get coarser, and their regions'
     // borders mostly stay: only vertices where a region's border runs along a UV seam may slide

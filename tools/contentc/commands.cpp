@@ -17,7 +17,8 @@ const std::vector<Command>& Commands() {
        &RunPose},
       {"contact-sheet",
        "FILE [--clip NAME] [--frames N | --time T ...] [--bind] [--skeleton] [--heatmap BONE] "
-       "[--lod] [--view three-quarter|side|front] [--columns N] [--size WxH] [--no-labels] "
+       "[--lod] [--view three-quarter|side|front] [--zoom F] [--focus-height H] [--columns N] "
+       "[--size WxH] [--no-labels] "
        "[--backend egl|osmesa] -o OUT.png",
        "render poses of a model headless into one PNG, each frame labelled with clip and time; "
        "--lod: each pose at every level of detail, textured, then as bone regions with edges",

@@ -2,8 +2,9 @@
 // poses of a model rendered headless into one labelled PNG (tools/inspect/contact_sheet.h).
 // FILE is a .gltf/.glb (compiled in memory) or a compiled .model. --skeleton draws the bones on
 // top, --heatmap BONE shades the mesh by that bone's weight, --view picks the camera direction,
-// --lod shows each pose at every level of detail, textured and then as bone regions with their
-// triangles' edges.
+// --zoom F makes a close-up F times nearer, looking at --focus-height H (0: the model's feet, 1:
+// its top), --lod shows each pose at every level of detail, textured and then as bone regions with
+// their triangles' edges.
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -120,6 +121,14 @@ int RunContactSheet(const Args& args) {
     } else if (arg == "--view" && hasValue) {
       if (!ParseView(args[++i], &request.picture.viewDirection))
         return Error("--view: '" + args[i] + "' is not three-quarter, side or front");
+    } else if (arg == "--zoom" && hasValue) {
+      if (!ParseNumber(args[++i], &number) || number < 1.0 || number > 64.0)
+        return Error("--zoom: '" + args[i] + "' is not a number from 1 to 64");
+      request.picture.zoom = static_cast<float>(number);
+    } else if (arg == "--focus-height" && hasValue) {
+      if (!ParseNumber(args[++i], &number) || number < 0.0 || number > 1.0)
+        return Error("--focus-height: '" + args[i] + "' is not a number from 0 to 1");
+      request.picture.focus.y = static_cast<float>(number);
     } else if (arg == "--heatmap" && hasValue) {
       heatmapBone = args[++i];
     } else if (arg == "-o" && hasValue) {

@@ -1,5 +1,6 @@
 #include "tools/inspect/posed_model_renderer.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/animation/cpu_skinning.h"
@@ -34,6 +35,13 @@ void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& frami
   camera_.aspect = static_cast<float>(width) / static_cast<float>(height);
   engine::FrameBounds(framing, options.viewDirection, &camera_);
   const float radius = framing.Radius();
+  if (options.zoom > 1.0f) {
+    const glm::vec3 forward = glm::normalize(camera_.target - camera_.position);
+    const float distance = glm::length(camera_.target - camera_.position) / options.zoom;
+    camera_.target = framing.min + options.focus * (framing.max - framing.min);
+    camera_.position = camera_.target - forward * distance;
+    camera_.nearPlane = std::max(distance - 2.0f * radius, distance * 0.01f);
+  }
   engine::SceneLights lights;
   lights.ambient = glm::vec3(0.25f);
   lights.lights[0] = {framing.Center() + radius * glm::vec3(2.0f, 3.0f, 4.0f),
@@ -61,9 +69,9 @@ void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& frami
   gpuModel_.Draw(effect_);
   if (options.wireframe) {
     glDisable(GL_POLYGON_OFFSET_FILL);
-    // Edges lit by ambient light alone: about a third of each surface's own colour.
+    // Edges lit by ambient light alone: half of each surface's own colour.
     engine::SceneLights edgeLights;
-    edgeLights.ambient = glm::vec3(0.35f);
+    edgeLights.ambient = glm::vec3(0.5f);
     edgeLights.lights[0].color = edgeLights.lights[1].color = glm::vec3(0.0f);
     effect_.SetLights(edgeLights, camera_.position);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);

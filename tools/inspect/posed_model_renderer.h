@@ -5,8 +5,9 @@
 // It owns an AnimatedModel, the skinning effect, the model's GPU buffers and a DebugDraw. Pose()
 // samples a clip (or the bind pose) and returns the bounds of the skinned vertices, computed on the
 // CPU so that several poses can share one framing; Draw() clears the target, frames `framing` from
-// a fixed three-quarter view, draws the skinned mesh and, on request, the skeleton on top or the
-// weight heatmap of one bone instead of the lit colours, or its triangles' edges.
+// a fixed three-quarter view (or a close-up of part of it), draws the skinned mesh and, on request,
+// the skeleton on top or the weight heatmap of one bone instead of the lit colours, or its
+// triangles' edges.
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct PosePictureOptions {
   int heatmapBone = -1;    // >= 0: shade by how much this bone moves each pixel
   bool wireframe = false;  // the triangles' edges drawn over the mesh, in a darker shade of it
   glm::vec3 viewDirection{-0.45f, -0.25f, -1.0f};  // towards the model
+  // > 1: a close-up, the camera that many times closer, looking at `focus` (fractions of the
+  // framing box along each axis: 0.5, 0.75, 0.5 is the middle of its upper half).
+  float zoom = 1.0f;
+  glm::vec3 focus{0.5f};
   glm::vec4 background{0.16f, 0.18f, 0.22f, 1.0f};
 };
 
