@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # contentc contact-sheet: a labelled PNG of N frames of a clip, its size set by the cell size and
-# the column count, and clear errors for bad arguments. Skipped (77) without a headless GL.
+# the column count (with --lod, six cells a frame), and clear errors for bad arguments. Skipped (77) without a headless GL.
 set -u
 CONTENTC="$BIN/contentc"
 rm -rf "$WORK" && mkdir -p "$WORK"
@@ -26,6 +26,14 @@ grep -q "4 frames" "$WORK/out.txt" || fail "summary line: $(cat "$WORK/out.txt")
   --size 64x64 -o "$WORK/heat.png" >/dev/null || fail "source file sheet failed"
 [ "$(png_size "$WORK/heat.png")" = "64x64" ] || fail "bind-only sheet size"
 
+# Levels of detail: two frames, each at every level textured and then as regions -> 2 x 6 cells,
+# here wrapped into rows of three; a close-up camera is accepted.
+"$CONTENTC" contact-sheet "$WORK/three.model" --clip Bend --time 0 --time 0.5 --lod --columns 3 \
+  --zoom 2 --focus-height 0.7 --size 48x40 -o "$WORK/lod.png" >"$WORK/out.txt" ||
+  fail "level-of-detail sheet failed"
+[ "$(png_size "$WORK/lod.png")" = "144x160" ] || fail "lod sheet size: $(png_size "$WORK/lod.png")"
+grep -q "12 frames" "$WORK/out.txt" || fail "lod summary line: $(cat "$WORK/out.txt")"
+
 # Bad arguments: non-zero exit, a message naming the problem, no PNG left behind.
 check_error() {
   local want="$1"; shift
@@ -40,5 +48,7 @@ check_error "no clip 'Nope'" "$WORK/three.model" --clip Nope
 check_error "no bone 'Nope'" "$WORK/three.model" --heatmap Nope
 check_error "--frames" "$WORK/three.model" --clip Bend --frames 0
 check_error "--size" "$WORK/three.model" --size 10x10
+check_error "--zoom" "$WORK/three.model" --zoom 0.5
+check_error "--focus-height" "$WORK/three.model" --focus-height 2
 check_error "nothing.model" "$WORK/nothing.model"
 echo "ok"

@@ -158,6 +158,22 @@ TEST(ContactSheet, LevelsOfDetailAndRegionsChangeThePicture) {
   EXPECT_THROW(inspect::RenderContactSheet(*f.device, request), std::runtime_error);
 }
 
+// A close-up (zoom 3 at the chest's height) fills more of the cell than the whole figure does.
+TEST(ContactSheet, ACloseUpFillsMoreOfTheCell) {
+  Fixture f = Open();
+  inspect::ContactSheetRequest request;
+  request.model = f.hero;
+  request.cellWidth = request.cellHeight = kCell;
+  request.labels = false;
+  request.frames = {inspect::SheetFrame{}};
+  const engine::Image whole = inspect::RenderContactSheet(*f.device, request);
+  request.picture.zoom = 3.0f;
+  request.picture.focus.y = 0.75f;
+  const engine::Image closeUp = inspect::RenderContactSheet(*f.device, request);
+  EXPECT_GT(ForegroundPixels(closeUp, 0, 0, kCell, kCell),
+            2 * ForegroundPixels(whole, 0, 0, kCell, kCell));
+}
+
 TEST(ContactSheet, RejectsBadRequests) {
   Fixture f = Open();
   inspect::ContactSheetRequest request;
