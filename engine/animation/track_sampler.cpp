@@ -100,10 +100,7 @@ void TrackSampler::Bind(const AnimationData* clip) {
   decoded_.assign(clip ? clip->tracks.size() : 0, DecodedKeys{});
 }
 
-const glm::vec4* TrackSampler::DecodedPair(const AnimationTrack& track, size_t index,
-                                           uint32_t key) {
-  DecodedKeys& d = decoded_[index];
-  if (d.key == key) return d.value;
+void TrackSampler::DecodePair(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const {
   const uint16_t* words = clip_->Words(track);
   const glm::vec4* ranges = clip_->Ranges(track);
   auto decode = [&](uint32_t k) {
@@ -114,7 +111,6 @@ const glm::vec4* TrackSampler::DecodedPair(const AnimationTrack& track, size_t i
   d.value[0] = d.key != kNoKey && d.key + 1 == key ? d.value[1] : decode(key);
   d.value[1] = key + 1 < track.keyCount ? decode(key + 1) : d.value[0];
   d.key = key;
-  return d.value;
 }
 
 void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
@@ -153,7 +149,9 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     if (!track.Quantised()) {
       values = clip_->Values(track);
     } else if (!cubic) {
-      values = DecodedPair(track, i, key);
+      DecodedKeys& decoded = decoded_[i];
+      if (decoded.key != key) DecodePair(track, decoded, key);
+      values = decoded.value;
       at = 0;
     } else {
       SetChannel(pose[track.bone], track.target,

@@ -62,7 +62,8 @@ class TrackSampler {
     uint32_t key = kNoKey;
     glm::vec4 value[2];
   };
-  const glm::vec4* DecodedPair(const AnimationTrack& track, size_t index, uint32_t key);
+  // Decodes keys `key` and key + 1 of the quantised `track` into `d` (when its cursor moved).
+  void DecodePair(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
   const AnimationData* clip_ = nullptr;
   bool simd_ = SimdAvailable();

@@ -24,6 +24,11 @@
 
 #include <glm/glm.hpp>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define WALKER_KEY_QUANTISATION_SSE2 1
+#endif
+
 #include "engine/content/animation_track.h"
 
 namespace engine {
@@ -65,19 +70,48 @@ inline SmallestThree UnpackSmallestThree(const uint16_t* words) {
 }
 
 // One rotation value; `range` is the track's values pair (min, step). Branch-free: the three
-// quanta are spread over four lanes (the dropped lane 0), so each lane is min + q * step.
+// quanta are spread over four lanes round the dropped one (which gets 0), each lane becomes
+// min + q * step, and the dropped lane is rebuilt from the others' squares, summed pairwise. The
+// scalar form, for builds without SSE2, does the same operations in the same order.
 inline glm::vec4 DecodeRotation(const uint16_t* words, const glm::vec4* range) {
   const uint64_t bits = uint64_t(words[0]) | uint64_t(words[1]) << 16 | uint64_t(words[2]) << 32;
   const uint32_t d = uint32_t(bits >> 45) & 3u;
   const uint32_t k0 = uint32_t(bits >> 30) & kRotationQuantumMax;
   const uint32_t k1 = uint32_t(bits >> 15) & kRotationQuantumMax;
   const uint32_t k2 = uint32_t(bits) & kRotationQuantumMax;
-  const glm::vec4 q(float(d == 0 ? 0 : k0), float(d == 1 ? 0 : (d == 0 ? k0 : k1)),
-                    float(d == 2 ? 0 : (d <= 1 ? k1 : k2)), float(d == 3 ? 0 : k2));
-  const glm::vec4 lane(d == 0, d == 1, d == 2, d == 3);  // 1 in the dropped lane
-  const glm::vec4 kept = (range[0] + q * range[1]) * (1.0f - lane);
-  const float dropped = std::sqrt(std::fmax(1.0f - glm::dot(kept, kept), 0.0f));
-  return kept + lane * ((bits >> 47) != 0 ? -dropped : dropped);
+  const bool negative = (bits >> 47) != 0;
+#ifdef WALKER_KEY_QUANTISATION_SSE2
+  const __m128i kept = _mm_setr_epi32(int(k0), int(k1), int(k2), 0);
+  const __m128i shifted = _mm_slli_si128(kept, 4);  // 0, k0, k1, k2
+  const __m128i lanes = _mm_setr_epi32(0, 1, 2, 3);
+  const __m128i dropped = _mm_set1_epi32(int(d));
+  const __m128i q = _mm_or_si128(_mm_and_si128(_mm_cmpgt_epi32(dropped, lanes), kept),
+                                 _mm_and_si128(_mm_cmplt_epi32(dropped, lanes), shifted));
+  const __m128 isDropped = _mm_castsi128_ps(_mm_cmpeq_epi32(dropped, lanes));
+  const __m128 v = _mm_andnot_ps(
+      isDropped, _mm_add_ps(_mm_loadu_ps(&range[0].x),
+                            _mm_mul_ps(_mm_cvtepi32_ps(q), _mm_loadu_ps(&range[1].x))));
+  const __m128 squares = _mm_mul_ps(v, v);
+  const __m128 pairs =
+      _mm_add_ps(squares, _mm_shuffle_ps(squares, squares, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m128 sum = _mm_add_ps(pairs, _mm_shuffle_ps(pairs, pairs, _MM_SHUFFLE(1, 0, 3, 2)));
+  const __m128 rest = _mm_max_ps(_mm_sub_ps(_mm_set1_ps(1.0f), sum), _mm_setzero_ps());
+  const __m128 rebuilt = _mm_xor_ps(_mm_sqrt_ps(rest), _mm_set1_ps(negative ? -0.0f : 0.0f));
+  glm::vec4 out;
+  _mm_storeu_ps(&out.x, _mm_or_ps(v, _mm_and_ps(isDropped, rebuilt)));
+  return out;
+#else
+  const uint32_t spread[4] = {d == 0 ? 0 : k0, d == 1 ? 0 : (d == 0 ? k0 : k1),
+                              d == 2 ? 0 : (d <= 1 ? k1 : k2), d == 3 ? 0 : k2};
+  glm::vec4 v;
+  for (int c = 0; c < 4; ++c)
+    v[c] = uint32_t(c) == d ? 0.0f : range[0][c] + float(spread[c]) * range[1][c];
+  const float sum = (v.x * v.x + v.y * v.y) + (v.z * v.z + v.w * v.w);
+  const float rest = 1.0f - sum > 0.0f ? 1.0f - sum : 0.0f;
+  const float rebuilt = std::sqrt(rest);
+  v[int(d)] = negative ? -rebuilt : rebuilt;
+  return v;
+#endif
 }
 
 // One value of `components` plain words (a translation, scale or tangent); w = 0 unless 4.

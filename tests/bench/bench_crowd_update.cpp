@@ -7,8 +7,9 @@
 // BM_CrowdSpeedup reports the 2-thread speed-up from interleaved 1- and 2-thread updates, and
 // BM_WorkerWake how late a parked worker joins a job.
 //
-// robot.glb is compiled through the content pipeline from the shared test assets; without them
-// every benchmark is skipped with a message.
+// robot.glb is compiled through the content pipeline from the shared test assets, then written
+// and read back as the runtime loads it; without the assets every benchmark is skipped with a
+// message.
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +25,8 @@
 #include "engine/animation/crowd.h"
 #include "engine/animation/crowd_workers.h"
 #if __has_include("tools/pipeline/pipeline.h")
+#include "engine/content/model_reader.h"
+#include "tools/pipeline/model_writer.h"
 #include "tools/pipeline/pipeline.h"
 #define WALKER_BENCH_HAS_PIPELINE 1
 #endif
@@ -42,7 +45,10 @@ std::shared_ptr<const engine::ModelData> Robot(std::string* error) {
     if (!std::filesystem::exists(path)) {
       failure = "shared test asset missing: " + path;
     } else {
-      robot = std::make_shared<engine::ModelData>(pipeline::CompileModel(path));
+      // Written and read back, so the clips are what the runtime loads (quantised keys).
+      const std::vector<uint8_t> bytes = pipeline::WriteModel(pipeline::CompileModel(path));
+      robot = std::make_shared<engine::ModelData>(
+          engine::ReadModel(bytes.data(), bytes.size(), "robot.model"));
     }
   }
   *error = failure;
