@@ -31,7 +31,7 @@ Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
 size_t Crowd::Add(int clip, float time, float speed, const glm::mat4& world, bool loop) {
   const size_t index = instances_.size();
   instances_.emplace_back();
-  instances_.back().sampler.Reserve(rig_.MaxTracks());
+  instances_.back().sampler.Reserve(rig_.MaxTracks(), rig_.MaxDecodedSlots());
   palettes_.resize(palettes_.size() + boneCount_, AffineIdentity());
   worlds_.push_back(world);
   Play(index, clip, time, loop);

@@ -1,5 +1,7 @@
 #include "engine/animation/pose_rig.h"
 
+#include "engine/animation/track_sampler.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -25,8 +27,10 @@ PoseRig PoseRig::Build(const AnimatedModelData& skeleton, const std::string& who
     if (parent >= 0)
       rig.subtreeEnd_[parent] = std::max(rig.subtreeEnd_[parent], rig.subtreeEnd_[i]);
   }
-  for (const AnimationData& clip : skeleton.animations)
+  for (const AnimationData& clip : skeleton.animations) {
     rig.maxTracks_ = std::max(rig.maxTracks_, clip.tracks.size());
+    rig.maxDecodedSlots_ = std::max(rig.maxDecodedSlots_, TrackSampler::DecodedSlots(clip));
+  }
   return rig;
 }
 

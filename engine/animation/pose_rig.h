@@ -39,12 +39,15 @@ class PoseRig {
   const AffineTransform* InverseBind() const { return inverseBind_.data(); }
   const int* SubtreeEnds() const { return subtreeEnd_.data(); }
   size_t MaxTracks() const { return maxTracks_; }
+  // The most decoded-key slots any clip's sampler needs (TrackSampler::DecodedSlots).
+  size_t MaxDecodedSlots() const { return maxDecodedSlots_; }
 
  private:
   const AnimatedModelData* skeleton_ = nullptr;
   std::vector<AffineTransform> inverseBind_;
   std::vector<int> subtreeEnd_;
   size_t maxTracks_ = 0;
+  size_t maxDecodedSlots_ = 0;
 };
 
 // The pose job: pose = the rig's bind pose with every channel that clip `state.clip` animates

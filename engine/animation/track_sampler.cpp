@@ -97,7 +97,7 @@ uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) 
 void TrackSampler::Bind(const AnimationData* clip) {
   clip_ = clip;
   cursors_.assign(clip ? clip->tracks.size() : 0, 0u);
-  decoded_.assign(clip ? clip->tracks.size() : 0, DecodedKeys{});
+  decoded_.assign(clip ? DecodedSlots(*clip) : 0, DecodedKeys{});
 }
 
 void TrackSampler::DecodePair(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const {
@@ -149,7 +149,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     if (!track.Quantised()) {
       values = clip_->Values(track);
     } else if (!cubic) {
-      DecodedKeys& decoded = decoded_[i];
+      DecodedKeys& decoded = decoded_[track.firstRange / 2];
       if (decoded.key != key) DecodePair(track, decoded, key);
       values = decoded.value;
       at = 0;

@@ -17,8 +17,8 @@
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
 // O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
-// search, O(log keys). Per track too, the decoded keys of a quantised track's cursor. Bind()
-// sizes both (it may allocate); Sample() never allocates.
+// search, O(log keys). Per quantised track, in the slot its ranges' index names, the decoded keys
+// at its cursor. Bind() sizes both (it may allocate); Sample() never allocates.
 // One TrackSampler belongs to one playing clip of one character.
 
 #include <cstdint>
@@ -36,12 +36,15 @@ class TrackSampler {
   // unchanged.
   void Bind(const AnimationData* clip);
   const AnimationData* Clip() const { return clip_; }
-  // Sizes the cursor storage for clips of up to `tracks` tracks, so later Bind() calls do not
-  // allocate.
-  void Reserve(size_t tracks) {
+  // Sizes the cursor storage for clips of up to `tracks` tracks and `decodedSlots` decoded-key
+  // slots (DecodedSlots), so later Bind() calls do not allocate.
+  void Reserve(size_t tracks, size_t decodedSlots) {
     cursors_.reserve(tracks);
-    decoded_.reserve(tracks);
+    decoded_.reserve(decodedSlots);
   }
+  // How many decoded-key slots a sampler bound to `clip` keeps: one per pair of the quantised
+  // tracks' ranges (a Step or Linear track has one pair), so a clip of float tracks needs none.
+  static size_t DecodedSlots(const AnimationData& clip) { return clip.keyRanges.size() / 2; }
 
   // Overwrites the channels that the clip animates in `pose` (indexed by bone; `boneCount` long)
   // with their values at `time` seconds. Channels the clip does not animate are left untouched, so
