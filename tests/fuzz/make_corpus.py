@@ -6,14 +6,18 @@ then one file per malformed case the pipeline tests pin down (each a small edit 
 one), so the fuzzer starts next to every error path, and a textured variant with an embedded
 PNG. Model seeds (fuzz_model_reader), from .model files compiled by contentc: the valid file plus
 the container cases of the reader tests (truncations, bad magic, version, byte order, section
-count, checksum), and, from the textured one, the texture section's cases (wrong size, unknown
-encoding, damaged PNG).
-Usage: make_corpus.py SOURCE_DIR GLTF_OUT_DIR [MODEL_FILE MODEL_OUT_DIR [TEXTURED_MODEL_FILE]]
-where the model files are `contentc build` of GLTF_OUT_DIR/valid.gltf and textured.gltf.
+count, checksum), the quantised keys' cases when the model has quantised tracks (unknown key
+encoding, a range that is not finite, a negative step, a rotation range outside [-1, 1], a bad
+smallest-three index; valid.gltf's clip is too short to be quantised, so none today), and, from the
+textured one, the texture section's cases (wrong size, unknown encoding, damaged PNG).
+Usage: make_corpus.py SOURCE_DIR GLTF_OUT_DIR [MODEL_FILE MODEL_OUT_DIR [TEXTURED_MODEL_FILE
+[KEYED_MODEL_FILE]]] where the model files are `contentc build` of GLTF_OUT_DIR/valid.gltf,
+textured.gltf and keyed.gltf (whose clip has enough keys to be quantised).
 """
 import base64
 import copy
 import json
+import math
 import os
 import struct
 import sys
@@ -45,6 +49,38 @@ def tiny_png(width, height):
     header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
             chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def keyed(doc):
+    """Bend's rotation keyed 12 times and its translation made linear with 12 keys, in a second
+    buffer, so the compiled file quantises both tracks (short tracks stay floats)."""
+    keys = 12
+    times = [k / 10 for k in range(keys)]
+    rotations = []
+    translations = []
+    for k in range(keys):
+        half = 0.2 * math.sin(0.9 * k)  # a swing, so key reduction keeps the keys
+        rotations += [0.0, 0.0, math.sin(half), math.cos(half)]
+        translations += [0.05 * math.sin(k), 0.0, 0.003 * k * k]
+    blob = (struct.pack("<%df" % keys, *times) + struct.pack("<%df" % len(rotations), *rotations) +
+            struct.pack("<%df" % len(translations), *translations))
+    buffer = len(doc["buffers"])
+    doc["buffers"].append({"byteLength": len(blob), "uri": "data:application/octet-stream;base64," +
+                           base64.b64encode(blob).decode()})
+    view = len(doc["bufferViews"])
+    doc["bufferViews"] += [
+        {"buffer": buffer, "byteOffset": 0, "byteLength": 4 * keys},
+        {"buffer": buffer, "byteOffset": 4 * keys, "byteLength": 16 * keys},
+        {"buffer": buffer, "byteOffset": 20 * keys, "byteLength": 12 * keys}]
+    accessor = len(doc["accessors"])
+    doc["accessors"] += [
+        {"bufferView": view, "componentType": 5126, "count": keys, "type": "SCALAR",
+         "min": [times[0]], "max": [times[-1]]},
+        {"bufferView": view + 1, "componentType": 5126, "count": keys, "type": "VEC4"},
+        {"bufferView": view + 2, "componentType": 5126, "count": keys, "type": "VEC3"}]
+    rotation, translation = doc["animations"][0]["samplers"]
+    rotation.update(input=accessor, output=accessor + 1)
+    translation.update(input=accessor, output=accessor + 2, interpolation="LINEAR")
 
 
 def main():
@@ -84,6 +120,7 @@ def main():
         d.update(images=[{"name": "ramp", "uri": "data:image/png;base64," +
                           base64.b64encode(tiny_png(4, 2)).decode()}], textures=[{"source": 0}]),
         d["materials"][0]["pbrMetallicRoughness"].update(baseColorTexture={"index": 0})))
+    edit("keyed.gltf", keyed)
     edit("bad_sampler.gltf", lambda d: d["animations"][0]["channels"][0].update(sampler=9))
     edit("sparse.gltf", lambda d: d["accessors"][0].update(
         sparse={"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
@@ -141,6 +178,39 @@ def texture_seeds(model_path, out):
             f.write(data)
 
 
+def quantised_tracks(data):
+    """(record offset, target, interpolation, keys) of each quantised track in the ANIM section."""
+    at = data.index(b"ANIM") + 16
+    found = []
+    clips, = struct.unpack_from("<I", data, at)
+    at += 4
+    for _ in range(clips):
+        name_length, = struct.unpack_from("<I", data, at)
+        at += 4 + name_length + 4
+        runs, = struct.unpack_from("<I", data, at)
+        at += 4
+        run_keys = []
+        for _ in range(runs):
+            keys, = struct.unpack_from("<I", data, at)
+            run_keys.append(keys)
+            at += 4 + 4 * keys
+        tracks, = struct.unpack_from("<I", data, at)
+        at += 4
+        for _ in range(tracks):
+            _, target, interpolation, encoding, _, run = struct.unpack_from("<IBBBBI", data, at)
+            components = 4 if target == 1 else 3
+            cubic = interpolation == 2
+            keys = run_keys[run]
+            if encoding == 1:
+                found.append((at, target, interpolation, keys))
+                ranges = 2 * components * (2 if cubic else 1)
+                size = 4 * ranges + 2 * keys * (3 + (2 * components if cubic else 0))
+            else:
+                size = 4 * keys * (3 if cubic else 1) * components
+            at += 12 + size
+    return found
+
+
 def model_seeds(model_path, out):
     with open(model_path, "rb") as f:
         good = f.read()
@@ -167,9 +237,45 @@ def model_seeds(model_path, out):
             f.write(data)
 
 
+def key_seeds(model_path, out):
+    """The quantised keys' error cases, from a model whose clip has quantised tracks."""
+    with open(model_path, "rb") as f:
+        good = f.read()
+
+    def patched(at, data):
+        return good[:at] + data + good[at + len(data):]
+
+    seeds = {"keyed.model": good}
+    tracks = quantised_tracks(good)
+    rotations = [t for t in tracks if t[1] == 1 and t[2] != 2]
+    if tracks:
+        first = tracks[0][0]
+        seeds["keys_unknown_encoding.model"] = reseal(patched(first + 6, b"\x02"))
+        seeds["keys_nan_range.model"] = reseal(patched(first + 12, struct.pack("<f", float("nan"))))
+    if rotations:
+        ranges = rotations[0][0] + 12  # 4 minima, 4 steps, then 3 words per key
+        words = ranges + 32
+        seeds["keys_negative_step.model"] = reseal(patched(ranges + 16, struct.pack("<f", -1e-3)))
+        seeds["keys_rotation_range.model"] = reseal(patched(ranges, struct.pack("<f", -2.0)))
+        # Key 0 made to drop x while w is kept at 0.9 (its minimum, with no step): x, rebuilt, is
+        # then smaller than w, which the reader refuses as a bad smallest-three index.
+        word2, = struct.unpack_from("<H", good, words + 4)
+        bad = patched(ranges + 12, struct.pack("<f", 0.9))
+        bad = bad[:ranges + 28] + struct.pack("<f", 0.0) + bad[ranges + 32:]
+        bad = bad[:words + 4] + struct.pack("<H", word2 & ~0x6000) + bad[words + 6:]
+        seeds["keys_bad_index.model"] = reseal(bad)
+    if not rotations:
+        sys.exit("%s has no quantised rotation track" % model_path)
+    for name, data in seeds.items():
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data)
+
+
 if __name__ == "__main__":
     main()
     if len(sys.argv) > 4:
         model_seeds(sys.argv[3], sys.argv[4])
     if len(sys.argv) > 5:
         texture_seeds(sys.argv[5], sys.argv[4])
+    if len(sys.argv) > 6:
+        key_seeds(sys.argv[6], sys.argv[4])
