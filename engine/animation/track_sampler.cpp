@@ -100,16 +100,25 @@ void TrackSampler::Bind(const AnimationData* clip) {
   decoded_.assign(clip ? DecodedSlots(*clip) : 0, DecodedKeys{});
 }
 
-void TrackSampler::DecodePair(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const {
+void TrackSampler::DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const {
   const uint16_t* words = clip_->Words(track);
   const glm::vec4* ranges = clip_->Ranges(track);
+  const uint32_t last = track.keyCount - 1;
   auto decode = [&](uint32_t k) {
-    return track.target == TrackTarget::kRotation ? DecodeRotation(words + k * kValueWords, ranges)
-                                                  : DecodeWords(words + k * kValueWords, ranges, 3);
+    const uint16_t* at = words + size_t(k < last ? k : last) * kValueWords;
+    return track.target == TrackTarget::kRotation ? DecodeRotation(at, ranges)
+                                                  : DecodeWords(at, ranges, 3);
   };
-  // Playing forward, the next key is already decoded.
-  d.value[0] = d.key != kNoKey && d.key + 1 == key ? d.value[1] : decode(key);
-  d.value[1] = key + 1 < track.keyCount ? decode(key + 1) : d.value[0];
+  if (d.key != kNoKey && d.key + 1 == key) {
+    // Playing forward: the two keys needed now were decoded a move ago, and the key decoded now
+    // is only needed at the next move, so its work overlaps the samples in between.
+    d.value[0] = d.value[1];
+    d.value[1] = d.value[2];
+  } else {
+    d.value[0] = decode(key);
+    d.value[1] = decode(key + 1);
+  }
+  d.value[2] = decode(key + 2);
   d.key = key;
 }
 
@@ -150,7 +159,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       values = clip_->Values(track);
     } else if (!cubic) {
       DecodedKeys& decoded = decoded_[track.firstRange / 2];
-      if (decoded.key != key) DecodePair(track, decoded, key);
+      if (decoded.key != key) DecodeKeys(track, decoded, key);
       values = decoded.value;
       at = 0;
     } else {

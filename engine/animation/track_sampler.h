@@ -8,7 +8,8 @@
 // the glTF Hermite curve (tangents scaled by the key interval; rotations normalised afterwards).
 // Before the first key a track holds its first value, after the last key its last value.
 // Quantised tracks (key_quantisation.h) are decoded here: a Step or Linear track's two current keys
-// when its cursor moves (one, playing forward), kept per track until it moves again.
+// when its cursor moves, and the key after them ahead of time (so one decode per key playing
+// forward, off the path of the samples that need it), kept per track until it moves again.
 //
 // Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
 // queue for rotations and one for translations and scales; everything else is evaluated as it is
@@ -60,13 +61,13 @@ class TrackSampler {
 
  private:
   static constexpr uint32_t kNoKey = UINT32_MAX;
-  // A quantised track's keys `key` and key + 1 (or key again at the last key), decoded.
+  // A quantised track's keys `key`, key + 1 and key + 2 (the last key past the end), decoded.
   struct DecodedKeys {
     uint32_t key = kNoKey;
-    glm::vec4 value[2];
+    glm::vec4 value[3];
   };
-  // Decodes keys `key` and key + 1 of the quantised `track` into `d` (when its cursor moved).
-  void DecodePair(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
+  // Decodes keys `key` to key + 2 of the quantised `track` into `d` (when its cursor moved).
+  void DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
   const AnimationData* clip_ = nullptr;
   bool simd_ = SimdAvailable();
