@@ -91,6 +91,12 @@ std::vector<uint32_t> KeptKeys(const AnimationData& clip, const AnimationTrack& 
     }
     return kept;
   }
+  // A track that never leaves its first value by more than the budget holds that value: one key,
+  // which the sampler does not blend (a loop still closes, on the same value).
+  bool holds = true;
+  for (uint32_t k = 1; k < n && holds; ++k)
+    holds = KeyError(track.target, values[k], values[0], parentScale, reach) <= budget;
+  if (holds) return kept;
   for (uint32_t i = 1; i + 1 < n; ++i) {
     // Key i goes when the line from the last kept key to key i + 1 passes every key in between.
     const uint32_t a = kept.back(), b = i + 1;

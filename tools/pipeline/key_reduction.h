@@ -15,10 +15,11 @@
 // bone and of every bone above it are halved and the clip is thinned again from the original keys.
 //
 // Linear tracks are thinned; Step tracks keep every key where the held value changes; CubicSpline
-// tracks keep every key (thinning them would need their own curve refitted). The first and last
-// keys of a track always stay, so a looping clip still closes and cursors work as before. The work
-// is bounded: a dropped run is at most 256 keys, and a clip whose check would pose more than four
-// million bone samples (an hour-long clip, or a hostile file) keeps every key.
+// tracks keep every key (thinning them would need their own curve refitted). A Linear track whose
+// keys all stay within its budget of the first is kept as that one key. Otherwise the first and
+// last keys of a track always stay, so a looping clip still closes and cursors work as before. The
+// work is bounded: a dropped run is at most 256 keys, and a clip whose check would pose more than
+// four million bone samples (an hour-long clip, or a hostile file) keeps every key.
 
 #include <cstddef>
 #include <vector>
