@@ -16,6 +16,9 @@
 // one, otherwise PNG-encoded offline), with the size and encoding in front so that both are checked
 // before anything is decoded.
 //
+// The mesh section stores each vertex quantised (vertex_quantization.h) and, where that is smaller,
+// compressed with meshoptimizer's codecs; the reader expands them into SkinnedVertex floats.
+//
 // The animation section stores, per clip, the distinct key time arrays once, then each track with
 // the index of its time array and its values: 4 floats per rotation value, 3 per translation or
 // scale value (read back with w = 0). The chapter's keyframe list is not stored: the reader derives
@@ -33,7 +36,8 @@ constexpr uint32_t FourCC(char a, char b, char c, char d) {
 }
 
 constexpr uint32_t kMagic = FourCC('W', 'K', 'C', 'F');
-constexpr uint16_t kFormatVersion = 2;       // 2: textures hold their PNG/JPEG file
+// 2: textures hold their PNG/JPEG file; 3: quantised mesh and clip keys
+constexpr uint16_t kFormatVersion = 3;
 constexpr uint16_t kByteOrderMark = 0xFEFF;  // reads back as 0xFFFE if the byte order is wrong
 constexpr size_t kHeaderSize = 16;
 constexpr size_t kSectionHeaderSize = 16;
@@ -45,7 +49,13 @@ constexpr uint16_t kModelTypeVersion = 1;
 
 // Section tags and versions, one per type writer/reader pair.
 constexpr uint32_t kMeshSection = FourCC('M', 'E', 'S', 'H');  // vertices, indices, parts, meshes
-constexpr uint16_t kMeshVersion = 1;
+constexpr uint16_t kMeshVersion = 2;  // 2: quantised vertices (vertex_quantization.h)
+// How the mesh section (v2) stores its vertex records and its indices.
+constexpr uint8_t kRawVertices = 0;
+constexpr uint8_t kMeshoptVertices = 1;  // meshoptimizer's vertex codec over the raw records
+constexpr uint8_t kIndices16 = 0;
+constexpr uint8_t kIndices32 = 1;
+constexpr uint8_t kMeshoptIndices = 2;  // meshoptimizer's index codec (triangle lists)
 constexpr uint32_t kMaterialSection = FourCC('M', 'A', 'T', 'L');
 constexpr uint16_t kMaterialVersion = 1;
 constexpr uint32_t kTextureSection = FourCC('T', 'E', 'X', 'R');
@@ -79,7 +89,6 @@ constexpr uint32_t kMaxKeysPerTrack = 1u << 22;
 constexpr uint32_t kMaxKeyframesPerClip = 1u << 24;
 
 // Fixed record sizes in bytes, as written.
-constexpr size_t kVertexRecordSize = 56;  // 3f position, 3f normal, 2f uv, 4 u16 joints, 4f weights
-constexpr size_t kPartRecordSize = 20;    // 5 u32
+constexpr size_t kPartRecordSize = 24;  // 5 u32 and the count of extra index sets
 
 }  // namespace engine::content_format

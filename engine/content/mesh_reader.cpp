@@ -1,68 +1,190 @@
 #include "engine/content/mesh_reader.h"
 
-#include <cstring>
+#include <meshoptimizer.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "engine/content/vertex_quantization.h"
 
 namespace engine {
 
 namespace cf = content_format;
+namespace vq = vertex_quantization;
+
+namespace {
+
+// meshoptimizer's codecs cannot shrink data past these ratios (the vertex codec spends at least 2
+// bits per byte column per 16 vertices, the index codec a byte per triangle); a shorter stream
+// claiming more is refused before anything is allocated.
+constexpr uint64_t kMaxVertexCodecRatio = 64;
+constexpr uint64_t kMinIndexCodecBytesPerTriangle = 1;
+
+void ExpectZero(ByteReader& in, const char* what) {
+  const uint64_t at = in.Offset();
+  if (in.U8(what) != 0) in.FailAt(at, std::string(what) + " is not 0");
+}
+
+// A range stored as min then max: finite, min <= max, and a finite extent.
+template <typename Vec>
+void ReadRange(ByteReader& in, const char* what, Vec& min, Vec& max) {
+  const uint64_t at = in.Offset();
+  for (int i = 0; i < Vec::length(); ++i) min[i] = in.FiniteF32(what);
+  for (int i = 0; i < Vec::length(); ++i) max[i] = in.FiniteF32(what);
+  for (int i = 0; i < Vec::length(); ++i) {
+    if (!(min[i] <= max[i]) || !std::isfinite(max[i] - min[i])) {
+      in.FailAt(at, std::string(what) + " is inverted or too wide on axis " + std::to_string(i));
+    }
+  }
+}
+
+void DecodeVertices(ByteReader& in, const uint8_t* records, uint64_t recordsAt, bool fileOffsets,
+                    bool floatUvs, bool wideJoints, const glm::vec3& positionMin,
+                    const glm::vec3& positionStep, const glm::vec2& uvMin, const glm::vec2& uvStep,
+                    uint32_t boneCount, std::vector<SkinnedVertex>& vertices) {
+  const size_t recordSize = vq::RecordSize(floatUvs, wideJoints);
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const uint8_t* p = records + i * recordSize;
+    // Offsets point into the file for raw records; decoded records have none, so name the start.
+    const uint64_t at = fileOffsets ? recordsAt + i * recordSize : recordsAt;
+    SkinnedVertex& v = vertices[i];
+    for (int c = 0; c < 3; ++c) v.position[c] = vq::Decode(LoadU16(p + 2 * c), positionMin[c],
+                                                           positionStep[c]);
+    v.normal = vq::DecodeOctahedral(int16_t(LoadU16(p + 6)), int16_t(LoadU16(p + 8)));
+    p += 10;
+    if (floatUvs) {
+      v.uv = glm::vec2(LoadF32(p), LoadF32(p + 4));
+      if (!AllFinite(&v.uv.x, 2)) in.FailAt(at, "vertex " + std::to_string(i) + " uv is not finite");
+      p += 8;
+    } else {
+      for (int c = 0; c < 2; ++c) v.uv[c] = vq::Decode(LoadU16(p + 2 * c), uvMin[c], uvStep[c]);
+      p += 4;
+    }
+    for (int c = 0; c < 4; ++c) {
+      v.joints[c] = wideJoints ? LoadU16(p + 2 * c) : p[c];
+      if (v.joints[c] >= boneCount) {
+        in.FailAt(at, "vertex " + std::to_string(i) + " joint index " +
+                          std::to_string(v.joints[c]) + " is out of range (" +
+                          std::to_string(boneCount) + " bones)");
+      }
+    }
+    p += wideJoints ? 8 : 4;
+    const uint16_t weightCodes[3] = {LoadU16(p), LoadU16(p + 2), LoadU16(p + 4)};
+    if (!vq::DecodeWeights(weightCodes, v.weights)) {
+      in.FailAt(at, "vertex " + std::to_string(i) + " weights sum past 1");
+    }
+  }
+}
+
+}  // namespace
 
 void MeshReader::Read(ByteReader& in, ModelData& model) {
   const uint32_t boneCount = uint32_t(model.skeleton.BoneCount());
   model.boundsMin = in.FiniteVec3("bounds");
   model.boundsMax = in.FiniteVec3("bounds");
 
-  uint32_t vertexCount = in.Count("vertex count", cf::kMaxVertices, cf::kVertexRecordSize);
-  uint64_t verticesAt = in.Offset();
-  const uint8_t* records = in.Take(size_t(vertexCount) * cf::kVertexRecordSize, "vertices");
+  const uint64_t countAt = in.Offset();
+  const uint32_t vertexCount = in.Count("vertex count", cf::kMaxVertices, 0);
+  uint64_t at = in.Offset();
+  const uint8_t uvEncoding = in.U8("uv encoding");
+  if (uvEncoding != vq::kUvQuantized && uvEncoding != vq::kUvFloat) {
+    in.FailAt(at, "unknown uv encoding " + std::to_string(uvEncoding));
+  }
+  at = in.Offset();
+  const uint8_t jointBytes = in.U8("joint width");
+  if (jointBytes != 1 && jointBytes != 2) {
+    in.FailAt(at, "joint width " + std::to_string(jointBytes) + " is not 1 or 2 bytes");
+  }
+  at = in.Offset();
+  const uint8_t vertexEncoding = in.U8("vertex encoding");
+  if (vertexEncoding != cf::kRawVertices && vertexEncoding != cf::kMeshoptVertices) {
+    in.FailAt(at, "unknown vertex encoding " + std::to_string(vertexEncoding));
+  }
+  ExpectZero(in, "mesh reserved byte");
+  glm::vec3 positionMin, positionMax;
+  ReadRange(in, "position range", positionMin, positionMax);
+  glm::vec2 uvMin, uvMax;
+  ReadRange(in, "uv range", uvMin, uvMax);
+  const bool floatUvs = uvEncoding == vq::kUvFloat, wideJoints = jointBytes == 2;
+  const size_t recordSize = vq::RecordSize(floatUvs, wideJoints);
+  const uint64_t rawBytes = uint64_t(vertexCount) * recordSize;
+
+  const uint32_t vertexBytes = in.U32("vertex stream length");
+  if (vertexEncoding == cf::kRawVertices ? vertexBytes != rawBytes
+                                         : vertexBytes < rawBytes / kMaxVertexCodecRatio) {
+    in.FailAt(countAt, "vertex count " + std::to_string(vertexCount) +
+                           " does not fit the vertex stream's " + std::to_string(vertexBytes) +
+                           " bytes");
+  }
+  const uint64_t streamAt = in.Offset();
+  const uint8_t* stream = in.Take(vertexBytes, "vertex stream");
+  std::vector<uint8_t> decoded;
+  const uint8_t* records = stream;
+  if (vertexEncoding == cf::kMeshoptVertices) {
+    decoded.resize(size_t(rawBytes));
+    if (meshopt_decodeVertexBuffer(decoded.data(), vertexCount, recordSize, stream, vertexBytes) !=
+        0) {
+      in.FailAt(streamAt, "vertex stream does not decode (meshoptimizer codec)");
+    }
+    records = decoded.data();
+  }
   model.vertices.resize(vertexCount);
-  if (vertexCount == 0) {
-    // nothing to copy (and data() may be null)
-  } else if (kHostLittleEndian && sizeof(SkinnedVertex) == cf::kVertexRecordSize) {
-    std::memcpy(model.vertices.data(), records, size_t(vertexCount) * cf::kVertexRecordSize);
-  } else {
-    for (uint32_t i = 0; i < vertexCount; ++i) {
-      const uint8_t* p = records + size_t(i) * cf::kVertexRecordSize;
-      SkinnedVertex& v = model.vertices[i];
-      CopyWords(&v.position.x, p, 3);
-      CopyWords(&v.normal.x, p + 12, 3);
-      CopyWords(&v.uv.x, p + 24, 2);
-      for (int c = 0; c < 4; ++c) v.joints[c] = LoadU16(p + 32 + 2 * c);
-      CopyWords(&v.weights.x, p + 40, 4);
-    }
-  }
-  for (uint32_t i = 0; i < vertexCount; ++i) {
-    const SkinnedVertex& v = model.vertices[i];
-    const uint64_t at = verticesAt + uint64_t(i) * cf::kVertexRecordSize;
-    if (!AllFinite(&v.position.x, 3) || !AllFinite(&v.normal.x, 3) || !AllFinite(&v.uv.x, 2) ||
-        !AllFinite(&v.weights.x, 4)) {
-      in.FailAt(at, "vertex " + std::to_string(i) + " is not finite");
-    }
-    for (int c = 0; c < 4; ++c) {
-      if (v.joints[c] >= boneCount) {
-        in.FailAt(at + 32 + 2 * c, "vertex " + std::to_string(i) + " joint index " +
-                                       std::to_string(v.joints[c]) + " is out of range (" +
-                                       std::to_string(boneCount) + " bones)");
-      }
-      if (v.weights[c] < 0.0f)
-        in.FailAt(at + 40, "vertex " + std::to_string(i) + " has a negative weight");
-    }
-  }
+  DecodeVertices(in, records, streamAt, vertexEncoding == cf::kRawVertices, floatUvs, wideJoints,
+                 positionMin, vq::StepOf(positionMin, positionMax), uvMin,
+                 vq::StepOf(uvMin, uvMax), boneCount, model.vertices);
 
-  uint32_t indexCount = in.Count("index count", cf::kMaxIndices, 4);
+  const uint64_t indexCountAt = in.Offset();
+  const uint32_t indexCount = in.Count("index count", cf::kMaxIndices, 0);
+  at = in.Offset();
+  const uint8_t indexEncoding = in.U8("index encoding");
+  for (int i = 0; i < 3; ++i) ExpectZero(in, "mesh reserved byte");
+  const uint32_t indexBytes = in.U32("index stream length");
+  if (indexEncoding > cf::kMeshoptIndices) {
+    in.FailAt(at, "unknown index encoding " + std::to_string(indexEncoding));
+  }
+  if (indexEncoding == cf::kMeshoptIndices && indexCount % 3 != 0) {
+    in.FailAt(at, "index count " + std::to_string(indexCount) +
+                      " is not whole triangles, which the index codec needs");
+  }
+  const uint64_t expected = uint64_t(indexCount) * (indexEncoding == cf::kIndices16 ? 2 : 4);
+  if (indexEncoding == cf::kMeshoptIndices
+          ? indexBytes < indexCount / 3 * kMinIndexCodecBytesPerTriangle
+          : indexBytes != expected) {
+    in.FailAt(indexCountAt, "index count " + std::to_string(indexCount) +
+                                " does not fit the index stream's " + std::to_string(indexBytes) +
+                                " bytes");
+  }
   const uint64_t indicesAt = in.Offset();
-  const uint8_t* indexBytes = in.Take(size_t(indexCount) * 4, "indices");
+  const uint8_t* indexStream = in.Take(indexBytes, "index stream");
   model.indices.resize(indexCount);
-  for (uint32_t i = 0; i < indexCount; ++i) model.indices[i] = LoadU32(indexBytes + 4 * size_t(i));
+  if (indexEncoding == cf::kMeshoptIndices) {
+    if (indexCount != 0 && meshopt_decodeIndexBuffer(model.indices.data(), indexCount, 4,
+                                                     indexStream, indexBytes) != 0) {
+      in.FailAt(indicesAt, "index stream does not decode (meshoptimizer codec)");
+    }
+  } else if (indexEncoding == cf::kIndices16) {
+    for (uint32_t i = 0; i < indexCount; ++i) model.indices[i] = LoadU16(indexStream + 2 * i);
+  } else {
+    CopyWords(model.indices.data(), indexStream, indexCount);
+  }
+  // Where an index's error points: its own bytes when stored plain, else the stream's start.
+  const uint64_t indexWidth = indexEncoding == cf::kIndices16 ? 2 : 4;
+  auto indexAt = [&](uint32_t i) {
+    return indexEncoding == cf::kMeshoptIndices ? indicesAt : indicesAt + indexWidth * i;
+  };
 
-  uint32_t partCount = in.Count("part count", cf::kMaxParts, cf::kPartRecordSize);
+  const uint32_t partCount = in.Count("part count", cf::kMaxParts, cf::kPartRecordSize);
   model.parts.resize(partCount);
-  for (MeshPart& part : model.parts) {
-    uint64_t at = in.Offset();
+  for (uint32_t p = 0; p < partCount; ++p) {
+    MeshPart& part = model.parts[p];
+    at = in.Offset();
     part.firstIndex = in.U32("part first index");
     part.indexCount = in.U32("part index count");
     part.firstVertex = in.U32("part first vertex");
     part.vertexCount = in.U32("part vertex count");
     part.material = in.U32("part material");
+    const uint32_t extraIndexSets = in.U32("part extra index sets");
     if (uint64_t(part.firstIndex) + part.indexCount > indexCount) {
       in.FailAt(at, "part index range runs past the index buffer");
     }
@@ -72,20 +194,24 @@ void MeshReader::Read(ByteReader& in, ModelData& model) {
     if (part.material >= model.materials.size()) {
       in.FailAt(at + 16, "part material " + std::to_string(part.material) + " is out of range");
     }
+    if (extraIndexSets != 0) {
+      in.FailAt(at + 20, "part " + std::to_string(p) + " has " + std::to_string(extraIndexSets) +
+                             " extra index sets (this build reads none)");
+    }
     for (uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; ++i) {
       if (model.indices[i] >= part.vertexCount) {
-        in.FailAt(indicesAt + 4 * uint64_t(i), "index " + std::to_string(model.indices[i]) +
-                                                   " is past its part's " +
-                                                   std::to_string(part.vertexCount) + " vertices");
+        in.FailAt(indexAt(i), "index " + std::to_string(model.indices[i]) +
+                                  " is past its part's " + std::to_string(part.vertexCount) +
+                                  " vertices");
       }
     }
   }
 
-  uint32_t meshCount = in.Count("mesh count", cf::kMaxMeshes, 12);
+  const uint32_t meshCount = in.Count("mesh count", cf::kMaxMeshes, 12);
   model.meshes.resize(meshCount);
   for (MeshData& mesh : model.meshes) {
     mesh.name = in.String("mesh name");
-    uint64_t at = in.Offset();
+    at = in.Offset();
     mesh.firstPart = in.U32("mesh first part");
     mesh.partCount = in.U32("mesh part count");
     if (uint64_t(mesh.firstPart) + mesh.partCount > partCount) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -149,13 +150,244 @@ TEST(ContentMalformed, HugeCountsAreRefusedBeforeAllocating) {
   ExpectError(bytes, "runs past the end");
 }
 
+// The sample model's mesh section (raw records, 8-bit joints, quantised UVs): bounds, vertex
+// count, the four format bytes, the position and UV ranges, the stream length, the records.
+constexpr size_t kVertexCountAt = 24;
+constexpr size_t kUvEncodingAt = 28;
+constexpr size_t kJointWidthAt = 29;
+constexpr size_t kVertexEncodingAt = 30;
+constexpr size_t kPositionRangeAt = 32;
+constexpr size_t kUvRangeAt = 56;
+constexpr size_t kVertexStreamAt = 76;
+constexpr size_t kSampleRecordSize = 24;
+constexpr size_t kRecordJointsAt = 14;
+constexpr size_t kRecordWeightsAt = 18;
+// Those tests edit records in place, so the streams are written without the codecs.
+const pipeline::WriteOptions kRawStreams{false};
+
 TEST(ContentMalformed, OutOfRangeJointIndex) {
   engine::ModelData m = MakeSampleModel();
   m.vertices[3].joints[2] = 3;  // three bones
-  std::vector<uint8_t> bytes = pipeline::WriteModel(m);
-  uint64_t at = ExpectError(bytes, "joint index 3 is out of range");
-  size_t vertices = FindSection(bytes, cf::kMeshSection) + 28;
-  EXPECT_EQ(at, vertices + 3 * cf::kVertexRecordSize + 32 + 2 * 2);
+  std::vector<uint8_t> bytes = pipeline::WriteModel(m, kRawStreams);
+  uint64_t at = ExpectError(bytes, "vertex 3 joint index 3 is out of range");
+  size_t mesh = FindSection(bytes, cf::kMeshSection);
+  ASSERT_EQ(bytes[mesh + kVertexEncodingAt], cf::kRawVertices);
+  EXPECT_EQ(at, mesh + kVertexStreamAt + 3 * kSampleRecordSize);
+  // A wide joint code, past any 8-bit one, is caught the same way.
+  m.vertices[3].joints[2] = 300;
+  ExpectError(pipeline::WriteModel(m, kRawStreams), "vertex 3 joint index 300 is out of range");
+}
+
+TEST(ContentMalformed, QuantisedVertexFieldsAreChecked) {
+  const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel(), kRawStreams);
+  const size_t mesh = FindSection(good, cf::kMeshSection);
+  ASSERT_EQ(good[mesh + kUvEncodingAt], 0);
+  ASSERT_EQ(good[mesh + kJointWidthAt], 1);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  auto patched = [&](size_t at, auto value) {
+    std::vector<uint8_t> bytes = good;
+    std::memcpy(&bytes[mesh + at], &value, sizeof value);
+    Reseal(bytes);
+    return bytes;
+  };
+  EXPECT_EQ(ExpectError(patched(kUvEncodingAt, uint8_t(2)), "unknown uv encoding 2"),
+            mesh + kUvEncodingAt);
+  EXPECT_EQ(ExpectError(patched(kJointWidthAt, uint8_t(4)), "joint width 4"),
+            mesh + kJointWidthAt);
+  EXPECT_EQ(ExpectError(patched(kVertexEncodingAt, uint8_t(7)), "unknown vertex encoding 7"),
+            mesh + kVertexEncodingAt);
+  ExpectError(patched(kVertexEncodingAt + 1, uint8_t(1)), "reserved byte is not 0");
+  // NaN, infinite, inverted and overflowing ranges.
+  EXPECT_EQ(ExpectError(patched(kPositionRangeAt + 4, nan), "position range is not a finite"),
+            mesh + kPositionRangeAt + 4);
+  ExpectError(patched(kUvRangeAt, std::numeric_limits<float>::infinity()), "uv range");
+  ExpectError(patched(kPositionRangeAt, 100.0f), "position range is inverted");
+  ExpectError(patched(kUvRangeAt + 8, -5.0f), "uv range is inverted");
+  std::vector<uint8_t> wide = patched(kPositionRangeAt, -3e38f);
+  const float huge = 3e38f;
+  std::memcpy(&wide[mesh + kPositionRangeAt + 12], &huge, 4);
+  Reseal(wide);
+  ExpectError(wide, "position range is inverted or too wide on axis 0");
+  // The stream length must match the raw records exactly.
+  ExpectError(patched(kVertexStreamAt - 4, uint32_t(5 * kSampleRecordSize - 1)),
+              "vertex count 5 does not fit the vertex stream's 119 bytes");
+  // A width flag that makes the records larger than the stream.
+  ExpectError(patched(kJointWidthAt, uint8_t(2)), "does not fit the vertex stream");
+  // Three weight codes summing past 65535.
+  std::vector<uint8_t> bytes = good;
+  const size_t weights = mesh + kVertexStreamAt + 2 * kSampleRecordSize + kRecordWeightsAt;
+  for (size_t i = 0; i < 6; ++i) bytes[weights + i] = 0xFF;
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "vertex 2 weights sum past 1"),
+            mesh + kVertexStreamAt + 2 * kSampleRecordSize);
+  // A joint code past the skeleton, written straight into the record.
+  bytes = good;
+  bytes[mesh + kVertexStreamAt + kRecordJointsAt + 1] = 9;
+  Reseal(bytes);
+  ExpectError(bytes, "vertex 0 joint index 9 is out of range (3 bones)");
+}
+
+TEST(ContentMalformed, IndexEncodingAndLevelOfDetailRoom) {
+  const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel(), kRawStreams);
+  const size_t mesh = FindSection(good, cf::kMeshSection);
+  const size_t indices = mesh + kVertexStreamAt + 5 * kSampleRecordSize;  // the index count
+  ASSERT_EQ(engine::LoadU32(&good[indices]), 6u);
+  ASSERT_EQ(good[indices + 4], cf::kIndices16);
+  std::vector<uint8_t> bytes = good;
+  bytes[indices + 4] = 9;
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "unknown index encoding 9"), indices + 4);
+  bytes = good;
+  bytes[indices + 4] = cf::kIndices32;  // twice the bytes the stream has
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "index count 6 does not fit the index stream's 12 bytes"),
+            indices);
+  bytes = good;
+  bytes[indices + 6] = 1;
+  Reseal(bytes);
+  ExpectError(bytes, "reserved byte is not 0");
+  // Codec-encoded indices must be whole triangles.
+  bytes = good;
+  bytes[indices + 4] = cf::kMeshoptIndices;
+  PutU32(bytes, indices, 5);
+  Reseal(bytes);
+  ExpectError(bytes, "index count 5 is not whole triangles");
+  // The parts follow the 12 index bytes; each ends with its count of extra index sets.
+  const size_t parts = indices + 12 + 12;
+  ASSERT_EQ(engine::LoadU32(&good[parts]), 2u);
+  bytes = good;
+  PutU32(bytes, parts + 4 + cf::kPartRecordSize + 20, 2);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "part 1 has 2 extra index sets (this build reads none)"),
+            parts + 4 + cf::kPartRecordSize + 20);
+}
+
+// A grid big enough that the writer compresses its vertices and indices with meshoptimizer's
+// codecs; `size` x `size` quads.
+engine::ModelData MakeGridModel(int size) {
+  engine::ModelData m = MakeSampleModel();
+  m.vertices.clear();
+  m.indices.clear();
+  for (int y = 0; y <= size; ++y) {
+    for (int x = 0; x <= size; ++x) {
+      engine::SkinnedVertex v;
+      v.position = glm::vec3(0.1f * x, 0.05f * float(x * y % 7), 0.1f * y);
+      v.normal = glm::normalize(glm::vec3(0.1f * x - 1.0f, 1.0f, 0.05f * y));
+      v.uv = glm::vec2(float(x) / float(size), float(y) / float(size));
+      v.joints[0] = uint16_t(x % 3);
+      v.joints[1] = uint16_t(y % 3);
+      v.weights = glm::vec4(1.0f - float(y) / float(2 * size), float(y) / float(2 * size), 0, 0);
+      m.vertices.push_back(v);
+    }
+  }
+  const uint32_t row = uint32_t(size + 1);
+  for (uint32_t y = 0; y < uint32_t(size); ++y) {
+    for (uint32_t x = 0; x < uint32_t(size); ++x) {
+      const uint32_t a = y * row + x;
+      m.indices.insert(m.indices.end(), {a, a + 1, a + row, a + 1, a + row + 1, a + row});
+    }
+  }
+  const uint32_t vertexCount = row * row, indexCount = uint32_t(m.indices.size());
+  m.parts = {{0, indexCount, 0, vertexCount, 0}};
+  m.meshes = {{"grid", 0, 1}};
+  return m;
+}
+
+// Offset of the index count in a mesh section (the vertex stream's length is stored before it).
+size_t IndexCountAt(const std::vector<uint8_t>& bytes, size_t mesh) {
+  return mesh + kVertexStreamAt + engine::LoadU32(&bytes[mesh + kVertexStreamAt - 4]);
+}
+
+TEST(ContentMalformed, CodecStreamsAreChecked) {
+  const engine::ModelData grid = MakeGridModel(12);
+  const std::vector<uint8_t> good = pipeline::WriteModel(grid);
+  const size_t mesh = FindSection(good, cf::kMeshSection);
+  ASSERT_EQ(good[mesh + kVertexEncodingAt], cf::kMeshoptVertices);
+  const size_t indices = IndexCountAt(good, mesh);
+  ASSERT_EQ(good[indices + 4], cf::kMeshoptIndices);
+  content_test::ExpectSameVertices(grid.vertices, Read(good).vertices);
+  content_test::ExpectSameTriangles(grid.indices, Read(good).indices);
+
+  // Every truncation of either stream, with the length and checksum made to agree.
+  const uint32_t vertexBytes = engine::LoadU32(&good[mesh + kVertexStreamAt - 4]);
+  for (uint32_t cut = 1; cut < vertexBytes; cut += 7) {
+    std::vector<uint8_t> bytes = good;
+    bytes.erase(bytes.begin() + long(mesh + kVertexStreamAt + vertexBytes - cut),
+                bytes.begin() + long(mesh + kVertexStreamAt + vertexBytes));
+    PutU32(bytes, mesh + kVertexStreamAt - 4, vertexBytes - cut);
+    PutU32(bytes, mesh - 8, engine::LoadU32(&bytes[mesh - 8]) - cut);
+    Reseal(bytes);
+    try {
+      Read(bytes);
+      ADD_FAILURE() << "a vertex stream cut by " << cut << " bytes was read";
+    } catch (const engine::ContentError& e) {
+      const std::string problem = e.Problem();
+      EXPECT_TRUE(problem.find("vertex stream does not decode") != std::string::npos ||
+                  problem.find("does not fit the vertex stream") != std::string::npos)
+          << problem;
+    }
+  }
+  const uint32_t indexBytes = engine::LoadU32(&good[indices + 8]);
+  for (uint32_t cut = 1; cut < indexBytes; cut += 5) {
+    std::vector<uint8_t> bytes = good;
+    bytes.erase(bytes.begin() + long(indices + 12 + indexBytes - cut),
+                bytes.begin() + long(indices + 12 + indexBytes));
+    PutU32(bytes, indices + 8, indexBytes - cut);
+    PutU32(bytes, mesh - 8, engine::LoadU32(&bytes[mesh - 8]) - cut);
+    Reseal(bytes);
+    try {
+      Read(bytes);
+      ADD_FAILURE() << "an index stream cut by " << cut << " bytes was read";
+    } catch (const engine::ContentError& e) {
+      const std::string problem = e.Problem();
+      EXPECT_TRUE(problem.find("index stream does not decode") != std::string::npos ||
+                  problem.find("does not fit the index stream") != std::string::npos)
+          << problem;
+    }
+  }
+  // Damaged codec bytes behind a valid checksum: refused, or decoded into consistent data (the
+  // joints, weights and indices are checked after decoding).
+  size_t refused = 0, read = 0;
+  for (size_t at = mesh + kVertexStreamAt; at < indices + 12 + indexBytes; ++at) {
+    std::vector<uint8_t> bytes = good;
+    bytes[at] ^= 0xA5;
+    Reseal(bytes);
+    try {
+      ExpectConsistent(Read(bytes));
+      ++read;
+    } catch (const engine::ContentError& e) {
+      ++refused;
+      EXPECT_EQ(e.File(), "test.model");
+    }
+  }
+  EXPECT_GT(refused, 0u);
+  EXPECT_GT(read, 0u);
+  // A huge vertex count over a short codec stream is refused before anything is allocated.
+  std::vector<uint8_t> bytes = good;
+  PutU32(bytes, mesh + kVertexCountAt, cf::kMaxVertices);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "does not fit the vertex stream"), mesh + kVertexCountAt);
+}
+
+TEST(ContentMalformed, WideJointsAndIndicesReadBack) {
+  // Over 256 bones: 16-bit joints; a part over 65536 vertices: 32-bit (or codec) indices.
+  engine::ModelData m = MakeGridModel(4);
+  engine::AnimatedModelData& s = m.skeleton;
+  s.animations.clear();
+  while (s.BoneCount() < 300) {
+    s.boneNames.push_back("extra" + std::to_string(s.BoneCount()));
+    s.bonesParent.push_back(0);
+    s.bonesIsJoint.push_back(1);
+    s.bonesBindPose.push_back(s.bonesBindPose[0]);
+    s.bonesInverseBindPose.push_back(glm::mat4(1.0f));
+  }
+  m.vertices[7].joints[2] = 299;
+  m.vertices[7].weights = glm::vec4(0.5f, 0.25f, 0.25f, 0.0f);
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(m);
+  EXPECT_EQ(bytes[FindSection(bytes, cf::kMeshSection) + kJointWidthAt], 2);
+  const engine::ModelData back = Read(bytes);
+  content_test::ExpectSameVertices(m.vertices, back.vertices);
+  EXPECT_EQ(back.vertices[7].joints[2], 299);
 }
 
 TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
@@ -173,9 +405,13 @@ TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
   m = MakeSampleModel();
   m.skeleton.bonesInverseBindPose[2][3][0] = -inf;
   ExpectError(pipeline::WriteModel(m), "inverse bind");
+  // Vertices are quantised by the writer, which refuses what it cannot store.
   m = MakeSampleModel();
   m.vertices[0].position.x = nan;
-  ExpectError(pipeline::WriteModel(m), "vertex 0");
+  EXPECT_THROW(pipeline::WriteModel(m), std::invalid_argument);
+  m = MakeSampleModel();
+  m.vertices[2].uv.y = inf;
+  EXPECT_THROW(pipeline::WriteModel(m), std::invalid_argument);
 }
 
 TEST(ContentMalformed, SemanticRanges) {
@@ -246,7 +482,13 @@ TEST(ContentMalformed, TextureImagesAreChecked) {
 TEST(ContentMalformed, OlderFilesAreRefusedNamingBothVersions) {
   std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
   bytes[4] = 1;  // the format before textures kept their image files
-  EXPECT_EQ(ExpectError(bytes, "unsupported format version 1 (this build reads 2)"), 4u);
+  EXPECT_EQ(ExpectError(bytes, "unsupported format version 1 (this build reads 3)"), 4u);
+  bytes[4] = 2;  // the format before meshes and clip keys were quantised
+  EXPECT_EQ(ExpectError(bytes, "unsupported format version 2 (this build reads 3)"), 4u);
+  bytes = pipeline::WriteModel(MakeSampleModel());
+  const size_t mesh = FindSection(bytes, cf::kMeshSection);
+  bytes[mesh - 12] = 1;  // float vertex records
+  EXPECT_EQ(ExpectError(bytes, "'MESH' section version 1 (this build reads 2)"), mesh);
   bytes = pipeline::WriteModel(MakeSampleModel());
   const size_t textures = FindSection(bytes, cf::kTextureSection);
   bytes[textures - 12] = 1;

@@ -7,7 +7,9 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +20,11 @@
 #include "engine/content/model_data.h"
 
 namespace content_test {
+
+// What quantising a vertex may change (vertex_quantization.h): the normal's angle in radians, and
+// each weight (one 1/65535 code, plus float rounding).
+constexpr float kNormalAngleBound = 2e-4f;  // 0.011 degrees
+constexpr float kWeightBound = 1.0f / 65535.0f + 1e-7f;
 
 inline engine::ModelData MakeSampleModel() {
   engine::ModelData m;
@@ -87,17 +94,66 @@ inline bool SameTransform(const engine::BoneTransform& a, const engine::BoneTran
   return a.translation == b.translation && a.rotation == b.rotation && a.scale == b.scale;
 }
 
-inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData& b) {
-  ASSERT_EQ(a.vertices.size(), b.vertices.size());
-  for (size_t i = 0; i < a.vertices.size(); ++i) {
-    const auto &x = a.vertices[i], &y = b.vertices[i];
-    EXPECT_EQ(x.position, y.position);
-    EXPECT_EQ(x.normal, y.normal);
-    EXPECT_EQ(x.uv, y.uv);
-    EXPECT_EQ(0, std::memcmp(x.joints, y.joints, sizeof x.joints));
-    EXPECT_EQ(x.weights, y.weights);
+// The angle between two normals in radians, accurate for small angles (acos of the dot is not).
+inline float NormalAngle(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 x = glm::normalize(a), y = glm::normalize(b);
+  return std::atan2(glm::length(glm::cross(x, y)), glm::dot(x, y));
+}
+
+// The triangles of `a` and `b` are the same, each allowing its three indices to be rotated (the
+// index codec may rotate a triangle; its winding stays).
+inline void ExpectSameTriangles(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  if (a.size() % 3 != 0) {
+    EXPECT_EQ(a, b);
+    return;
   }
-  EXPECT_EQ(a.indices, b.indices);
+  for (size_t t = 0; t < a.size(); t += 3) {
+    bool same = false;
+    for (size_t r = 0; r < 3; ++r) {
+      same = same || (a[t] == b[t + r] && a[t + 1] == b[t + (r + 1) % 3] &&
+                      a[t + 2] == b[t + (r + 2) % 3]);
+    }
+    EXPECT_TRUE(same) << "triangle " << t / 3 << ": " << a[t] << " " << a[t + 1] << " "
+                      << a[t + 2] << " against " << b[t] << " " << b[t + 1] << " " << b[t + 2];
+  }
+}
+
+// Vertices written and read back: `b` is `a` quantised (vertex_quantization.h), so each value is
+// within one code of its range (positions, UVs: the range over `a`; weights: 1/65535, normals:
+// the octahedral codes' angle), and joints are equal.
+inline void ExpectSameVertices(const std::vector<engine::SkinnedVertex>& a,
+                               const std::vector<engine::SkinnedVertex>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  if (a.empty()) return;
+  glm::vec3 low = a[0].position, high = a[0].position;
+  glm::vec2 uvLow = a[0].uv, uvHigh = a[0].uv;
+  for (const auto& v : a) {
+    low = glm::min(low, v.position), high = glm::max(high, v.position);
+    uvLow = glm::min(uvLow, v.uv), uvHigh = glm::max(uvHigh, v.uv);
+  }
+  // One code, plus float rounding of values of this magnitude.
+  const float slop = 4.0f * std::numeric_limits<float>::epsilon();
+  const glm::vec3 step = (high - low) / 65535.0f +
+                         slop * glm::max(glm::abs(low), glm::abs(high));
+  const glm::vec2 uvStep =
+      (uvHigh - uvLow) / 65535.0f + slop * glm::max(glm::abs(uvLow), glm::abs(uvHigh));
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto &x = a[i], &y = b[i];
+    for (int c = 0; c < 3; ++c) EXPECT_LE(std::abs(x.position[c] - y.position[c]), step[c]) << i;
+    EXPECT_LE(NormalAngle(x.normal, y.normal), kNormalAngleBound) << i;
+    for (int c = 0; c < 2; ++c) EXPECT_LE(std::abs(x.uv[c] - y.uv[c]), uvStep[c]) << i;
+    EXPECT_EQ(0, std::memcmp(x.joints, y.joints, sizeof x.joints)) << i;
+    const float sum = x.weights.x + x.weights.y + x.weights.z + x.weights.w;
+    for (int c = 0; c < 4; ++c) {
+      EXPECT_LE(std::abs(x.weights[c] / sum - y.weights[c]), kWeightBound) << i;
+    }
+  }
+}
+
+inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData& b) {
+  ExpectSameVertices(a.vertices, b.vertices);
+  ExpectSameTriangles(a.indices, b.indices);
   ASSERT_EQ(a.parts.size(), b.parts.size());
   for (size_t i = 0; i < a.parts.size(); ++i) {
     EXPECT_EQ(a.parts[i].firstIndex, b.parts[i].firstIndex);

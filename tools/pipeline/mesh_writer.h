@@ -12,7 +12,9 @@ namespace pipeline {
 
 struct MeshWriter {
   using RuntimeReader = engine::MeshReader;
-  static void Write(ByteWriter& out, const engine::ModelData& model);
+  // Quantises the vertices; `codecs` lets meshoptimizer's codecs compress the streams where that
+  // is smaller.
+  static void Write(ByteWriter& out, const engine::ModelData& model, bool codecs = true);
 };
 
 }  // namespace pipeline

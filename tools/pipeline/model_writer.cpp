@@ -24,8 +24,8 @@ namespace {
 
 // One section: its header under the writer's reader's tag and version, then the writer's payload,
 // whose length and crc32 are patched in afterwards.
-template <typename Writer, typename Value>
-void WriteSection(ByteWriter& out, const Value& value) {
+template <typename Writer, typename Value, typename... Options>
+void WriteSection(ByteWriter& out, const Value& value, const Options&... options) {
   out.U32(Writer::RuntimeReader::kSection);
   out.U16(Writer::RuntimeReader::kVersion);
   out.U16(0);
@@ -33,7 +33,7 @@ void WriteSection(ByteWriter& out, const Value& value) {
   out.U32(0);
   out.U32(0);
   const size_t start = out.Size();
-  Writer::Write(out, value);
+  Writer::Write(out, value, options...);
   const size_t length = out.Size() - start;
   out.PatchU32(lengthAt, uint32_t(length));
   out.PatchU32(lengthAt + 4, uint32_t(crc32(0L, out.Bytes().data() + start, uInt(length))));
@@ -50,7 +50,7 @@ struct SourceWriter {
 
 }  // namespace
 
-std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
+std::vector<uint8_t> WriteModel(const engine::ModelData& model, const WriteOptions& options) {
   ByteWriter out;
   out.U32(cf::kMagic);
   out.U16(cf::kFormatVersion);
@@ -62,7 +62,7 @@ std::vector<uint8_t> WriteModel(const engine::ModelData& model) {
   WriteSection<TextureWriter>(out, model);
   WriteSection<MaterialWriter>(out, model);
   WriteSection<SkeletonWriter>(out, model.skeleton);
-  WriteSection<MeshWriter>(out, model);
+  WriteSection<MeshWriter>(out, model, options.meshCodecs);
   WriteSection<AnimationWriter>(out, model.skeleton);
   if (hasSource) WriteSection<SourceWriter>(out, model.importer);
   return out.Take();

@@ -15,7 +15,13 @@
 
 namespace pipeline {
 
-std::vector<uint8_t> WriteModel(const engine::ModelData& model);
+struct WriteOptions {
+  // meshoptimizer's vertex and index codecs over the quantised mesh streams, each kept only where
+  // it is smaller; off, the streams are stored raw (tests that edit records, measurements).
+  bool meshCodecs = true;
+};
+
+std::vector<uint8_t> WriteModel(const engine::ModelData& model, const WriteOptions& options = {});
 
 void WriteModelFile(const std::vector<uint8_t>& bytes, const std::string& path);
 
