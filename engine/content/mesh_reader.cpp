@@ -49,13 +49,14 @@ void DecodeVertices(ByteReader& in, const uint8_t* records, uint64_t recordsAt, 
     // Offsets point into the file for raw records; decoded records have none, so name the start.
     const uint64_t at = fileOffsets ? recordsAt + i * recordSize : recordsAt;
     SkinnedVertex& v = vertices[i];
-    for (int c = 0; c < 3; ++c) v.position[c] = vq::Decode(LoadU16(p + 2 * c), positionMin[c],
-                                                           positionStep[c]);
+    for (int c = 0; c < 3; ++c)
+      v.position[c] = vq::Decode(LoadU16(p + 2 * c), positionMin[c], positionStep[c]);
     v.normal = vq::DecodeOctahedral(int16_t(LoadU16(p + 6)), int16_t(LoadU16(p + 8)));
     p += 10;
     if (floatUvs) {
       v.uv = glm::vec2(LoadF32(p), LoadF32(p + 4));
-      if (!AllFinite(&v.uv.x, 2)) in.FailAt(at, "vertex " + std::to_string(i) + " uv is not finite");
+      if (!AllFinite(&v.uv.x, 2))
+        in.FailAt(at, "vertex " + std::to_string(i) + " uv is not finite");
       p += 8;
     } else {
       for (int c = 0; c < 2; ++c) v.uv[c] = vq::Decode(LoadU16(p + 2 * c), uvMin[c], uvStep[c]);
@@ -131,8 +132,8 @@ void MeshReader::Read(ByteReader& in, ModelData& model) {
   }
   model.vertices.resize(vertexCount);
   DecodeVertices(in, records, streamAt, vertexEncoding == cf::kRawVertices, floatUvs, wideJoints,
-                 positionMin, vq::StepOf(positionMin, positionMax), uvMin,
-                 vq::StepOf(uvMin, uvMax), boneCount, model.vertices);
+                 positionMin, vq::StepOf(positionMin, positionMax), uvMin, vq::StepOf(uvMin, uvMax),
+                 boneCount, model.vertices);
 
   const uint64_t indexCountAt = in.Offset();
   const uint32_t indexCount = in.Count("index count", cf::kMaxIndices, 0);
@@ -200,9 +201,8 @@ void MeshReader::Read(ByteReader& in, ModelData& model) {
     }
     for (uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; ++i) {
       if (model.indices[i] >= part.vertexCount) {
-        in.FailAt(indexAt(i), "index " + std::to_string(model.indices[i]) +
-                                  " is past its part's " + std::to_string(part.vertexCount) +
-                                  " vertices");
+        in.FailAt(indexAt(i), "index " + std::to_string(model.indices[i]) + " is past its part's " +
+                                  std::to_string(part.vertexCount) + " vertices");
       }
     }
   }

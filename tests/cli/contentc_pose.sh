@@ -23,10 +23,11 @@ check "$ASSETS/greenman.glb" --clip 2_move
 check "$ASSETS/girl.glb" --clip RunTrack
 check "$ASSETS/rigged_figure.glb"  # a single unnamed clip: --clip may be left out
 
-# A compiled file gives the same report as its source.
+# A compiled file (its vertices quantised) poses as its source, within the same budget.
 "$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model
 "$BIN/contentc" pose greenman.model --clip 2_move --time 0 --time 0.37 --time 0.81 > compiled.json
-cmp -s compiled.json greenman.glb.json || fail "the compiled .model poses differently from its .glb"
+python3 "$SRC/tests/cli/pose_reference.py" "$ASSETS/greenman.glb" compiled.json ||
+  fail "the compiled .model poses differently from its .glb"
 
 # Bad arguments fail with a message naming the problem.
 if "$BIN/contentc" pose "$ASSETS/robot.glb" --clip NoSuchClip --time 0 > /dev/null 2> err.txt; then

@@ -192,8 +192,7 @@ TEST(ContentMalformed, QuantisedVertexFieldsAreChecked) {
   };
   EXPECT_EQ(ExpectError(patched(kUvEncodingAt, uint8_t(2)), "unknown uv encoding 2"),
             mesh + kUvEncodingAt);
-  EXPECT_EQ(ExpectError(patched(kJointWidthAt, uint8_t(4)), "joint width 4"),
-            mesh + kJointWidthAt);
+  EXPECT_EQ(ExpectError(patched(kJointWidthAt, uint8_t(4)), "joint width 4"), mesh + kJointWidthAt);
   EXPECT_EQ(ExpectError(patched(kVertexEncodingAt, uint8_t(7)), "unknown vertex encoding 7"),
             mesh + kVertexEncodingAt);
   ExpectError(patched(kVertexEncodingAt + 1, uint8_t(1)), "reserved byte is not 0");
@@ -240,8 +239,7 @@ TEST(ContentMalformed, IndexEncodingAndLevelOfDetailRoom) {
   bytes = good;
   bytes[indices + 4] = cf::kIndices32;  // twice the bytes the stream has
   Reseal(bytes);
-  EXPECT_EQ(ExpectError(bytes, "index count 6 does not fit the index stream's 12 bytes"),
-            indices);
+  EXPECT_EQ(ExpectError(bytes, "index count 6 does not fit the index stream's 12 bytes"), indices);
   bytes = good;
   bytes[indices + 6] = 1;
   Reseal(bytes);

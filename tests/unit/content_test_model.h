@@ -9,8 +9,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -111,11 +111,11 @@ inline void ExpectSameTriangles(const std::vector<uint32_t>& a, const std::vecto
   for (size_t t = 0; t < a.size(); t += 3) {
     bool same = false;
     for (size_t r = 0; r < 3; ++r) {
-      same = same || (a[t] == b[t + r] && a[t + 1] == b[t + (r + 1) % 3] &&
-                      a[t + 2] == b[t + (r + 2) % 3]);
+      same = same ||
+             (a[t] == b[t + r] && a[t + 1] == b[t + (r + 1) % 3] && a[t + 2] == b[t + (r + 2) % 3]);
     }
-    EXPECT_TRUE(same) << "triangle " << t / 3 << ": " << a[t] << " " << a[t + 1] << " "
-                      << a[t + 2] << " against " << b[t] << " " << b[t + 1] << " " << b[t + 2];
+    EXPECT_TRUE(same) << "triangle " << t / 3 << ": " << a[t] << " " << a[t + 1] << " " << a[t + 2]
+                      << " against " << b[t] << " " << b[t + 1] << " " << b[t + 2];
   }
 }
 
@@ -134,8 +134,7 @@ inline void ExpectSameVertices(const std::vector<engine::SkinnedVertex>& a,
   }
   // One code, plus float rounding of values of this magnitude.
   const float slop = 4.0f * std::numeric_limits<float>::epsilon();
-  const glm::vec3 step = (high - low) / 65535.0f +
-                         slop * glm::max(glm::abs(low), glm::abs(high));
+  const glm::vec3 step = (high - low) / 65535.0f + slop * glm::max(glm::abs(low), glm::abs(high));
   const glm::vec2 uvStep =
       (uvHigh - uvLow) / 65535.0f + slop * glm::max(glm::abs(uvLow), glm::abs(uvHigh));
   for (size_t i = 0; i < a.size(); ++i) {

@@ -84,7 +84,8 @@ void WriteVertices(ByteWriter& out, const engine::ModelData& model, bool codecs)
   std::vector<uint8_t> records(vertices.size() * recordSize);
   uint8_t* p = records.data();
   for (const engine::SkinnedVertex& v : vertices) {
-    for (int c = 0; c < 3; ++c) Put16(p, vq::Encode(v.position[c], positionMin[c], positionStep[c]));
+    for (int c = 0; c < 3; ++c)
+      Put16(p, vq::Encode(v.position[c], positionMin[c], positionStep[c]));
     int16_t normal[2];
     vq::EncodeOctahedral(v.normal, normal);
     Put16(p, uint16_t(normal[0]));
@@ -143,7 +144,8 @@ void WriteIndices(ByteWriter& out, const engine::ModelData& model, bool codecs) 
   }
   // The index codec takes whole triangles, so every part must be triangles.
   bool triangles = codecs && !indices.empty();
-  for (const engine::MeshPart& part : model.parts) triangles = triangles && part.indexCount % 3 == 0;
+  for (const engine::MeshPart& part : model.parts)
+    triangles = triangles && part.indexCount % 3 == 0;
   triangles = triangles && indices.size() % 3 == 0;
   std::vector<uint8_t> encoded;
   if (triangles) {
