@@ -5,11 +5,15 @@
 // whole offline compile is listed for reference. Models: every shared asset (robot.glb has no
 // images; girl, greenman and its props are textured) and the generated hero. At the end it prints,
 // per model, how many times faster the compiled load is, by wall and CPU time (fastest repetition
-// of each). A model whose source is absent (no ../shared/assets, or no hero built yet) is skipped.
+// of each). BM_ContentManagerLoadVertexCodec loads the same model written with meshoptimizer's
+// vertex codec over its quantised vertices (off by default; counter file_KB: each file's size). A
+// model whose source is absent (no
+// ../shared/assets, or no hero built yet) is skipped.
 //
 //   build/bin/bench_content_load --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 #include <tiny_gltf.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +21,7 @@
 
 #include "engine/content/content_manager.h"
 #include "tools/pipeline/gltf_importer.h"
+#include "tools/pipeline/model_writer.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -41,19 +46,31 @@ const std::vector<BenchModel>& Models() {
   return models;
 }
 
-// Compiles each source once into a private temporary folder and returns that folder.
-std::string CompiledRoot(const BenchModel& model) {
+// Compiles each source once into a private temporary folder and returns that folder; with
+// `vertexCodec`, the vertex stream is compressed by meshoptimizer's codec too (what it costs).
+std::string CompiledRoot(const BenchModel& model, bool vertexCodec = false) {
   static const std::filesystem::path dir = [] {
-    std::filesystem::path d = std::filesystem::temp_directory_path() / "walker-bench-content";
-    std::filesystem::create_directories(d);
+    // The process id keeps benchmark runs at the same time out of each other's files.
+    std::filesystem::path d = std::filesystem::temp_directory_path() /
+                              ("walker-bench-content-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d / "vertex-codec");
     return d;
   }();
   static std::map<std::string, bool> built;
-  if (!built[model.name]) {
-    pipeline::BuildModelFile(model.source, (dir / (std::string(model.name) + ".model")).string());
-    built[model.name] = true;
+  const std::filesystem::path root = vertexCodec ? dir / "vertex-codec" : dir;
+  const std::string file = (root / (std::string(model.name) + ".model")).string();
+  if (!built[file]) {
+    if (vertexCodec) {
+      pipeline::WriteOptions options;
+      options.meshCodecs.vertex = true;
+      pipeline::WriteModelFile(pipeline::WriteModel(pipeline::CompileModel(model.source), options),
+                               file);
+    } else {
+      pipeline::BuildModelFile(model.source, file);
+    }
+    built[file] = true;
   }
-  return dir.string();
+  return root.string();
 }
 
 bool HaveSource(benchmark::State& state, const BenchModel& model) {
@@ -62,16 +79,17 @@ bool HaveSource(benchmark::State& state, const BenchModel& model) {
   return false;
 }
 
-void ContentManagerLoad(benchmark::State& state, const BenchModel& m) {
+void ContentManagerLoad(benchmark::State& state, const BenchModel& m, bool vertexCodec) {
   if (!HaveSource(state, m)) return;
-  const std::string root = CompiledRoot(m);
+  const std::string root = CompiledRoot(m, vertexCodec);
   for (auto _ : state) {
     engine::ContentManager content(root);
     auto model = content.Load<engine::ModelData>(m.name);
     benchmark::DoNotOptimize(model.get());
   }
-  state.SetBytesProcessed(int64_t(state.iterations()) *
-                          int64_t(std::filesystem::file_size(root + "/" + m.name + ".model")));
+  const auto bytes = std::filesystem::file_size(root + "/" + m.name + ".model");
+  state.SetBytesProcessed(int64_t(state.iterations()) * int64_t(bytes));
+  state.counters["file_KB"] = double(bytes) / 1000.0;
 }
 
 void TinyGltfLoadBinary(benchmark::State& state, const BenchModel& m) {
@@ -106,7 +124,11 @@ void PipelineCompile(benchmark::State& state, const BenchModel& m) {
 void RegisterAll() {
   for (const BenchModel& m : Models()) {
     const std::string suffix = std::string("/") + m.name;
-    benchmark::RegisterBenchmark(("BM_ContentManagerLoad" + suffix).c_str(), ContentManagerLoad, m)
+    benchmark::RegisterBenchmark(("BM_ContentManagerLoad" + suffix).c_str(), ContentManagerLoad, m,
+                                 false)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_ContentManagerLoadVertexCodec" + suffix).c_str(),
+                                 ContentManagerLoad, m, true)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_TinyGltfLoadBinary" + suffix).c_str(), TinyGltfLoadBinary, m)
         ->Unit(benchmark::kMillisecond);

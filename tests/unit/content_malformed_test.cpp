@@ -163,7 +163,7 @@ constexpr size_t kSampleRecordSize = 24;
 constexpr size_t kRecordJointsAt = 14;
 constexpr size_t kRecordWeightsAt = 18;
 // Those tests edit records in place, so the streams are written without the codecs.
-const pipeline::WriteOptions kRawStreams{false};
+const pipeline::WriteOptions kRawStreams{{false, false}};
 
 TEST(ContentMalformed, OutOfRangeJointIndex) {
   engine::ModelData m = MakeSampleModel();
@@ -260,8 +260,8 @@ TEST(ContentMalformed, IndexEncodingAndLevelOfDetailRoom) {
             parts + 4 + cf::kPartRecordSize + 20);
 }
 
-// A grid big enough that the writer compresses its vertices and indices with meshoptimizer's
-// codecs; `size` x `size` quads.
+// A grid big enough that meshoptimizer's codecs make its vertices and indices smaller; `size` x
+// `size` quads.
 engine::ModelData MakeGridModel(int size) {
   engine::ModelData m = MakeSampleModel();
   m.vertices.clear();
@@ -298,7 +298,7 @@ size_t IndexCountAt(const std::vector<uint8_t>& bytes, size_t mesh) {
 
 TEST(ContentMalformed, CodecStreamsAreChecked) {
   const engine::ModelData grid = MakeGridModel(12);
-  const std::vector<uint8_t> good = pipeline::WriteModel(grid);
+  const std::vector<uint8_t> good = pipeline::WriteModel(grid, {{true, true}});
   const size_t mesh = FindSection(good, cf::kMeshSection);
   ASSERT_EQ(good[mesh + kVertexEncodingAt], cf::kMeshoptVertices);
   const size_t indices = IndexCountAt(good, mesh);

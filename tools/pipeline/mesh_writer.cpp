@@ -166,11 +166,11 @@ void WriteIndices(ByteWriter& out, const engine::ModelData& model, bool codecs) 
 
 }  // namespace
 
-void MeshWriter::Write(ByteWriter& out, const engine::ModelData& model, bool codecs) {
+void MeshWriter::Write(ByteWriter& out, const engine::ModelData& model, const MeshCodecs& codecs) {
   out.Vec(model.boundsMin);
   out.Vec(model.boundsMax);
-  WriteVertices(out, model, codecs);
-  WriteIndices(out, model, codecs);
+  WriteVertices(out, model, codecs.vertex);
+  WriteIndices(out, model, codecs.index);
   out.U32(uint32_t(model.parts.size()));
   for (const engine::MeshPart& part : model.parts) {
     out.U32(part.firstIndex);

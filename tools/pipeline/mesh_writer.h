@@ -10,11 +10,18 @@
 
 namespace pipeline {
 
+// Which streams meshoptimizer's codecs may compress; each is kept only where it is smaller, else
+// the stream is stored raw. The vertex codec is off by default: it saves a further 10-40% of the
+// mesh but costs about a fifth of an untextured model's load (docs/content-pipeline.md).
+struct MeshCodecs {
+  bool vertex = false;
+  bool index = true;
+};
+
 struct MeshWriter {
   using RuntimeReader = engine::MeshReader;
-  // Quantises the vertices; `codecs` lets meshoptimizer's codecs compress the streams where that
-  // is smaller.
-  static void Write(ByteWriter& out, const engine::ModelData& model, bool codecs = true);
+  // Quantises the vertices (engine/content/vertex_quantization.h) and writes the section.
+  static void Write(ByteWriter& out, const engine::ModelData& model, const MeshCodecs& codecs = {});
 };
 
 }  // namespace pipeline

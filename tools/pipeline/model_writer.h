@@ -12,13 +12,12 @@
 #include <vector>
 
 #include "engine/content/model_data.h"
+#include "tools/pipeline/mesh_writer.h"
 
 namespace pipeline {
 
 struct WriteOptions {
-  // meshoptimizer's vertex and index codecs over the quantised mesh streams, each kept only where
-  // it is smaller; off, the streams are stored raw (tests that edit records, measurements).
-  bool meshCodecs = true;
+  MeshCodecs meshCodecs;  // which mesh streams meshoptimizer's codecs may compress
 };
 
 std::vector<uint8_t> WriteModel(const engine::ModelData& model, const WriteOptions& options = {});

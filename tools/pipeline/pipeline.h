@@ -3,7 +3,8 @@
 //
 // CompileModel() picks the importer by file extension (importer.h: .gltf/.glb through tinygltf,
 // .x/.fbx/.dae through Assimp), runs it and the AnimatedModelProcessor and returns the ModelData
-// (the same data a compiled file reads back to), naming the importer in ModelData::importer.
+// (what a compiled file reads back to, except that the file's vertices are quantised:
+// engine/content/vertex_quantization.h), naming the importer in ModelData::importer.
 // BuildModelFile() also writes it through the type writers, checks that the bytes read back, and
 // replaces OUT atomically. Both throw engine::ContentError naming the file and the problem;
 // warnings go to `warnings` when given. CompileOptions::keyTolerance sets the key reduction
