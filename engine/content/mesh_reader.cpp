@@ -39,43 +39,78 @@ void ReadRange(ByteReader& in, const char* what, Vec& min, Vec& max) {
   }
 }
 
-void DecodeVertices(ByteReader& in, const uint8_t* records, uint64_t recordsAt, bool fileOffsets,
-                    bool floatUvs, bool wideJoints, const glm::vec3& positionMin,
-                    const glm::vec3& positionStep, const glm::vec2& uvMin, const glm::vec2& uvStep,
-                    uint32_t boneCount, std::vector<SkinnedVertex>& vertices) {
-  const size_t recordSize = vq::RecordSize(floatUvs, wideJoints);
+struct QuantisedStream {
+  const uint8_t* records;
+  uint64_t at;       // the stream's offset in the file
+  bool fileOffsets;  // raw records: a record's error names its own offset, else the stream's
+  glm::vec3 positionMin, positionStep;
+  glm::vec2 uvMin, uvStep;
+};
+
+// The records' values, without checks (any code decodes to a finite value but float UVs), into
+// `vertices`; returns false when a check below would fail, which then finds the vertex.
+template <bool kFloatUvs, bool kWideJoints>
+bool DecodeRecords(const QuantisedStream& s, uint32_t boneCount,
+                   std::vector<SkinnedVertex>& vertices) {
+  constexpr size_t kRecordSize = vq::RecordSize(kFloatUvs, kWideJoints);
+  uint32_t bad = 0;
   for (size_t i = 0; i < vertices.size(); ++i) {
-    const uint8_t* p = records + i * recordSize;
-    // Offsets point into the file for raw records; decoded records have none, so name the start.
-    const uint64_t at = fileOffsets ? recordsAt + i * recordSize : recordsAt;
+    const uint8_t* p = s.records + i * kRecordSize;
     SkinnedVertex& v = vertices[i];
     for (int c = 0; c < 3; ++c)
-      v.position[c] = vq::Decode(LoadU16(p + 2 * c), positionMin[c], positionStep[c]);
+      v.position[c] = vq::Decode(LoadU16(p + 2 * c), s.positionMin[c], s.positionStep[c]);
     v.normal = vq::DecodeOctahedral(int16_t(LoadU16(p + 6)), int16_t(LoadU16(p + 8)));
     p += 10;
-    if (floatUvs) {
+    if constexpr (kFloatUvs) {
       v.uv = glm::vec2(LoadF32(p), LoadF32(p + 4));
-      if (!AllFinite(&v.uv.x, 2))
-        in.FailAt(at, "vertex " + std::to_string(i) + " uv is not finite");
+      bad |= uint32_t(!AllFinite(&v.uv.x, 2));
       p += 8;
     } else {
-      for (int c = 0; c < 2; ++c) v.uv[c] = vq::Decode(LoadU16(p + 2 * c), uvMin[c], uvStep[c]);
+      for (int c = 0; c < 2; ++c) v.uv[c] = vq::Decode(LoadU16(p + 2 * c), s.uvMin[c], s.uvStep[c]);
       p += 4;
     }
     for (int c = 0; c < 4; ++c) {
-      v.joints[c] = wideJoints ? LoadU16(p + 2 * c) : p[c];
-      if (v.joints[c] >= boneCount) {
-        in.FailAt(at, "vertex " + std::to_string(i) + " joint index " +
-                          std::to_string(v.joints[c]) + " is out of range (" +
-                          std::to_string(boneCount) + " bones)");
+      v.joints[c] = kWideJoints ? LoadU16(p + 2 * c) : p[c];
+      bad |= uint32_t(v.joints[c] >= boneCount);
+    }
+    p += kWideJoints ? 8 : 4;
+    const uint16_t weightCodes[3] = {LoadU16(p), LoadU16(p + 2), LoadU16(p + 4)};
+    bad |= uint32_t(!vq::DecodeWeights(weightCodes, v.weights));
+  }
+  return bad == 0;
+}
+
+// Names the first vertex that failed a check of DecodeRecords.
+[[noreturn]] void FailVertex(ByteReader& in, const QuantisedStream& s, size_t recordSize,
+                             bool floatUvs, uint32_t boneCount,
+                             const std::vector<SkinnedVertex>& vertices) {
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const SkinnedVertex& v = vertices[i];
+    const uint64_t at = s.fileOffsets ? s.at + i * recordSize : s.at;
+    if (floatUvs && !AllFinite(&v.uv.x, 2))
+      in.FailAt(at, "vertex " + std::to_string(i) + " uv is not finite");
+    for (uint16_t joint : v.joints) {
+      if (joint >= boneCount) {
+        in.FailAt(at, "vertex " + std::to_string(i) + " joint index " + std::to_string(joint) +
+                          " is out of range (" + std::to_string(boneCount) + " bones)");
       }
     }
-    p += wideJoints ? 8 : 4;
-    const uint16_t weightCodes[3] = {LoadU16(p), LoadU16(p + 2), LoadU16(p + 4)};
-    if (!vq::DecodeWeights(weightCodes, v.weights)) {
+    const uint8_t* weights = s.records + i * recordSize + recordSize - 6;
+    const uint16_t weightCodes[3] = {LoadU16(weights), LoadU16(weights + 2), LoadU16(weights + 4)};
+    glm::vec4 unused;
+    if (!vq::DecodeWeights(weightCodes, unused))
       in.FailAt(at, "vertex " + std::to_string(i) + " weights sum past 1");
-    }
   }
+  in.FailAt(s.at, "a vertex failed a check");  // not reached: DecodeRecords found one
+}
+
+void DecodeVertices(ByteReader& in, const QuantisedStream& s, bool floatUvs, bool wideJoints,
+                    uint32_t boneCount, std::vector<SkinnedVertex>& vertices) {
+  const bool good = floatUvs ? (wideJoints ? DecodeRecords<true, true>(s, boneCount, vertices)
+                                           : DecodeRecords<true, false>(s, boneCount, vertices))
+                             : (wideJoints ? DecodeRecords<false, true>(s, boneCount, vertices)
+                                           : DecodeRecords<false, false>(s, boneCount, vertices));
+  if (!good) FailVertex(in, s, vq::RecordSize(floatUvs, wideJoints), floatUvs, boneCount, vertices);
 }
 
 }  // namespace
@@ -131,9 +166,14 @@ void MeshReader::Read(ByteReader& in, ModelData& model) {
     records = decoded.data();
   }
   model.vertices.resize(vertexCount);
-  DecodeVertices(in, records, streamAt, vertexEncoding == cf::kRawVertices, floatUvs, wideJoints,
-                 positionMin, vq::StepOf(positionMin, positionMax), uvMin, vq::StepOf(uvMin, uvMax),
-                 boneCount, model.vertices);
+  const QuantisedStream quantised{records,
+                                  streamAt,
+                                  vertexEncoding == cf::kRawVertices,
+                                  positionMin,
+                                  vq::StepOf(positionMin, positionMax),
+                                  uvMin,
+                                  vq::StepOf(uvMin, uvMax)};
+  DecodeVertices(in, quantised, floatUvs, wideJoints, boneCount, model.vertices);
 
   const uint64_t indexCountAt = in.Offset();
   const uint32_t indexCount = in.Count("index count", cf::kMaxIndices, 0);

@@ -64,15 +64,16 @@ inline uint16_t Encode(float value, float min, float step) {
 }
 
 inline glm::vec3 DecodeOctahedral(int16_t x, int16_t y) {
-  glm::vec3 n(std::max(float(x) / kSnormCodes, -1.0f), std::max(float(y) / kSnormCodes, -1.0f),
-              0.0f);
+  // Multiplications by reciprocals: the reader decodes every vertex, and divisions are slow.
+  constexpr float kPerCode = 1.0f / kSnormCodes;
+  glm::vec3 n(std::max(float(x) * kPerCode, -1.0f), std::max(float(y) * kPerCode, -1.0f), 0.0f);
   n.z = 1.0f - std::abs(n.x) - std::abs(n.y);
   if (n.z < 0.0f) {
     const float fx = (1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f);
     const float fy = (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f);
     n.x = fx, n.y = fy;
   }
-  return n / glm::length(n);  // |n| >= 1/sqrt(3): never a division by zero
+  return n * (1.0f / std::sqrt(glm::dot(n, n)));  // |n| >= 1/sqrt(3): never a division by zero
 }
 
 // The octahedral code of a unit normal: of the four codes around the exact projection, the one
@@ -127,7 +128,8 @@ inline void EncodeWeights(const glm::vec4& weights, uint16_t out[3]) {
 inline bool DecodeWeights(const uint16_t codes[3], glm::vec4& weights) {
   const int rest = 65535 - int(codes[0]) - int(codes[1]) - int(codes[2]);
   if (rest < 0) return false;
-  weights = glm::vec4(float(codes[0]), float(codes[1]), float(codes[2]), float(rest)) / kUnitCodes;
+  weights = glm::vec4(float(codes[0]), float(codes[1]), float(codes[2]), float(rest)) *
+            (1.0f / kUnitCodes);
   return true;
 }
 

@@ -5,8 +5,9 @@
 // whole offline compile is listed for reference. Models: every shared asset (robot.glb has no
 // images; girl, greenman and its props are textured) and the generated hero. At the end it prints,
 // per model, how many times faster the compiled load is, by wall and CPU time (fastest repetition
-// of each). BM_ContentManagerLoadVertexCodec loads the same model written with meshoptimizer's
-// vertex codec over its quantised vertices (off by default; counter file_KB: each file's size). A
+// of each). BM_ContentManagerLoadMeshCodecs loads the same model written with meshoptimizer's
+// vertex and index codecs over its quantised mesh (off by default; counter file_KB: each file's
+// size). A
 // model whose source is absent (no
 // ../shared/assets, or no hero built yet) is skipped.
 //
@@ -47,22 +48,22 @@ const std::vector<BenchModel>& Models() {
 }
 
 // Compiles each source once into a private temporary folder and returns that folder; with
-// `vertexCodec`, the vertex stream is compressed by meshoptimizer's codec too (what it costs).
-std::string CompiledRoot(const BenchModel& model, bool vertexCodec = false) {
+// `meshCodecs`, the mesh streams are compressed by meshoptimizer's codecs (what they cost).
+std::string CompiledRoot(const BenchModel& model, bool meshCodecs = false) {
   static const std::filesystem::path dir = [] {
     // The process id keeps benchmark runs at the same time out of each other's files.
     std::filesystem::path d = std::filesystem::temp_directory_path() /
                               ("walker-bench-content-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d / "vertex-codec");
+    std::filesystem::create_directories(d / "mesh-codecs");
     return d;
   }();
   static std::map<std::string, bool> built;
-  const std::filesystem::path root = vertexCodec ? dir / "vertex-codec" : dir;
+  const std::filesystem::path root = meshCodecs ? dir / "mesh-codecs" : dir;
   const std::string file = (root / (std::string(model.name) + ".model")).string();
   if (!built[file]) {
-    if (vertexCodec) {
+    if (meshCodecs) {
       pipeline::WriteOptions options;
-      options.meshCodecs.vertex = true;
+      options.meshCodecs = {true, true};
       pipeline::WriteModelFile(pipeline::WriteModel(pipeline::CompileModel(model.source), options),
                                file);
     } else {
@@ -79,9 +80,9 @@ bool HaveSource(benchmark::State& state, const BenchModel& model) {
   return false;
 }
 
-void ContentManagerLoad(benchmark::State& state, const BenchModel& m, bool vertexCodec) {
+void ContentManagerLoad(benchmark::State& state, const BenchModel& m, bool meshCodecs) {
   if (!HaveSource(state, m)) return;
-  const std::string root = CompiledRoot(m, vertexCodec);
+  const std::string root = CompiledRoot(m, meshCodecs);
   for (auto _ : state) {
     engine::ContentManager content(root);
     auto model = content.Load<engine::ModelData>(m.name);
@@ -127,7 +128,7 @@ void RegisterAll() {
     benchmark::RegisterBenchmark(("BM_ContentManagerLoad" + suffix).c_str(), ContentManagerLoad, m,
                                  false)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("BM_ContentManagerLoadVertexCodec" + suffix).c_str(),
+    benchmark::RegisterBenchmark(("BM_ContentManagerLoadMeshCodecs" + suffix).c_str(),
                                  ContentManagerLoad, m, true)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_TinyGltfLoadBinary" + suffix).c_str(), TinyGltfLoadBinary, m)

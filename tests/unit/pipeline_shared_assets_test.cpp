@@ -331,6 +331,17 @@ TEST_P(QuantisedMesh, VerticesAndSkinnedPosesStayWithinTheBudget) {
   const engine::ModelData back = engine::ReadModel(bytes.data(), bytes.size(), GetParam());
   ASSERT_EQ(back.vertices.size(), model.vertices.size());
   content_test::ExpectSameTriangles(model.indices, back.indices);
+  // meshoptimizer's codecs (off by default) are lossless over the quantised streams.
+  pipeline::WriteOptions codecs;
+  codecs.meshCodecs = {true, true};
+  const std::vector<uint8_t> compressed = pipeline::WriteModel(model, codecs);
+  EXPECT_LT(compressed.size(), bytes.size());
+  const engine::ModelData expanded =
+      engine::ReadModel(compressed.data(), compressed.size(), GetParam());
+  ASSERT_EQ(expanded.vertices.size(), back.vertices.size());
+  EXPECT_EQ(0, std::memcmp(expanded.vertices.data(), back.vertices.data(),
+                           back.vertices.size() * sizeof(engine::SkinnedVertex)));
+  content_test::ExpectSameTriangles(back.indices, expanded.indices);
   const glm::vec3 extent = model.boundsMax - model.boundsMin;
   const float size = std::max({extent.x, extent.y, extent.z});
   ASSERT_GT(size, 0.0f);

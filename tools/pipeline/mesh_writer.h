@@ -11,11 +11,11 @@
 namespace pipeline {
 
 // Which streams meshoptimizer's codecs may compress; each is kept only where it is smaller, else
-// the stream is stored raw. The vertex codec is off by default: it saves a further 10-40% of the
-// mesh but costs about a fifth of an untextured model's load (docs/content-pipeline.md).
+// the stream is stored raw. Both are off by default: they save a further 10-40% of the mesh, but
+// decoding costs 10-20% of an untextured model's load (docs/content-pipeline.md).
 struct MeshCodecs {
   bool vertex = false;
-  bool index = true;
+  bool index = false;
 };
 
 struct MeshWriter {
