@@ -68,11 +68,11 @@ inline glm::vec3 DecodeOctahedral(int16_t x, int16_t y) {
   constexpr float kPerCode = 1.0f / kSnormCodes;
   glm::vec3 n(std::max(float(x) * kPerCode, -1.0f), std::max(float(y) * kPerCode, -1.0f), 0.0f);
   n.z = 1.0f - std::abs(n.x) - std::abs(n.y);
-  if (n.z < 0.0f) {
-    const float fx = (1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f);
-    const float fy = (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f);
-    n.x = fx, n.y = fy;
-  }
+  // The lower half folds back over the diagonals: x becomes sign(x) (1 - |y|), y likewise. Written
+  // without a branch, as the sign of z varies from vertex to vertex and would be mispredicted.
+  const float t = std::max(-n.z, 0.0f);
+  n.x += n.x >= 0.0f ? -t : t;
+  n.y += n.y >= 0.0f ? -t : t;
   return n * (1.0f / std::sqrt(glm::dot(n, n)));  // |n| >= 1/sqrt(3): never a division by zero
 }
 
