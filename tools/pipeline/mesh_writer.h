@@ -10,9 +10,18 @@
 
 namespace pipeline {
 
+// Which streams meshoptimizer's codecs may compress; each is kept only where it is smaller, else
+// the stream is stored raw. Both are off by default: they save a further 10-40% of the mesh, but
+// decoding costs 10-20% of an untextured model's load (docs/content-pipeline.md).
+struct MeshCodecs {
+  bool vertex = false;
+  bool index = false;
+};
+
 struct MeshWriter {
   using RuntimeReader = engine::MeshReader;
-  static void Write(ByteWriter& out, const engine::ModelData& model);
+  // Quantises the vertices (engine/content/vertex_quantization.h) and writes the section.
+  static void Write(ByteWriter& out, const engine::ModelData& model, const MeshCodecs& codecs = {});
 };
 
 }  // namespace pipeline

@@ -12,10 +12,15 @@
 #include <vector>
 
 #include "engine/content/model_data.h"
+#include "tools/pipeline/mesh_writer.h"
 
 namespace pipeline {
 
-std::vector<uint8_t> WriteModel(const engine::ModelData& model);
+struct WriteOptions {
+  MeshCodecs meshCodecs;  // which mesh streams meshoptimizer's codecs may compress
+};
+
+std::vector<uint8_t> WriteModel(const engine::ModelData& model, const WriteOptions& options = {});
 
 void WriteModelFile(const std::vector<uint8_t>& bytes, const std::string& path);
 
