@@ -226,6 +226,25 @@ TEST(ContentMalformed, QuantisedVertexFieldsAreChecked) {
   ExpectError(bytes, "vertex 0 joint index 9 is out of range (3 bones)");
 }
 
+TEST(ContentMalformed, FloatUvsWhereSixteenBitsWouldMoveATexel) {
+  // UVs spread over thousands of tiles: 16 bits across that range would move a texel.
+  engine::ModelData m = MakeSampleModel();
+  m.vertices[4].uv = glm::vec2(5000.0f, -3000.0f);
+  m.materials[1].uvTile = glm::vec2(100.0f, 1.0f);
+  std::vector<uint8_t> bytes = pipeline::WriteModel(m, kRawStreams);
+  const size_t mesh = FindSection(bytes, cf::kMeshSection);
+  ASSERT_EQ(bytes[mesh + kUvEncodingAt], 1);  // f32
+  const engine::ModelData back = Read(bytes);
+  for (size_t i = 0; i < m.vertices.size(); ++i) EXPECT_EQ(back.vertices[i].uv, m.vertices[i].uv);
+  // A float UV that is not finite is refused, naming the vertex.
+  const size_t floatRecord = 6 + 4 + 8 + 4 + 6;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&bytes[mesh + kVertexStreamAt + 3 * floatRecord + 10 + 4], &nan, 4);
+  Reseal(bytes);
+  EXPECT_EQ(ExpectError(bytes, "vertex 3 uv is not finite"),
+            mesh + kVertexStreamAt + 3 * floatRecord);
+}
+
 TEST(ContentMalformed, IndexEncodingAndLevelOfDetailRoom) {
   const std::vector<uint8_t> good = pipeline::WriteModel(MakeSampleModel(), kRawStreams);
   const size_t mesh = FindSection(good, cf::kMeshSection);
