@@ -284,8 +284,8 @@ TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
 
 // The quantised mesh of every shared asset and of the generated hero against the processor's
 // float output: each vertex attribute within its bound, and the skinned positions of every clip at
-// 30 Hz within 2e-5 of the model's size (half the pose budget of 5e-5 is the key's, the rest the
-// mesh's). Prints the worst figures it measured.
+// 30 Hz within 2e-5 of the model's size (the rest of the pose budget of 5e-5 is the clip keys').
+// Prints the worst figures it measured.
 class QuantisedMesh : public ::testing::TestWithParam<std::string> {
  protected:
   std::string Path() const {
