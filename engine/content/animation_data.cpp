@@ -14,8 +14,7 @@ bool AnimationData::RunsInRange(const AnimationTrack& track) const {
          uint64_t(track.firstRange) + QuantisedRangeCount(track.interpolation) <= keyRanges.size();
 }
 
-glm::vec4 KeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index) {
-  if (!track.Quantised()) return clip.Values(track)[index];
+glm::vec4 DecodedKeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index) {
   return DecodeQuantisedValue(track, clip.Words(track), clip.Ranges(track), index);
 }
 

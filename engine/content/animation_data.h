@@ -55,8 +55,12 @@ struct AnimationData {
 };
 
 // Value `index` of the track (0 to ValueCount() - 1, ValuesPerKey() per key), decoded when the
-// track is quantised. For code off the sampling path: the sampler keeps decoded keys of its own.
-glm::vec4 KeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index);
+// track is quantised (DecodedKeyValue, for quantised tracks only). For code off the sampling path:
+// the sampler keeps decoded keys of its own.
+glm::vec4 DecodedKeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index);
+inline glm::vec4 KeyValue(const AnimationData& clip, const AnimationTrack& track, size_t index) {
+  return track.Quantised() ? DecodedKeyValue(clip, track, index) : clip.Values(track)[index];
+}
 // All of the track's values, decoded (allocates; for offline code and tests).
 std::vector<glm::vec4> TrackValues(const AnimationData& clip, const AnimationTrack& track);
 

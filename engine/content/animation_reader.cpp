@@ -120,7 +120,7 @@ void CheckRotations(const ByteReader& in, const AnimationData& clip, const Anima
       sum += q * q;
       largestKept = std::max(largestKept, std::fabs(q));
     }
-    const float dropped = std::sqrt(std::fmax(1.0f - sum, 0.0f));
+    const float dropped = std::sqrt(sum < 1.0f ? 1.0f - sum : 0.0f);
     if (sum > 1.0f + slack || largestKept > dropped + slack) {
       in.FailAt(wordsAt + 2 * (k * perKey + valueAt),
                 "rotation key " + std::to_string(k) + " of clip '" + clip.name +
