@@ -25,11 +25,10 @@ const glm::vec4* SegmentValues(const AnimationData& clip, const AnimationTrack& 
 
 }  // namespace
 
-glm::vec4 HeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key) {
-  if (!track.Quantised()) return HeldKey(track, clip.Values(track), key);
+glm::vec4 DecodedHeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key) {
   // Only the held value is decoded: for a cubic key, the one after its in-tangent.
   const size_t perKey = track.ValuesPerKey();
-  const glm::vec4 v = KeyValue(clip, track, key * perKey + (perKey == 3 ? 1 : 0));
+  const glm::vec4 v = DecodedKeyValue(clip, track, key * perKey + (perKey == 3 ? 1 : 0));
   return track.target == TrackTarget::kRotation ? NormalizedQuat(v) : v;
 }
 

@@ -133,8 +133,12 @@ inline glm::vec4 HeldKey(const AnimationTrack& track, const glm::vec4* values, u
   return track.target == TrackTarget::kRotation ? NormalizedQuat(v) : v;
 }
 
-// The same for any track of `clip`, decoding a quantised one's key.
-glm::vec4 HeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key);
+// The same for any track of `clip`, decoding a quantised one's key (DecodedHeldKey).
+glm::vec4 DecodedHeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key);
+inline glm::vec4 HeldKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key) {
+  return track.Quantised() ? DecodedHeldKey(clip, track, key)
+                           : HeldKey(track, clip.Values(track), key);
+}
 
 // `track`'s value at `time` in the segment from key `key`: times[key] <= time < times[key + 1].
 // At the key's own time, and for Step, the held key; otherwise EvaluateSegment, with the fraction
