@@ -151,8 +151,8 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
     const uint32_t stride = cubic ? 3 : 1;
     const uint32_t valueOffset = cubic ? 1 : 0;  // skip the in-tangent
     // The values from key `key` on: a float track's own, or a quantised Step or Linear track's
-    // two current keys, decoded when its cursor moved (then `at` is 0). A quantised cubic track,
-    // which no exporter in the tests writes, decodes its segment from the clip each time.
+    // two current keys, decoded when its cursor moved (then `at` is 0). A quantised cubic track
+    // (no shared asset has one) decodes its segment from the clip each time.
     const glm::vec4* values;
     uint32_t at = key;
     if (!track.Quantised()) {

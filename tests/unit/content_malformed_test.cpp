@@ -521,41 +521,16 @@ TEST(ContentMalformed, OlderFilesAreRefusedNamingBothVersions) {
   EXPECT_EQ(ExpectError(bytes, "'ANIM' section version 2 (this build reads 3)"), animations);
 }
 
-// The sample model with its first clip keyed 12 times (so the writer quantises it): one key time
-// run, a linear rotation about y (w the largest component throughout), and a cubic translation.
-engine::ModelData KeyedSampleModel() {
-  engine::ModelData m = MakeSampleModel();
-  engine::AnimationData& clip = m.skeleton.animations[0];
-  clip = engine::AnimationData();
-  clip.name = "wave";
-  clip.duration = 11.0f;
-  std::vector<float> times;
-  std::vector<glm::vec4> rotations, translations;
-  for (int k = 0; k < 12; ++k) {
-    times.push_back(float(k));
-    const float half = 0.01f * k;  // a small turn, so quantising it moves the mesh little
-    rotations.emplace_back(0.0f, std::sin(half), 0.0f, std::cos(half));
-    translations.emplace_back(0.1f * k, 0.0f, 0.0f, 0.0f);  // in-tangent
-    translations.emplace_back(0.1f * k, 2.0f, 0.05f * k, 0.0f);
-    translations.emplace_back(0.0f, 0.1f * k, 0.0f, 0.0f);  // out-tangent
-  }
-  engine::AddTrack(clip, 1, engine::TrackTarget::kRotation, engine::Interpolation::kLinear, times,
-                   rotations);
-  engine::AddTrack(clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline,
-                   times, translations);
-  engine::BuildKeyframes(clip, m.skeleton.bonesBindPose);
-  return m;
-}
-
-// KeyedSampleModel's animation section (key_quantisation.h): clip "wave", its key time run, then
-// the rotation track (record, 4 minima and 4 steps, 3 words per key) and the translation track.
+// MakeKeyedSampleModel's animation section (key_quantisation.h): clip "wave", its key time run,
+// then the rotation track (record, 4 minima and 4 steps, 3 words per key) and the translation
+// track.
 constexpr size_t kRotationTrackAt = 4 + 8 + 4 + 4 + (4 + 48) + 4;
 constexpr size_t kRotationRangeAt = kRotationTrackAt + 12;
 constexpr size_t kRotationWordsAt = kRotationRangeAt + 32;
 constexpr size_t kTranslationTrackAt = kRotationWordsAt + 12 * 3 * 2;
 
 TEST(ContentMalformed, QuantisedKeysAreChecked) {
-  const engine::ModelData keyed = KeyedSampleModel();
+  const engine::ModelData keyed = content_test::MakeKeyedSampleModel();
   const std::vector<uint8_t> good = pipeline::WriteModel(keyed);
   const size_t a = FindSection(good, cf::kAnimationSection);
   ASSERT_EQ(good[a + kRotationTrackAt + 6], uint8_t(engine::KeyEncoding::kQuantised));

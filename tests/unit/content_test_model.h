@@ -299,4 +299,30 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// The sample model with its first clip keyed 12 times (so the writer quantises it): one key time
+// run, a linear rotation about y (w the largest component throughout), and a cubic translation.
+inline engine::ModelData MakeKeyedSampleModel() {
+  engine::ModelData m = MakeSampleModel();
+  engine::AnimationData& clip = m.skeleton.animations[0];
+  clip = engine::AnimationData();
+  clip.name = "wave";
+  clip.duration = 11.0f;
+  std::vector<float> times;
+  std::vector<glm::vec4> rotations, translations;
+  for (int k = 0; k < 12; ++k) {
+    times.push_back(float(k));
+    const float half = 0.01f * k;  // a small turn, so quantising it moves the mesh little
+    rotations.emplace_back(0.0f, std::sin(half), 0.0f, std::cos(half));
+    translations.emplace_back(0.1f * k, 0.0f, 0.0f, 0.0f);  // in-tangent
+    translations.emplace_back(0.1f * k, 2.0f, 0.05f * k, 0.0f);
+    translations.emplace_back(0.0f, 0.1f * k, 0.0f, 0.0f);  // out-tangent
+  }
+  engine::AddTrack(clip, 1, engine::TrackTarget::kRotation, engine::Interpolation::kLinear, times,
+                   rotations);
+  engine::AddTrack(clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline,
+                   times, translations);
+  engine::BuildKeyframes(clip, m.skeleton.bonesBindPose);
+  return m;
+}
+
 }  // namespace content_test

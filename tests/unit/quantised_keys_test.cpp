@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "content_test_model.h"
 #include "engine/animation/cpu_skinning.h"
 #include "engine/animation/pose.h"
 #include "engine/animation/track_sampler.h"
@@ -78,6 +79,41 @@ TEST(QuantisedKeys, ValuesThatAreNotFiniteAreReportedAsUnquantisable) {
   const pipeline::QuantisedTrack q = pipeline::QuantiseTrack(
       engine::TrackTarget::kScale, engine::Interpolation::kLinear, values.data(), values.size());
   EXPECT_FALSE(q.valueError <= 1.0f);
+}
+
+// The sampler's quantised paths against the same clip in floats: a Linear rotation (decoded keys
+// kept per track, played forward, then seeking back) and a CubicSpline translation (decoded from
+// the clip each sample), at 30 Hz and again backwards.
+TEST(QuantisedKeys, SamplerFollowsTheFloatTracksOnEveryPath) {
+  const engine::ModelData floats = content_test::MakeKeyedSampleModel();
+  const std::vector<uint8_t> bytes = pipeline::WriteModel(floats);
+  const engine::ModelData quantised = engine::ReadModel(bytes.data(), bytes.size(), "keyed.model");
+  const engine::AnimationData& a = floats.skeleton.animations[0];
+  const engine::AnimationData& b = quantised.skeleton.animations[0];
+  ASSERT_EQ(b.tracks.size(), 2u);
+  ASSERT_TRUE(b.tracks[0].Quantised() && b.tracks[1].Quantised());
+  ASSERT_EQ(b.tracks[1].interpolation, engine::Interpolation::kCubicSpline);
+  const size_t bones = floats.skeleton.BoneCount();
+  engine::TrackSampler sa, sb;
+  sa.Bind(&a);
+  sb.Bind(&b);
+  std::vector<float> times;
+  for (int s = 0; s <= 330; ++s) times.push_back(s / 30.0f);
+  for (int s = 330; s >= 0; s -= 7) times.push_back(s / 30.0f);
+  float worstRotation = 0.0f, worstTranslation = 0.0f;
+  for (float time : times) {
+    std::vector<engine::BoneTransform> pa(floats.skeleton.bonesBindPose), pb(pa);
+    sa.Sample(time, pa.data(), bones);
+    sb.Sample(time, pb.data(), bones);
+    worstRotation = std::max(worstRotation, glm::length(pa[1].rotation - pb[1].rotation));
+    worstTranslation =
+        std::max(worstTranslation, glm::length(pa[2].translation - pb[2].translation));
+  }
+  std::printf("worst rotation difference %.3g, translation %.3g\n", worstRotation,
+              worstTranslation);
+  EXPECT_LE(worstRotation, 1e-5f);
+  EXPECT_LE(worstTranslation, 5e-5f);
+  EXPECT_GT(worstRotation + worstTranslation, 0.0f);  // else nothing was quantised
 }
 
 // Joint origins and skinned vertices of the clip at `time`.
