@@ -60,9 +60,9 @@ BoneTransform PoseAt(const AnimationData& clip, size_t first, size_t last,
   return transform;
 }
 
-}  // namespace
-
-void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindPose) {
+// The keyframe list of `clip` into `keyframes`; `clip`'s tracks are read, never changed.
+void BuildKeyframesOf(const AnimationData& clip, const std::vector<BoneTransform>& bindPose,
+                      std::vector<Keyframe>& keyframes) {
   // 1. Each bone's key times, bone after bone (a bone's tracks are consecutive, as clips keep
   //    them); each group holds a bone's tracks and where its run of times ends.
   struct Group {
@@ -111,18 +111,46 @@ void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindP
   }
   for (size_t r = 0; r < all.size(); ++r) start[r + 1] += start[r];
   // 3. Each bone's keyframes, posed in time order, written straight into place.
-  clip.keyframes.resize(times.size());
+  keyframes.resize(times.size());
   for (size_t g = 0, begin = 0; g < groups.size(); begin = groups[g].timesEnd, ++g) {
     const Group& group = groups[g];
     const uint32_t bone = clip.tracks[group.firstTrack].bone;
     for (size_t t = group.firstTrack; t < group.lastTrack; ++t) next[t] = 0;
     for (size_t k = begin; k < group.timesEnd; ++k) {
-      Keyframe& key = clip.keyframes[start[rank[k]]++];
+      Keyframe& key = keyframes[start[rank[k]]++];
       key.time = times[k];
       key.bone = bone;
       key.transform =
           PoseAt(clip, group.firstTrack, group.lastTrack, bindPose[bone], next, times[k]);
     }
+  }
+}
+
+// `clip` with its quantised tracks' values decoded into floats, for the time of the build: each
+// key is decoded once instead of once per keyframe that reads it.
+AnimationData DecodedForBuild(const AnimationData& clip) {
+  AnimationData decoded;
+  decoded.duration = clip.duration;
+  decoded.keyTimes = clip.keyTimes;
+  decoded.tracks = clip.tracks;
+  for (AnimationTrack& track : decoded.tracks) {
+    const std::vector<glm::vec4> values = TrackValues(clip, track);
+    track.encoding = KeyEncoding::kFloat;
+    track.firstValue = uint32_t(decoded.keyValues.size());
+    decoded.keyValues.insert(decoded.keyValues.end(), values.begin(), values.end());
+  }
+  return decoded;
+}
+
+}  // namespace
+
+void BuildKeyframes(AnimationData& clip, const std::vector<BoneTransform>& bindPose) {
+  bool quantised = false;
+  for (const AnimationTrack& track : clip.tracks) quantised = quantised || track.Quantised();
+  if (!quantised) {
+    BuildKeyframesOf(clip, bindPose, clip.keyframes);
+  } else {
+    BuildKeyframesOf(DecodedForBuild(clip), bindPose, clip.keyframes);
   }
 }
 
