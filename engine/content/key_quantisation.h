@@ -74,12 +74,9 @@ inline SmallestThree UnpackSmallestThree(const uint16_t* words) {
 // min + q * step, and the dropped lane is rebuilt from the others' squares, summed pairwise. The
 // scalar form, for builds without SSE2, does the same operations in the same order.
 inline glm::vec4 DecodeRotation(const uint16_t* words, const glm::vec4* range) {
-  const uint64_t bits = uint64_t(words[0]) | uint64_t(words[1]) << 16 | uint64_t(words[2]) << 32;
-  const uint32_t d = uint32_t(bits >> 45) & 3u;
-  const uint32_t k0 = uint32_t(bits >> 30) & kRotationQuantumMax;
-  const uint32_t k1 = uint32_t(bits >> 15) & kRotationQuantumMax;
-  const uint32_t k2 = uint32_t(bits) & kRotationQuantumMax;
-  const bool negative = (bits >> 47) != 0;
+  const SmallestThree fields = UnpackSmallestThree(words);
+  const uint32_t d = fields.dropped, k0 = fields.kept[0], k1 = fields.kept[1], k2 = fields.kept[2];
+  const bool negative = fields.negative;
 #ifdef WALKER_KEY_QUANTISATION_SSE2
   const __m128i kept = _mm_setr_epi32(int(k0), int(k1), int(k2), 0);
   const __m128i shifted = _mm_slli_si128(kept, 4);  // 0, k0, k1, k2
