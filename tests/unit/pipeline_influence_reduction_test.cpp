@@ -2,6 +2,7 @@
 // sum to 1, whichever importer produced them.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,23 @@ TEST(InfluenceReduction, NothingWeightedGivesNoInfluences) {
   const pipeline::ReducedInfluences reduced = pipeline::ReduceInfluences(zero);
   EXPECT_EQ(reduced.count, 0u);
   EXPECT_EQ(reduced.weights, glm::vec4(0.0f));
+}
+
+TEST(InfluenceReduction, WeightsWhoseSumOverflowsKeepTheirProportions) {
+  Influences huge = {{3e38f, 1}, {1.5e38f, 2}, {3e38f, 3}};
+  const pipeline::ReducedInfluences reduced = pipeline::ReduceInfluences(huge);
+  ASSERT_EQ(reduced.count, 3u);
+  EXPECT_EQ(reduced.joints, glm::uvec4(1, 3, 2, 0));
+  EXPECT_FLOAT_EQ(reduced.weights[0], 0.4f);
+  EXPECT_FLOAT_EQ(reduced.weights[1], 0.4f);
+  EXPECT_FLOAT_EQ(reduced.weights[2], 0.2f);
+  // A joint whose merged weights overflowed to infinity shares the vertex with its equals only.
+  const float inf = std::numeric_limits<float>::infinity();
+  Influences merged = {{2.0f, 4}, {inf, 5}, {inf, 6}};
+  const pipeline::ReducedInfluences split = pipeline::ReduceInfluences(merged);
+  ASSERT_EQ(split.count, 3u);
+  EXPECT_EQ(split.joints, glm::uvec4(5, 6, 4, 0));
+  EXPECT_EQ(split.weights, glm::vec4(0.5f, 0.5f, 0.0f, 0.0f));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "engine/content/content_format.h"
 #include "engine/content/palette_limit.h"
 #include "pipeline_test_gltf.h"
+#include "tools/pipeline/model_writer.h"
 #include "tools/pipeline/pipeline.h"
 
 namespace {
@@ -153,6 +154,68 @@ TEST(PipelineLimits, NonFiniteTransformsAndKeysAreRefused) {
     bad[5] = std::numeric_limits<float>::quiet_NaN();
     b.doc["skins"][0]["inverseBindMatrices"] = b.Floats(bad, "MAT4");
     ExpectError(b, dir, "inverseBindMatrices holds a value that is not finite");
+  }
+}
+
+// Values that are finite in the source but overflow once the pipeline works on them: every one
+// either compiles to a model the writer accepts, with finite vertices, or is refused here with a
+// ContentError naming the source. None may reach the writer unwritable.
+TEST(PipelineLimits, HugeFiniteValuesNeverReachTheWriterUnwritable) {
+  content_test::TempDir dir;
+  const auto compileAndWrite = [&](GltfBuilder& b) {
+    const std::string path = dir / "huge.gltf";
+    b.Write(path);
+    engine::ModelData model = pipeline::CompileModel(path);
+    EXPECT_NO_THROW(pipeline::WriteModel(model));
+    return model;
+  };
+  const auto rigidTriangle = [](GltfBuilder& b, const std::vector<float>& positions,
+                                const json& extra) {
+    json attributes = extra;
+    attributes["POSITION"] = b.Floats(positions, "VEC3");
+    b.doc["nodes"] = {{{"name", "Box"}, {"mesh", 0}}};
+    b.doc["meshes"] = {{{"primitives", {{{"attributes", attributes}}}}}};
+  };
+  {
+    GltfBuilder b;  // positions 6e38 apart: no 16-bit range spans them
+    rigidTriangle(b, {3e38f, 0, 0, -3e38f, 0, 0, 0, 1, 0}, json::object());
+    ExpectError(b, dir, "vertex positions span more than a float can hold");
+  }
+  {
+    GltfBuilder b;  // texture coordinates 6e38 apart
+    json uv = {{"TEXCOORD_0", b.Floats({3e38f, 0, -3e38f, 0, 0, 1}, "VEC2")}};
+    rigidTriangle(b, kTriangle, uv);
+    ExpectError(b, dir, "texture coordinates span more than a float can hold");
+  }
+  {
+    GltfBuilder b;  // no normals, and edges whose cross product overflows a float
+    rigidTriangle(b, {0, 0, 0, 1e30f, 0, 0, 0, 1e30f, 0}, json::object());
+    const engine::ModelData model = compileAndWrite(b);
+    for (const engine::SkinnedVertex& v : model.vertices) {
+      EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+    }
+  }
+  {
+    GltfBuilder b;  // a node scale that carries the bind-pose bounds past a float
+    rigidTriangle(b, {0, 0, 0, 1e20f, 0, 0, 0, 1e20f, 0}, json::object());
+    b.doc["nodes"][0]["scale"] = {1e20f, 1e20f, 1e20f};
+    ExpectError(b, dir, "bind pose places vertices beyond what a float can hold");
+  }
+  {
+    GltfBuilder b;  // two weights whose sum overflows a float: they still normalise to halves
+    int pos = b.Floats(kTriangle, "VEC3");
+    int idx = b.Add(std::vector<uint16_t>{0, 1, 2}, GltfBuilder::kU16, "SCALAR");
+    int j =
+        b.Add(std::vector<uint16_t>{0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0}, GltfBuilder::kU16, "VEC4");
+    std::vector<float> weights;
+    for (int v = 0; v < 3; ++v) weights.insert(weights.end(), {3e38f, 3e38f, 0, 0});
+    int w = b.Floats(weights, "VEC4");
+    pipeline_test::AddSkinnedScene(b, 2, pos, idx, {{"JOINTS_0", j}, {"WEIGHTS_0", w}});
+    const engine::ModelData model = compileAndWrite(b);
+    for (const engine::SkinnedVertex& v : model.vertices) {
+      EXPECT_FLOAT_EQ(v.weights[0], 0.5f);
+      EXPECT_FLOAT_EQ(v.weights[1], 0.5f);
+    }
   }
 }
 

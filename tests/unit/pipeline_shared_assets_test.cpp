@@ -278,8 +278,12 @@ TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
       }
     }
   }
-  if (!facts.clips.empty()) EXPECT_GT(compared, 0u);
-  if (std::string(facts.file) == "robot") EXPECT_EQ(collapsed, 431u);
+  if (!facts.clips.empty()) {
+    EXPECT_GT(compared, 0u);
+  }
+  if (std::string(facts.file) == "robot") {
+    EXPECT_EQ(collapsed, 431u);
+  }
 }
 
 // The quantised mesh of every shared asset and of the generated hero against the processor's

@@ -9,6 +9,7 @@
 #include "engine/content/keyframe_list.h"
 #include "engine/content/palette_limit.h"
 #include "tools/pipeline/influence_reduction.h"
+#include "tools/pipeline/mesh_writer.h"
 #include "tools/pipeline/triangle_order.h"
 
 namespace pipeline {
@@ -28,6 +29,8 @@ engine::ModelData AnimatedModelProcessor::Process() {
     model.materials.push_back(ConvertMaterial(material, model));
   }
   ProcessMeshes(model);
+  const std::string unwritable = MeshWriter::Unwritable(model);
+  if (!unwritable.empty()) Fail(unwritable);
   ComputeBounds(model);
   if (keyTolerance_ > 0.0f) ReduceKeys(model, keyTolerance_ * ModelSize(model));
   if (model.indices.empty()) {
@@ -236,18 +239,23 @@ uint32_t AnimatedModelProcessor::DefaultMaterial(ModelData& model) {
 
 namespace {
 
+// Area-weighted vertex normals. The sums are doubles: the cross product of two edges of a model
+// that fits a float can still overflow one.
 std::vector<glm::vec3> ComputeNormals(const RawPrimitive& p) {
-  std::vector<glm::vec3> normals(p.positions.size(), glm::vec3(0.0f));
+  std::vector<glm::dvec3> sums(p.positions.size(), glm::dvec3(0.0));
   for (size_t i = 0; i + 2 < p.indices.size(); i += 3) {
     uint32_t a = p.indices[i], b = p.indices[i + 1], c = p.indices[i + 2];
-    glm::vec3 n = glm::cross(p.positions[b] - p.positions[a], p.positions[c] - p.positions[a]);
-    normals[a] += n;
-    normals[b] += n;
-    normals[c] += n;
+    const glm::dvec3 origin(p.positions[a]);
+    const glm::dvec3 n =
+        glm::cross(glm::dvec3(p.positions[b]) - origin, glm::dvec3(p.positions[c]) - origin);
+    sums[a] += n;
+    sums[b] += n;
+    sums[c] += n;
   }
-  for (glm::vec3& n : normals) {
-    float length = glm::length(n);
-    n = length > 0.0f ? n / length : glm::vec3(0.0f, 1.0f, 0.0f);
+  std::vector<glm::vec3> normals(sums.size());
+  for (size_t v = 0; v < sums.size(); ++v) {
+    const double length = glm::length(sums[v]);
+    normals[v] = length > 0.0 ? glm::vec3(sums[v] / length) : glm::vec3(0.0f, 1.0f, 0.0f);
   }
   return normals;
 }
@@ -359,13 +367,21 @@ void AnimatedModelProcessor::ComputeBounds(ModelData& model) const {
   bool first = true;
   for (const engine::SkinnedVertex& v : model.vertices) {
     glm::vec4 p(0.0f);
-    for (int k = 0; k < 4; ++k)
-      p += v.weights[k] * (palette[v.joints[k]] * glm::vec4(v.position, 1.0f));
-    glm::vec3 q(p);
+    for (int k = 0; k < 4; ++k) {
+      if (v.weights[k] != 0.0f)
+        p += v.weights[k] * (palette[v.joints[k]] * glm::vec4(v.position, 1.0f));
+    }
+    const glm::vec3 q(p);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      Fail("the bind pose places vertices beyond what a float can hold");
     model.boundsMin = first ? q : glm::min(model.boundsMin, q);
     model.boundsMax = first ? q : glm::max(model.boundsMax, q);
     first = false;
   }
+  // The model's size scales every tolerance downstream, so it has to be a number.
+  const glm::vec3 extent = model.boundsMax - model.boundsMin;
+  if (!std::isfinite(extent.x) || !std::isfinite(extent.y) || !std::isfinite(extent.z))
+    Fail("the bind pose places vertices beyond what a float can hold");
 }
 
 }  // namespace pipeline

@@ -3,7 +3,8 @@
 // kMaxInfluences largest weights, scaled to sum to 1. Both importers' weights pass through it, so
 // every source format keeps the same influences of a vertex with more than four.
 //
-// Input: (weight, joint) pairs, weights finite and above 0, in the source's order. Equal weights
+// Input: (weight, joint) pairs, weights above 0, in the source's order; a weight may be as large
+// as a float holds, or infinite where merging a joint's weights overflowed. Equal weights
 // keep that order (a stable sort), so the result does not depend on the sort's implementation.
 
 #include <cstddef>

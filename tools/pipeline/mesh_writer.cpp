@@ -58,26 +58,37 @@ void PutF32(uint8_t*& p, float v) {
   p += 4;
 }
 
-void WriteVertices(ByteWriter& out, const engine::ModelData& model, bool codecs) {
-  const std::vector<engine::SkinnedVertex>& vertices = model.vertices;
-  glm::vec3 positionMin(0.0f), positionMax(0.0f);
-  glm::vec2 uvMin(0.0f), uvMax(0.0f);
-  bool wideJoints = model.skeleton.BoneCount() > 256;
+// The ranges the quantised positions and texture coordinates cover.
+struct VertexRanges {
+  glm::vec3 positionMin{0.0f}, positionMax{0.0f};
+  glm::vec2 uvMin{0.0f}, uvMax{0.0f};
+};
+
+VertexRanges RangesOf(const std::vector<engine::SkinnedVertex>& vertices) {
+  VertexRanges r;
   for (size_t i = 0; i < vertices.size(); ++i) {
     const engine::SkinnedVertex& v = vertices[i];
-    if (!Finite(v)) throw std::invalid_argument("vertex " + std::to_string(i) + " is not finite");
-    positionMin = i == 0 ? v.position : glm::min(positionMin, v.position);
-    positionMax = i == 0 ? v.position : glm::max(positionMax, v.position);
-    uvMin = i == 0 ? v.uv : glm::min(uvMin, v.uv);
-    uvMax = i == 0 ? v.uv : glm::max(uvMax, v.uv);
+    r.positionMin = i == 0 ? v.position : glm::min(r.positionMin, v.position);
+    r.positionMax = i == 0 ? v.position : glm::max(r.positionMax, v.position);
+    r.uvMin = i == 0 ? v.uv : glm::min(r.uvMin, v.uv);
+    r.uvMax = i == 0 ? v.uv : glm::max(r.uvMax, v.uv);
+  }
+  return r;
+}
+
+void WriteVertices(ByteWriter& out, const engine::ModelData& model, bool codecs) {
+  const std::vector<engine::SkinnedVertex>& vertices = model.vertices;
+  const std::string unwritable = MeshWriter::Unwritable(model);
+  if (!unwritable.empty()) throw std::invalid_argument(unwritable);
+  const VertexRanges ranges = RangesOf(vertices);
+  const glm::vec3 &positionMin = ranges.positionMin, &positionMax = ranges.positionMax;
+  const glm::vec2 &uvMin = ranges.uvMin, &uvMax = ranges.uvMax;
+  bool wideJoints = model.skeleton.BoneCount() > 256;
+  for (const engine::SkinnedVertex& v : vertices) {
     for (uint16_t joint : v.joints) wideJoints = wideJoints || joint > 255;
   }
   const glm::vec3 positionStep = vq::StepOf(positionMin, positionMax);
   const glm::vec2 uvStep = vq::StepOf(uvMin, uvMax);
-  if (!std::isfinite(positionStep.x + positionStep.y + positionStep.z) ||
-      !std::isfinite(uvStep.x + uvStep.y)) {
-    throw std::invalid_argument("vertex positions or uvs span more than a float can hold");
-  }
   const bool floatUvs = UvErrorTexels(model, uvMin, uvStep) > vq::kMaxUvErrorTexels;
   const size_t recordSize = vq::RecordSize(floatUvs, wideJoints);
 
@@ -165,6 +176,20 @@ void WriteIndices(ByteWriter& out, const engine::ModelData& model, bool codecs) 
 }
 
 }  // namespace
+
+std::string MeshWriter::Unwritable(const engine::ModelData& model) {
+  for (size_t i = 0; i < model.vertices.size(); ++i) {
+    if (!Finite(model.vertices[i])) return "vertex " + std::to_string(i) + " is not finite";
+  }
+  const VertexRanges r = RangesOf(model.vertices);
+  const glm::vec3 positionStep = vq::StepOf(r.positionMin, r.positionMax);
+  const glm::vec2 uvStep = vq::StepOf(r.uvMin, r.uvMax);
+  if (!std::isfinite(positionStep.x + positionStep.y + positionStep.z))
+    return "vertex positions span more than a float can hold";
+  if (!std::isfinite(uvStep.x + uvStep.y))
+    return "texture coordinates span more than a float can hold";
+  return "";
+}
 
 void MeshWriter::Write(ByteWriter& out, const engine::ModelData& model, const MeshCodecs& codecs) {
   out.Vec(model.boundsMin);

@@ -4,6 +4,8 @@
 // names its reader (RuntimeReader), as the chapter's ContentTypeWriter names its ContentTypeReader,
 // and the section is written under that reader's tag and version.
 
+#include <string>
+
 #include "engine/content/mesh_reader.h"
 #include "engine/content/model_data.h"
 #include "tools/pipeline/byte_writer.h"
@@ -20,7 +22,12 @@ struct MeshCodecs {
 
 struct MeshWriter {
   using RuntimeReader = engine::MeshReader;
-  // Quantises the vertices (engine/content/vertex_quantization.h) and writes the section.
+  // Why the vertices cannot be quantised (a value that is not finite, or positions or texture
+  // coordinates spread wider than a float holds), or "" when they can. The processor asks first,
+  // so a source that gets here reaches its user as a ContentError naming the file.
+  static std::string Unwritable(const engine::ModelData& model);
+  // Quantises the vertices (engine/content/vertex_quantization.h) and writes the section. Throws
+  // std::invalid_argument with Unwritable's answer when that is not empty.
   static void Write(ByteWriter& out, const engine::ModelData& model, const MeshCodecs& codecs = {});
 };
 
