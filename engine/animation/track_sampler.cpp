@@ -100,25 +100,49 @@ void TrackSampler::Bind(const AnimationData* clip) {
   decoded_.assign(clip ? DecodedSlots(*clip) : 0, DecodedKeys{});
 }
 
-void TrackSampler::DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const {
+void TrackSampler::RotationQueue::Push(const uint16_t* w, const glm::vec4* r, glm::vec4* o) {
+  words[count] = w;
+  ranges[count] = r;
+  out[count] = o;
+  if (++count == 4) Flush();
+}
+
+void TrackSampler::RotationQueue::Flush() {
+  if (count == 0) return;
+  // A short batch repeats its first key: the same value lands twice in the same place.
+  for (int i = count; i < 4; ++i) {
+    words[i] = words[0];
+    ranges[i] = ranges[0];
+    out[i] = out[0];
+  }
+  DecodeRotations4(words, ranges, out);
+  count = 0;
+}
+
+void TrackSampler::DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key,
+                              RotationQueue& queue) const {
   const uint16_t* words = clip_->Words(track);
   const glm::vec4* ranges = clip_->Ranges(track);
   const uint32_t last = track.keyCount - 1;
+  const bool rotation = track.target == TrackTarget::kRotation;
+  auto at = [&](uint32_t k) { return words + size_t(k < last ? k : last) * kValueWords; };
   auto decode = [&](uint32_t k) {
-    const uint16_t* at = words + size_t(k < last ? k : last) * kValueWords;
-    return track.target == TrackTarget::kRotation ? DecodeRotation(at, ranges)
-                                                  : DecodeWords(at, ranges, 3);
+    return rotation ? DecodeRotation(at(k), ranges) : DecodeWords(at(k), ranges, 3);
   };
   if (d.key != kNoKey && d.key + 1 == key) {
     // Playing forward: the two keys needed now were decoded a move ago, and the key decoded now
-    // is only needed at the next move, so its work overlaps the samples in between.
+    // is only needed at the next move, so it can wait for three more of its kind.
     d.value[0] = d.value[1];
     d.value[1] = d.value[2];
   } else {
     d.value[0] = decode(key);
     d.value[1] = decode(key + 1);
   }
-  d.value[2] = decode(key + 2);
+  if (rotation) {
+    queue.Push(at(key + 2), ranges, &d.value[2]);
+  } else {
+    d.value[2] = decode(key + 2);
+  }
   d.key = key;
 }
 
@@ -133,6 +157,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
 #endif
   PendingBlend rotations[4], vectors[4];
   int rotationCount = 0, vectorCount = 0;
+  RotationQueue decodes;
   for (size_t i = 0; i < tracks.size(); ++i) {
     const AnimationTrack& track = tracks[i];
     const uint32_t count = track.keyCount;
@@ -159,7 +184,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       values = clip_->Values(track);
     } else if (!cubic) {
       DecodedKeys& decoded = decoded_[track.firstRange / 2];
-      if (decoded.key != key) DecodeKeys(track, decoded, key);
+      if (decoded.key != key) DecodeKeys(track, decoded, key, decodes);
       values = decoded.value;
       at = 0;
     } else {
@@ -201,6 +226,7 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
 
     SetChannel(pose[track.bone], track.target, value);
   }
+  decodes.Flush();
   // What is left over from the groups of four, one at a time.
   for (int i = 0; i < rotationCount; ++i) {
     const glm::vec4 q = BlendRotation(*rotations[i].a, *rotations[i].b, rotations[i].T());

@@ -9,7 +9,8 @@
 // Before the first key a track holds its first value, after the last key its last value.
 // Quantised tracks (key_quantisation.h) are decoded here: a Step or Linear track's two current keys
 // when its cursor moves, and the key after them ahead of time (so one decode per key playing
-// forward, off the path of the samples that need it), kept per track until it moves again.
+// forward, off the path of the samples that need it), kept per track until it moves again. The
+// keys decoded ahead are rotations mostly, and those are decoded four at a time.
 //
 // Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
 // queue for rotations and one for translations and scales; everything else is evaluated as it is
@@ -66,8 +67,20 @@ class TrackSampler {
     uint32_t key = kNoKey;
     glm::vec4 value[3];
   };
-  // Decodes keys `key` to key + 2 of the quantised `track` into `d` (when its cursor moved).
-  void DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
+  // Rotation keys waiting to be decoded four at a time (DecodeRotations4): only keys a sample
+  // does not read yet wait, and the queue is emptied before Sample() returns.
+  struct RotationQueue {
+    const uint16_t* words[4];
+    const glm::vec4* ranges[4];
+    glm::vec4* out[4];
+    int count = 0;
+    void Push(const uint16_t* w, const glm::vec4* r, glm::vec4* o);
+    void Flush();
+  };
+  // Decodes keys `key` and key + 1 of the quantised `track` into `d` now (when its cursor moved),
+  // and key + 2 now or, for a rotation, through `queue`.
+  void DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key,
+                  RotationQueue& queue) const;
 
   const AnimationData* clip_ = nullptr;
   bool simd_ = SimdAvailable();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <vector>
 
@@ -50,6 +51,96 @@ TEST(QuantisedKeys, RotationsDecodeWithinAQuantumOfTheirRange) {
   }
   EXPECT_LE(worst, 1e-4f);
   EXPECT_EQ(worst, q.valueError);  // the error it reports is the error it has
+}
+
+TEST(QuantisedKeys, FourRotationsDecodeToTheBitsOfOne) {
+  // Any 48 bits are a rotation value (every dropped index and sign), in any range.
+  uint32_t state = 12345u;
+  auto next = [&] { return state = state * 1664525u + 1013904223u; };
+  std::vector<uint16_t> words(4 * 3);
+  std::vector<glm::vec4> ranges(4 * 2);
+  for (int round = 0; round < 2000; ++round) {
+    const uint16_t* w[4];
+    const glm::vec4* r[4];
+    glm::vec4 batch[4];
+    glm::vec4* out[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int k = 0; k < 3; ++k) words[size_t(i * 3 + k)] = uint16_t(next() >> 16);
+      for (int c = 0; c < 4; ++c) {
+        ranges[size_t(i * 2)][c] = float(int(next() >> 20) - 2048) / 2048.0f;
+        ranges[size_t(i * 2 + 1)][c] = float(next() >> 24) / (256.0f * 32767.0f);
+      }
+      w[i] = &words[size_t(i * 3)];
+      r[i] = &ranges[size_t(i * 2)];
+      out[i] = &batch[i];
+    }
+    engine::DecodeRotations4(w, r, out);
+    for (int i = 0; i < 4; ++i) {
+      const glm::vec4 one = engine::DecodeRotation(w[i], r[i]);
+      ASSERT_EQ(std::memcmp(&one, &batch[i], sizeof(one)), 0)
+          << "round " << round << " lane " << i << ": " << one.x << " " << one.y << " " << one.z
+          << " " << one.w << " against " << batch[i].x << " " << batch[i].y << " " << batch[i].z
+          << " " << batch[i].w;
+    }
+  }
+}
+
+// Seven quantised rotation tracks (one batch of four decodes and a short one per move), sampled
+// forward at 60 Hz, backwards, and after seeks: every value is the blend of the two keys decoded
+// one at a time, to the bit.
+TEST(QuantisedKeys, SamplerDecodesItsBatchedKeysExactly) {
+  constexpr uint32_t kTracks = 7, kKeys = 40;
+  engine::AnimationData clip;
+  clip.duration = float(kKeys - 1) / 30.0f;
+  for (uint32_t k = 0; k < kKeys; ++k) clip.keyTimes.push_back(float(k) / 30.0f);
+  for (uint32_t t = 0; t < kTracks; ++t) {
+    std::vector<glm::vec4> values;
+    for (uint32_t k = 0; k < kKeys; ++k) {
+      const float a = 0.05f * float(k) + 0.9f * float(t);
+      values.push_back(Unit(glm::vec4(std::sin(a), std::cos(1.7f * a), 0.4f * float(t) - 1.0f,
+                                      std::cos(a + float(t)))));
+    }
+    const pipeline::QuantisedTrack q = pipeline::QuantiseTrack(
+        engine::TrackTarget::kRotation, engine::Interpolation::kLinear, values.data(), kKeys);
+    engine::AnimationTrack track;
+    track.bone = t;
+    track.target = engine::TrackTarget::kRotation;
+    track.encoding = engine::KeyEncoding::kQuantised;
+    track.keyCount = kKeys;
+    track.firstValue = uint32_t(clip.keyWords.size());
+    track.firstRange = uint32_t(clip.keyRanges.size());
+    clip.keyWords.insert(clip.keyWords.end(), q.words.begin(), q.words.end());
+    clip.keyRanges.insert(clip.keyRanges.end(), q.ranges.begin(), q.ranges.end());
+    clip.tracks.push_back(track);
+  }
+  ASSERT_EQ(engine::TrackSampler::DecodedSlots(clip), size_t(kTracks));
+  std::vector<float> times;
+  for (int s = 0; s <= 90; ++s) times.push_back(s / 60.0f);
+  for (int s = 90; s >= 0; s -= 5) times.push_back(s / 60.0f);
+  for (float time : {1.0f, 0.2f, 0.7f, 0.71f, 0.72f, 5.0f, 0.0f}) times.push_back(time);
+  engine::TrackSampler sampler;
+  sampler.Bind(&clip);
+  for (float time : times) {
+    std::vector<engine::BoneTransform> pose(kTracks);
+    sampler.Sample(time, pose.data(), kTracks);
+    const uint32_t key = engine::FindKey(clip.keyTimes.data(), kKeys, time, 0);
+    for (const engine::AnimationTrack& track : clip.tracks) {
+      const uint16_t* words = clip.Words(track);
+      const glm::vec4* ranges = clip.Ranges(track);
+      const glm::vec4 a = engine::DecodeRotation(words + key * 3, ranges);
+      glm::vec4 expected = a;
+      if (key + 1 < kKeys && time > clip.keyTimes[key]) {
+        const glm::vec4 b = engine::DecodeRotation(words + (key + 1) * 3, ranges);
+        const float t = (time - clip.keyTimes[key]) / (clip.keyTimes[key + 1] - clip.keyTimes[key]);
+        expected = engine::BlendRotation(a, b, t);
+      }
+      const glm::vec4& got = pose[track.bone].rotation;
+      ASSERT_EQ(std::memcmp(&got, &expected, sizeof(got)), 0)
+          << "track " << track.bone << " at " << time << ": " << got.x << " " << got.y << " "
+          << got.z << " " << got.w << " against " << expected.x << " " << expected.y << " "
+          << expected.z << " " << expected.w;
+    }
+  }
 }
 
 TEST(QuantisedKeys, CubicTracksKeepTheirTangentsInTheirOwnRange) {
