@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include <glm/glm.hpp>
 
@@ -164,6 +165,21 @@ inline void DecodeRotations4(const uint16_t* const words[4], const glm::vec4* co
 
 // One value of `components` plain words (a translation, scale or tangent); w = 0 unless 4.
 inline glm::vec4 DecodeWords(const uint16_t* words, const glm::vec4* range, size_t components) {
+#ifdef WALKER_KEY_QUANTISATION_SSE2
+  if (components == 3) {
+    // The three words widened to lanes (the fourth 0, and w's range is 0 too), lane by lane the
+    // same min + q * step as below.
+    uint32_t first;
+    std::memcpy(&first, words, sizeof(first));
+    const __m128i packed = _mm_insert_epi16(_mm_cvtsi32_si128(int(first)), words[2], 2);
+    const __m128 q = _mm_cvtepi32_ps(_mm_unpacklo_epi16(packed, _mm_setzero_si128()));
+    glm::vec4 out;
+    _mm_storeu_ps(&out.x,
+                  _mm_add_ps(_mm_loadu_ps(&range[0].x), _mm_mul_ps(q, _mm_loadu_ps(&range[1].x))));
+    out.w = 0.0f;
+    return out;
+  }
+#endif
   glm::vec4 v(range[0].x + float(words[0]) * range[1].x, range[0].y + float(words[1]) * range[1].y,
               range[0].z + float(words[2]) * range[1].z, 0.0f);
   if (components == 4) v.w = range[0].w + float(words[3]) * range[1].w;
