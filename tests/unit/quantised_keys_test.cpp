@@ -53,7 +53,7 @@ TEST(QuantisedKeys, RotationsDecodeWithinAQuantumOfTheirRange) {
   EXPECT_EQ(worst, q.valueError);  // the error it reports is the error it has
 }
 
-TEST(QuantisedKeys, FourRotationsDecodeToTheBitsOfOne) {
+TEST(QuantisedKeys, BatchedAndSimdDecodesGiveTheBitsOfTheScalarOnes) {
   // Any 48 bits are a rotation value (every dropped index and sign), in any range.
   uint32_t state = 12345u;
   auto next = [&] { return state = state * 1664525u + 1013904223u; };
@@ -75,6 +75,12 @@ TEST(QuantisedKeys, FourRotationsDecodeToTheBitsOfOne) {
       out[i] = &batch[i];
     }
     engine::DecodeRotations4(w, r, out);
+    // Translations and scales: min + q * step per component, w 0.
+    const glm::vec4 vector = engine::DecodeWords(w[0], r[0], 3);
+    const glm::vec4 expected(r[0][0].x + float(w[0][0]) * r[0][1].x,
+                             r[0][0].y + float(w[0][1]) * r[0][1].y,
+                             r[0][0].z + float(w[0][2]) * r[0][1].z, 0.0f);
+    ASSERT_EQ(std::memcmp(&vector, &expected, sizeof(vector)), 0) << "round " << round;
     for (int i = 0; i < 4; ++i) {
       const glm::vec4 one = engine::DecodeRotation(w[i], r[i]);
       ASSERT_EQ(std::memcmp(&one, &batch[i], sizeof(one)), 0)
