@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/content/key_quantisation.h"
 #include "engine/content/track_channel.h"
 #include "engine/content/track_evaluator.h"
 
@@ -133,11 +134,23 @@ AnimationData DecodedForBuild(const AnimationData& clip) {
   decoded.duration = clip.duration;
   decoded.keyTimes = clip.keyTimes;
   decoded.tracks = clip.tracks;
+  size_t valueCount = 0;
+  for (const AnimationTrack& track : clip.tracks) valueCount += track.ValueCount();
+  decoded.keyValues.resize(valueCount);
+  size_t first = 0;
   for (AnimationTrack& track : decoded.tracks) {
-    const std::vector<glm::vec4> values = TrackValues(clip, track);
+    glm::vec4* out = decoded.keyValues.data() + first;
+    const size_t count = track.ValueCount();
+    if (track.Quantised()) {
+      const uint16_t* words = clip.Words(track);
+      const glm::vec4* ranges = clip.Ranges(track);
+      for (size_t v = 0; v < count; ++v) out[v] = DecodeQuantisedValue(track, words, ranges, v);
+    } else {
+      std::copy_n(clip.Values(track), count, out);
+    }
     track.encoding = KeyEncoding::kFloat;
-    track.firstValue = uint32_t(decoded.keyValues.size());
-    decoded.keyValues.insert(decoded.keyValues.end(), values.begin(), values.end());
+    track.firstValue = uint32_t(first);
+    first += count;
   }
   return decoded;
 }
