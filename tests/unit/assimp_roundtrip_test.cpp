@@ -80,8 +80,9 @@ TEST_P(ImportersAgree, SameSkeletonAndPoses) {
     ASSERT_GE(match[i], 0) << "joint " << a.boneNames[i] << " is missing through Assimp";
     EXPECT_TRUE(b.bonesIsJoint[size_t(match[i])]) << a.boneNames[i];
     const int parent = a.bonesParent[i];
-    if (parent >= 0 && a.bonesIsJoint[size_t(parent)])
+    if (parent >= 0 && a.bonesIsJoint[size_t(parent)]) {
       EXPECT_EQ(b.bonesParent[size_t(match[i])], match[size_t(parent)]) << a.boneNames[i];
+    }
   }
   size_t assimpJoints = 0;
   for (uint8_t j : b.bonesIsJoint) assimpJoints += j;
