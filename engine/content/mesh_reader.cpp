@@ -54,12 +54,24 @@ bool DecodeRecords(const QuantisedStream& s, uint32_t boneCount,
                    std::vector<SkinnedVertex>& vertices) {
   constexpr size_t kRecordSize = vq::RecordSize(kFloatUvs, kWideJoints);
   uint32_t bad = 0;
+  glm::vec3 normals[4];
   for (size_t i = 0; i < vertices.size(); ++i) {
     const uint8_t* p = s.records + i * kRecordSize;
     SkinnedVertex& v = vertices[i];
     for (int c = 0; c < 3; ++c)
       v.position[c] = vq::Decode(LoadU16(p + 2 * c), s.positionMin[c], s.positionStep[c]);
-    v.normal = vq::DecodeOctahedral(int16_t(LoadU16(p + 6)), int16_t(LoadU16(p + 8)));
+    // Normals four at a time where four are left, else one by one.
+    if (i % 4 == 0 && i + 4 <= vertices.size()) {
+      int16_t x[4], y[4];
+      for (size_t k = 0; k < 4; ++k) {
+        x[k] = int16_t(LoadU16(p + k * kRecordSize + 6));
+        y[k] = int16_t(LoadU16(p + k * kRecordSize + 8));
+      }
+      vq::DecodeOctahedral4(x, y, normals);
+    }
+    v.normal = i + 4 - i % 4 <= vertices.size()
+                   ? normals[i % 4]
+                   : vq::DecodeOctahedral(int16_t(LoadU16(p + 6)), int16_t(LoadU16(p + 8)));
     p += 10;
     if constexpr (kFloatUvs) {
       v.uv = glm::vec2(LoadF32(p), LoadF32(p + 4));

@@ -20,6 +20,11 @@
 
 #include <glm/glm.hpp>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define WALKER_VERTEX_QUANTIZATION_SSE2 1
+#endif
+
 namespace engine::vertex_quantization {
 
 constexpr float kUnitCodes = 65535.0f;  // u16 codes per range, and per weight unit
@@ -74,6 +79,38 @@ inline glm::vec3 DecodeOctahedral(int16_t x, int16_t y) {
   n.x += n.x >= 0.0f ? -t : t;
   n.y += n.y >= 0.0f ? -t : t;
   return n * (1.0f / std::sqrt(glm::dot(n, n)));  // |n| >= 1/sqrt(3): never a division by zero
+}
+
+// Four normals at once, lane by lane the operations of DecodeOctahedral (so the same bits): the
+// reader decodes a mesh's normals in fours, as the square root and division dominate a vertex.
+inline void DecodeOctahedral4(const int16_t x[4], const int16_t y[4], glm::vec3 out[4]) {
+#ifdef WALKER_VERTEX_QUANTIZATION_SSE2
+  // _mm_max_ps(b, a) is std::max(a, b), down to which of two equal zeros comes back.
+  const __m128 sign = _mm_set1_ps(-0.0f), zero = _mm_setzero_ps();
+  const __m128 perCode = _mm_set1_ps(1.0f / kSnormCodes), minusOne = _mm_set1_ps(-1.0f);
+  // The codes sign-extended to 32-bit lanes: each 16-bit code doubled, then shifted down.
+  const __m128i xCodes = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(x));
+  const __m128i yCodes = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(y));
+  const __m128 xs = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(xCodes, xCodes), 16));
+  const __m128 ys = _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(yCodes, yCodes), 16));
+  __m128 nx = _mm_max_ps(minusOne, _mm_mul_ps(xs, perCode));
+  __m128 ny = _mm_max_ps(minusOne, _mm_mul_ps(ys, perCode));
+  __m128 nz =
+      _mm_sub_ps(_mm_sub_ps(_mm_set1_ps(1.0f), _mm_andnot_ps(sign, nx)), _mm_andnot_ps(sign, ny));
+  const __m128 t = _mm_max_ps(zero, _mm_xor_ps(nz, sign));
+  nx = _mm_add_ps(nx, _mm_xor_ps(t, _mm_and_ps(_mm_cmpge_ps(nx, zero), sign)));
+  ny = _mm_add_ps(ny, _mm_xor_ps(t, _mm_and_ps(_mm_cmpge_ps(ny, zero), sign)));
+  const __m128 dot =
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, nx), _mm_mul_ps(ny, ny)), _mm_mul_ps(nz, nz));
+  const __m128 scale = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(dot));
+  alignas(16) float lanes[3][4];
+  _mm_store_ps(lanes[0], _mm_mul_ps(nx, scale));
+  _mm_store_ps(lanes[1], _mm_mul_ps(ny, scale));
+  _mm_store_ps(lanes[2], _mm_mul_ps(nz, scale));
+  for (int i = 0; i < 4; ++i) out[i] = glm::vec3(lanes[0][i], lanes[1][i], lanes[2][i]);
+#else
+  for (int i = 0; i < 4; ++i) out[i] = DecodeOctahedral(x[i], y[i]);
+#endif
 }
 
 // The octahedral code of a unit normal: of the four codes around the exact projection, the one

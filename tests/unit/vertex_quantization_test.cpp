@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <random>
 
 #include "content_test_model.h"
@@ -41,6 +42,34 @@ TEST(VertexQuantization, OctahedralNormalsStayWithinTheirAngle) {
   int16_t code[2];
   vq::EncodeOctahedral(glm::vec3(0.0f), code);
   EXPECT_EQ(vq::DecodeOctahedral(code[0], code[1]), glm::vec3(0, 0, 1));
+}
+
+// The reader decodes normals in fours: every lane gives DecodeOctahedral's bits, for codes over
+// the whole square (its edges, the axes and the folded lower half included).
+TEST(VertexQuantization, FourNormalsDecodeToTheBitsOfOne) {
+  std::vector<int16_t> codes = {-32768, -32767, -32766, -1, 0, 1, 16383, 16384, 32766, 32767};
+  for (int c = -32768; c <= 32767; c += 97) codes.push_back(int16_t(c));
+  std::mt19937 random(7);
+  size_t checked = 0;
+  for (size_t a = 0; a < codes.size(); ++a) {
+    for (size_t b = 0; b < codes.size(); b += 4) {
+      int16_t x[4], y[4];
+      for (int k = 0; k < 4; ++k) {
+        x[k] = codes[a];
+        y[k] = k == 0 ? codes[b] : int16_t(random());
+      }
+      glm::vec3 four[4];
+      engine::vertex_quantization::DecodeOctahedral4(x, y, four);
+      for (int k = 0; k < 4; ++k) {
+        const glm::vec3 one = engine::vertex_quantization::DecodeOctahedral(x[k], y[k]);
+        ASSERT_EQ(std::memcmp(&one, &four[k], sizeof(one)), 0)
+            << x[k] << ", " << y[k] << ": " << one.x << " " << one.y << " " << one.z << " against "
+            << four[k].x << " " << four[k].y << " " << four[k].z;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000u);
 }
 
 TEST(VertexQuantization, WeightsSumToOneWithinACode) {
