@@ -3,8 +3,9 @@
 
 glTF seeds (fuzz_gltf_import), from tests/data/three_joint.gltf: the valid file (text and .glb),
 then one file per malformed case the pipeline tests pin down (each a small edit of the valid
-one), so the fuzzer starts next to every error path, and a textured variant with an embedded
-PNG. Model seeds (fuzz_model_reader), from .model files compiled by contentc: the valid file plus
+one), so the fuzzer starts next to every error path, a textured variant with an embedded
+PNG, a clip too long for key reduction to check, and a scale that carries the bind pose past
+a float. Model seeds (fuzz_model_reader), from .model files compiled by contentc: the valid file plus
 the container cases of the reader tests (truncations, bad magic, version, byte order, section
 count, checksum), the quantised keys' cases when the model has quantised tracks (unknown key
 encoding, a range that is not finite, a negative step, a rotation range outside [-1, 1], a bad
@@ -51,11 +52,12 @@ def tiny_png(width, height):
             chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
 
 
-def keyed(doc):
+def keyed(doc, seconds_per_key=0.1):
     """Bend's rotation keyed 12 times and its translation made linear with 12 keys, in a second
-    buffer, so the compiled file quantises both tracks (short tracks stay floats)."""
+    buffer, so the compiled file quantises both tracks (short tracks stay floats). With keys
+    hundreds of seconds apart, the clip is too long for key reduction to check."""
     keys = 12
-    times = [k / 10 for k in range(keys)]
+    times = [k * seconds_per_key for k in range(keys)]
     rotations = []
     translations = []
     for k in range(keys):
@@ -121,6 +123,8 @@ def main():
                           base64.b64encode(tiny_png(4, 2)).decode()}], textures=[{"source": 0}]),
         d["materials"][0]["pbrMetallicRoughness"].update(baseColorTexture={"index": 0})))
     edit("keyed.gltf", keyed)
+    edit("long_clip.gltf", lambda d: keyed(d, 1000.0))
+    edit("huge_scale.gltf", lambda d: d["nodes"][0].update(scale=[3e38, 3e38, 3e38]))
     edit("bad_sampler.gltf", lambda d: d["animations"][0]["channels"][0].update(sampler=9))
     edit("sparse.gltf", lambda d: d["accessors"][0].update(
         sparse={"count": 1, "indices": {"bufferView": 0, "componentType": 5125},

@@ -219,6 +219,31 @@ TEST(PipelineLimits, HugeFiniteValuesNeverReachTheWriterUnwritable) {
   }
 }
 
+// Key reduction checks a clip by posing it at 60 Hz, so a hostile clip hours long would stall
+// the compile: past the bound on one model's checks the clip keeps every key, with a warning.
+TEST(PipelineLimits, ClipsTooLongToCheckKeepEveryKeyWithAWarning) {
+  content_test::TempDir dir;
+  for (const float last : {2.0f, 20000.0f}) {
+    GltfBuilder b;  // three keys on a line: the middle one is reproduced, so reduction drops it
+    const int times = b.Floats({0, last / 2, last}, "SCALAR");
+    const int values = b.Floats({0, 0, 0, 1, 0, 0, 2, 0, 0}, "VEC3");
+    AddAnimatedBox(b, times, values);
+    const std::string path = dir / "long.gltf";
+    b.Write(path);
+    std::vector<std::string> warnings;
+    const engine::ModelData model = pipeline::CompileModel(path, &warnings);
+    ASSERT_EQ(model.skeleton.animations.size(), 1u);
+    size_t keys = 0;
+    for (const engine::AnimationTrack& track : model.skeleton.animations[0].tracks)
+      keys += track.keyCount;
+    bool warned = false;
+    for (const std::string& w : warnings)
+      warned |= w.find("clip 'Move' keeps every key") != std::string::npos;
+    EXPECT_EQ(warned, last > 1000.0f) << last;
+    EXPECT_EQ(keys, last > 1000.0f ? 3u : 2u) << last;
+  }
+}
+
 // A clip whose keys all sit at time 0 is a single pose: kept, with duration 0, and a warning that
 // names it (X files ship bind-pose clips like that).
 TEST(PipelineLimits, ZeroLengthClipsBecomeStillPosesWithAWarning) {

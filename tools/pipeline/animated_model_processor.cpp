@@ -32,7 +32,14 @@ engine::ModelData AnimatedModelProcessor::Process() {
   const std::string unwritable = MeshWriter::Unwritable(model);
   if (!unwritable.empty()) Fail(unwritable);
   ComputeBounds(model);
-  if (keyTolerance_ > 0.0f) ReduceKeys(model, keyTolerance_ * ModelSize(model));
+  if (keyTolerance_ > 0.0f) {
+    const KeyReductionCounts reduced = ReduceKeys(model, keyTolerance_ * ModelSize(model));
+    for (const std::string& clip : reduced.clipsKeptWhole) {
+      warnings_.push_back("clip '" + clip +
+                          "' keeps every key: checking a reduction of a model's clips this long "
+                          "is past the pipeline's bound");
+    }
+  }
   if (model.indices.empty()) {
     const size_t nodes = scene_.nodes.size(), clips = scene_.clips.size();
     warnings_.push_back("the model has nothing to draw: no mesh with triangles (" +

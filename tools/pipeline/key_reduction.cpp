@@ -23,11 +23,11 @@ constexpr float kMinReachOfSize = 0.1f;
 // How often a clip is thinned again with halved budgets before the failing chains keep every key.
 constexpr int kMaxRounds = 12;
 constexpr float kSampleRate = 60.0f;
-// Bounds on the work for one clip, so a hostile or huge file cannot stall the pipeline: a dropped
-// run is at most this many keys long, and a clip whose check would pose more bone samples than
-// this keeps every key.
+// Bounds on the work, so a hostile or huge file cannot stall the pipeline: a dropped run is at
+// most this many keys long, and the checks of one model, over all clips and rounds, pose at most
+// this many bone samples; a clip whose next round would pass it keeps every key.
 constexpr uint32_t kMaxDroppedRun = 256;
-constexpr double kMaxCheckedBoneSamples = 4e6;
+constexpr double kMaxCheckedBoneSamples = 1e6;
 
 float LargestColumn(const glm::mat4& m) {
   return std::max(
@@ -151,15 +151,15 @@ void Pose(engine::TrackSampler& sampler, const engine::AnimatedModelData& skelet
 
 AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedModelData& skeleton,
                          const std::vector<double>& parentScale, const std::vector<float>& reach,
-                         double tolerance) {
+                         double tolerance, double& checkBudget, bool& overBudget) {
   const size_t bones = skeleton.BoneCount();
   bool valid = !original.tracks.empty() && original.duration >= 0.0f;
   for (const AnimationTrack& track : original.tracks)
     valid = valid && track.bone < bones && !track.Quantised() && original.RunsInRange(track);
   if (!valid) return original;  // nothing to thin, or ValidateSkeleton's to report
   const double grid = std::ceil(double(original.duration) * kSampleRate) + 1.0;
-  if ((grid + double(original.keyTimes.size())) * double(bones) > kMaxCheckedBoneSamples)
-    return original;
+  overBudget = (grid + double(original.keyTimes.size())) * double(bones) > checkBudget;
+  if (overBudget) return original;
 
   // The times the check looks at: every original key and a 60 Hz grid.
   std::vector<float> times(original.keyTimes);
@@ -174,7 +174,11 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
   std::vector<uint8_t> failed(bones);
   engine::TrackSampler originalSampler, thinSampler;
   originalSampler.Bind(&original);
+  const double checkedPerRound = double(times.size()) * double(bones);
   for (int round = 0;; ++round) {
+    overBudget = checkedPerRound > checkBudget;
+    if (overBudget) return original;
+    checkBudget -= checkedPerRound;
     AnimationData thin = Thin(original, factor, parentScale, reach, tolerance);
     thinSampler.Bind(&thin);
     std::fill(failed.begin(), failed.end(), 0);
@@ -273,8 +277,11 @@ KeyReductionCounts ReduceKeys(engine::ModelData& model, float tolerance) {
     if (parent >= 0) parentScale[b] = LargestColumn(absolute[size_t(parent)]);
   }
   counts.keysAfter = 0;
+  double checkBudget = kMaxCheckedBoneSamples;
   for (AnimationData& clip : skeleton.animations) {
-    clip = ReduceClip(clip, skeleton, parentScale, reach, tolerance);
+    bool overBudget = false;
+    clip = ReduceClip(clip, skeleton, parentScale, reach, tolerance, checkBudget, overBudget);
+    if (overBudget) counts.clipsKeptWhole.push_back(clip.name);
     engine::BuildKeyframes(clip, skeleton.bonesBindPose);
     for (const AnimationTrack& track : clip.tracks) counts.keysAfter += track.keyCount;
   }

@@ -22,6 +22,7 @@
 // four million bone samples (an hour-long clip, or a hostile file) keeps every key.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "engine/content/model_data.h"
@@ -34,6 +35,9 @@ constexpr float kDefaultKeyTolerance = 2e-5f;
 struct KeyReductionCounts {
   size_t keysBefore = 0;
   size_t keysAfter = 0;
+  // Clips left with every key because checking them would have passed the pipeline's bound on
+  // the work of one model (key_reduction.cpp).
+  std::vector<std::string> clipsKeptWhole;
 };
 
 // The model's size: the largest extent of its bind-pose bounds, or of its bind-pose joints when
