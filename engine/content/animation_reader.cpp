@@ -120,8 +120,10 @@ void CheckRotations(const ByteReader& in, const AnimationData& clip, const Anima
       sum += q * q;
       largestKept = std::max(largestKept, std::fabs(q));
     }
-    const float dropped = std::sqrt(sum < 1.0f ? 1.0f - sum : 0.0f);
-    if (sum > 1.0f + slack || largestKept > dropped + slack) {
+    // largestKept > dropped + slack, with dropped = sqrt(1 - sum), compared in squares.
+    const float rest = sum < 1.0f ? 1.0f - sum : 0.0f;
+    const float over = largestKept - slack;
+    if (sum > 1.0f + slack || (over > 0.0f && over * over > rest)) {
       in.FailAt(wordsAt + 2 * (k * perKey + valueAt),
                 "rotation key " + std::to_string(k) + " of clip '" + clip.name +
                     "' drops component " + std::to_string(s.dropped) +
