@@ -42,6 +42,9 @@ uint32_t SourceKey(const std::string& sourcePath, const pipeline::CompileOptions
                                format::kAnimationVersion};
   key = Fold(key, versions, sizeof(versions));
   key = Fold(key, &options.keyTolerance, sizeof(options.keyTolerance));
+  const uint8_t layout[] = {uint8_t(options.vertexOrder), uint8_t(options.meshCodecs.vertex),
+                            uint8_t(options.meshCodecs.index)};
+  key = Fold(key, layout, sizeof(layout));
   // A .gltf names its buffers and images: they are part of the source.
   std::string extension = fs::path(sourcePath).extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

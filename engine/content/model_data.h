@@ -3,9 +3,10 @@
 //
 // Layout: one shared vertex array and one shared 32-bit index array. Each MeshData is one source
 // mesh node and owns a run of MeshParts (one per glTF primitive); a part's indices are relative to
-// its firstVertex. Vertices keep the source file's order (mesh nodes in depth-first scene order,
-// primitives in order, vertices in accessor order) so tools can report per-vertex results in that
-// order. Every vertex has four bone indices and four weights that sum to 1. A model without a skin
+// its firstVertex. Parts follow the source file's order (mesh nodes in depth-first scene order,
+// primitives in order); within a part the pipeline puts the vertices in the order its triangles
+// first use them, unless asked to keep the source's accessor order (tools/pipeline/mesh_order.h).
+// Every vertex has four bone indices and four weights that sum to 1. A model without a skin
 // still has a skeleton: one bone per mesh node, with its vertices bound to it at weight 1.
 // `importer` names the pipeline importer that read the source, for tools; the runtime ignores it.
 

@@ -47,6 +47,41 @@ if "$CONTENTC" build "$SRC/tests/data/three_joint.gltf" -o "$WORK/k.model" --key
   2>"$WORK/err.txt"; then fail "a negative key tolerance was accepted"; fi
 grep -q -- "--key-tolerance" "$WORK/err.txt" || fail "error does not name the option: $(cat "$WORK/err.txt")"
 
+# --mesh-codecs: the dense seed's mesh streams are codec-encoded (vertex encoding 1, index
+# encoding 2) and the file is smaller, with the same contents; --source-vertex-order changes the
+# vertex order only, and not the counts.
+python3 "$SRC/tests/fuzz/make_corpus.py" "$SRC" "$WORK/seeds" || fail "make_corpus.py failed"
+dense="$WORK/seeds/dense.gltf"
+"$CONTENTC" build "$dense" -o "$WORK/plain.model" || fail "dense.gltf did not build"
+"$CONTENTC" build "$dense" -o "$WORK/codecs.model" --mesh-codecs || fail "--mesh-codecs did not build"
+"$CONTENTC" build "$dense" -o "$WORK/source.model" --source-vertex-order ||
+  fail "--source-vertex-order did not build"
+encodings() {
+  python3 - "$1" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+at = 16
+for _ in range(struct.unpack_from("<H", data, 14)[0]):
+    length = struct.unpack_from("<I", data, at + 8)[0]
+    if data[at:at + 4] == b"MESH":
+        mesh = at + 16
+        stream = struct.unpack_from("<I", data, mesh + 72)[0]
+        print(data[mesh + 30], data[mesh + 76 + stream + 4])
+    at += 16 + length
+PY
+}
+[ "$(encodings "$WORK/plain.model")" = "0 0" ] || fail "plain build encodings: $(encodings "$WORK/plain.model")"
+[ "$(encodings "$WORK/codecs.model")" = "1 2" ] ||
+  fail "--mesh-codecs encodings: $(encodings "$WORK/codecs.model")"
+[ "$(stat -c %s "$WORK/codecs.model")" -lt "$(stat -c %s "$WORK/plain.model")" ] ||
+  fail "--mesh-codecs did not make the file smaller"
+"$CONTENTC" dump "$WORK/plain.model" >"$WORK/plain.txt"
+"$CONTENTC" dump "$WORK/codecs.model" >"$WORK/codecs.txt"
+"$CONTENTC" dump "$WORK/source.model" >"$WORK/source.txt"
+cmp -s "$WORK/plain.txt" "$WORK/codecs.txt" || fail "--mesh-codecs changed what the file holds"
+cmp -s "$WORK/plain.txt" "$WORK/source.txt" || fail "--source-vertex-order changed the counts"
+cmp -s "$WORK/plain.model" "$WORK/source.model" && fail "--source-vertex-order changed nothing"
+
 # Usage errors.
 "$CONTENTC" build "$SRC/tests/data/three_joint.gltf" 2>/dev/null && fail "missing -o accepted"
 "$CONTENTC" frobnicate 2>/dev/null && fail "unknown command accepted"

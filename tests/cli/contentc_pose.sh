@@ -23,8 +23,9 @@ check "$ASSETS/greenman.glb" --clip 2_move
 check "$ASSETS/girl.glb" --clip RunTrack
 check "$ASSETS/rigged_figure.glb"  # a single unnamed clip: --clip may be left out
 
-# A compiled file (its vertices and keys quantised) poses as its source, within the same budget.
-"$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model
+# A compiled file (its vertices and keys quantised) poses as its source, within the same budget;
+# built in the source's vertex order, since the reference matches vertices by index.
+"$BIN/contentc" build "$ASSETS/greenman.glb" -o greenman.model --source-vertex-order
 "$BIN/contentc" pose greenman.model --clip 2_move --time 0 --time 0.37 --time 0.81 > compiled.json
 python3 "$SRC/tests/cli/pose_reference.py" "$ASSETS/greenman.glb" compiled.json ||
   fail "the compiled .model poses differently from its .glb"

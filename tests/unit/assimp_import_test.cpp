@@ -176,7 +176,10 @@ TEST_P(AssimpSkinned, WeightsAndSkinningMatchAssimp) {
   Reference reference(kModels + file);
   ASSERT_NE(reference.scene, nullptr);
   const aiScene& ai = *reference.scene;
-  engine::ModelData model = pipeline::CompileModel(kModels + file);
+  // Vertex v of a part is Assimp's vertex v only in the source's order.
+  pipeline::CompileOptions sourceOrder;
+  sourceOrder.vertexOrder = pipeline::VertexOrder::kSource;
+  engine::ModelData model = pipeline::CompileModel(kModels + file, nullptr, sourceOrder);
   const engine::AnimatedModelData& s = model.skeleton;
   const std::vector<glm::mat4> absolute = BindAbsolute(s);
   std::vector<glm::mat4> palette(s.BoneCount());

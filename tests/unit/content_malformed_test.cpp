@@ -340,6 +340,7 @@ TEST(ContentMalformed, CodecStreamsAreChecked) {
       Read(bytes);
       ADD_FAILURE() << "a vertex stream cut by " << cut << " bytes was read";
     } catch (const engine::ContentError& e) {
+      EXPECT_EQ(e.File(), "test.model");
       const std::string problem = e.Problem();
       EXPECT_TRUE(problem.find("vertex stream does not decode") != std::string::npos ||
                   problem.find("does not fit the vertex stream") != std::string::npos)
@@ -358,6 +359,7 @@ TEST(ContentMalformed, CodecStreamsAreChecked) {
       Read(bytes);
       ADD_FAILURE() << "an index stream cut by " << cut << " bytes was read";
     } catch (const engine::ContentError& e) {
+      EXPECT_EQ(e.File(), "test.model");
       const std::string problem = e.Problem();
       EXPECT_TRUE(problem.find("index stream does not decode") != std::string::npos ||
                   problem.find("does not fit the index stream") != std::string::npos)
@@ -381,6 +383,16 @@ TEST(ContentMalformed, CodecStreamsAreChecked) {
   }
   EXPECT_GT(refused, 0u);
   EXPECT_GT(read, 0u);
+  // The whole file cut anywhere, checksums as written: an error naming the file.
+  for (size_t size = 0; size < good.size(); ++size) {
+    const std::vector<uint8_t> cut(good.begin(), good.begin() + long(size));
+    try {
+      Read(cut);
+      ADD_FAILURE() << "a codec file cut to " << size << " bytes was read";
+    } catch (const engine::ContentError& e) {
+      EXPECT_EQ(e.File(), "test.model") << size;
+    }
+  }
   // A huge vertex count over a short codec stream is refused before anything is allocated.
   std::vector<uint8_t> bytes = good;
   PutU32(bytes, mesh + kVertexCountAt, cf::kMaxVertices);

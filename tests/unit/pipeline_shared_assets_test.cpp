@@ -286,6 +286,59 @@ TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
   }
 }
 
+// Each part's vertices are numbered in the order its triangles first use them (any vertex no
+// triangle uses comes after), and the renumbering moved whole vertices: the triangles, in order,
+// are those of the same compile in the source's vertex order, vertex for vertex.
+TEST_P(SharedAssets, PartsAreInVertexFetchOrder) {
+  const AssetFacts& facts = GetParam();
+  pipeline::CompileOptions sourceOrder;
+  sourceOrder.vertexOrder = pipeline::VertexOrder::kSource;
+  const engine::ModelData before =
+      pipeline::CompileModel(AssetPath(facts.file), nullptr, sourceOrder);
+  const engine::ModelData after = pipeline::CompileModel(AssetPath(facts.file));
+  ASSERT_EQ(after.parts.size(), before.parts.size());
+  ASSERT_EQ(after.indices.size(), before.indices.size());
+  ASSERT_EQ(after.vertices.size(), before.vertices.size());
+  auto same = [](const engine::SkinnedVertex& a, const engine::SkinnedVertex& b) {
+    return a.position == b.position && a.normal == b.normal && a.uv == b.uv &&
+           std::equal(a.joints, a.joints + 4, b.joints) && a.weights == b.weights;
+  };
+  size_t renumbered = 0;
+  for (size_t p = 0; p < after.parts.size(); ++p) {
+    const engine::MeshPart& part = after.parts[p];
+    const engine::MeshPart& old = before.parts[p];
+    ASSERT_EQ(part.firstIndex, old.firstIndex);
+    ASSERT_EQ(part.indexCount, old.indexCount);
+    ASSERT_EQ(part.firstVertex, old.firstVertex);
+    ASSERT_EQ(part.vertexCount, old.vertexCount);
+    uint32_t used = 0;
+    for (uint32_t i = part.firstIndex; i < part.firstIndex + part.indexCount; ++i) {
+      const uint32_t index = after.indices[i];
+      ASSERT_LE(index, used) << "part " << p << " index " << i << " skips ahead";
+      if (index == used) ++used;
+      const uint32_t oldIndex = before.indices[i];
+      renumbered += index != oldIndex;
+      ASSERT_TRUE(same(after.vertices[part.firstVertex + index],
+                       before.vertices[old.firstVertex + oldIndex]))
+          << "part " << p << " index " << i;
+    }
+    ASSERT_LE(used, part.vertexCount);
+    // The unused vertices are the same ones, in the source's relative order.
+    std::vector<bool> referenced(old.vertexCount, false);
+    for (uint32_t i = old.firstIndex; i < old.firstIndex + old.indexCount; ++i)
+      referenced[before.indices[i]] = true;
+    uint32_t next = used;
+    for (uint32_t v = 0; v < old.vertexCount; ++v) {
+      if (referenced[v]) continue;
+      ASSERT_LT(next, part.vertexCount);
+      EXPECT_TRUE(
+          same(after.vertices[part.firstVertex + next++], before.vertices[old.firstVertex + v]));
+    }
+    EXPECT_EQ(next, part.vertexCount) << "part " << p;
+  }
+  std::printf("%s: %zu of %zu indices renumbered\n", facts.file, renumbered, after.indices.size());
+}
+
 // The quantised mesh of every shared asset and of the generated hero against the processor's
 // float output: each vertex attribute within its bound, and the skinned positions of every clip at
 // 30 Hz within 2e-5 of the model's size (the rest of the pose budget of 5e-5 is the clip keys').

@@ -1,6 +1,9 @@
-// contentc build IN -o OUT [--key-tolerance F]: compile a glTF source into a .model file,
-// atomically. --key-tolerance is the key reduction's tolerance as a fraction of the model's size
-// (key_reduction.h; default 2e-5, 0 keeps every key).
+// contentc build IN -o OUT [--key-tolerance F] [--mesh-codecs] [--source-vertex-order]: compile a
+// glTF source into a .model file, atomically. --key-tolerance is the key reduction's tolerance as
+// a fraction of the model's size (key_reduction.h; default 2e-5, 0 keeps every key).
+// --mesh-codecs lets meshoptimizer's vertex and index codecs compress the mesh section
+// (mesh_writer.h; off by default). --source-vertex-order keeps each part's vertices in the
+// source's order instead of fetch order (mesh_order.h), for checks that match them by index.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +33,10 @@ int RunBuild(const Args& args) {
                      "' is not a fraction of the model's size from 0 to 0.1");
       }
       options.keyTolerance = value;
+    } else if (args[i] == "--mesh-codecs") {
+      options.meshCodecs.vertex = options.meshCodecs.index = true;
+    } else if (args[i] == "--source-vertex-order") {
+      options.vertexOrder = pipeline::VertexOrder::kSource;
     } else if (input.empty() && !args[i].empty() && args[i][0] != '-') {
       input = args[i];
     } else {

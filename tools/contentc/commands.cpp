@@ -6,9 +6,11 @@ namespace contentc {
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> commands = {
-      {"build", "IN -o OUT [--key-tolerance F]",
+      {"build", "IN -o OUT [--key-tolerance F] [--mesh-codecs] [--source-vertex-order]",
        "compile a .gltf/.glb into a .model file; --key-tolerance: keys dropped within F of the "
-       "model's size (default 2e-5, 0 keeps every key)",
+       "model's size (default 2e-5, 0 keeps every key); --mesh-codecs: meshoptimizer's vertex and "
+       "index codecs compress the mesh section; --source-vertex-order: vertices in the source's "
+       "order, not fetch order",
        &RunBuild},
       {"dump", "FILE [--json]", "list what a compiled .model file holds", &RunDump},
       {"pose", "FILE --clip NAME --time T [--time T ...] [--explain-vertex V]",

@@ -1,6 +1,7 @@
 // contentc pose FILE --clip NAME --time T [--time T ...]: the runtime's pose of one clip at the
 // given times, as JSON on stdout (see tools/inspect/pose_report.h for the layout). FILE is a
-// .gltf/.glb (compiled in memory through the pipeline) or a compiled .model.
+// .gltf/.glb (compiled in memory through the pipeline, keeping the source's vertex order) or a
+// compiled .model (its vertices in the pipeline's fetch order).
 // With --explain-vertex V it prints instead, as text, the skinning of that one vertex worked
 // through: its bind position, and per influencing bone B^-1, A, the palette matrix P = A B^-1, the
 // weight and P v, then the blended matrix M and v' = M v (docs/guide.md shows one).
@@ -132,9 +133,14 @@ int RunPose(const Args& args) {
   }
   if (file.empty() || times.empty()) return UsageError(*self);
 
+  // A source keeps its vertex order, so the report's vertices (and --explain-vertex V) are the
+  // source file's.
+  pipeline::CompileOptions sourceOrder;
+  sourceOrder.vertexOrder = pipeline::VertexOrder::kSource;
   try {
-    const engine::ModelData model =
-        IsSource(file) ? pipeline::CompileModel(file) : engine::ReadModelFile(file);
+    const engine::ModelData model = IsSource(file)
+                                        ? pipeline::CompileModel(file, nullptr, sourceOrder)
+                                        : engine::ReadModelFile(file);
     const engine::AnimatedModelData& skeleton = model.skeleton;
     int clip = -1;
     for (size_t c = 0; c < skeleton.animations.size() && clip < 0; ++c) {

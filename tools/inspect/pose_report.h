@@ -4,7 +4,8 @@
 //
 // For each time it holds every bone's model-space matrix (identity parent, so model space is the
 // source scene's space, non-joint ancestors included) and every vertex position skinned on the CPU
-// with the same palette the shader gets, in ModelData's vertex order (the source file's order).
+// with the same palette the shader gets, in ModelData's vertex order (the source file's order when
+// compiled with VertexOrder::kSource, as `contentc pose` compiles a source).
 // Times outside the clip clamp to its ends, like glTF's own sampling. WritePoseReportJson prints
 //   {"clip": NAME, "duration": D, "poses": [{"time": T, "joints": {NAME: [16 floats, column-major],
 //    ...}, "vertices": [[x, y, z], ...]}, ...]}

@@ -10,7 +10,6 @@
 #include "engine/content/palette_limit.h"
 #include "tools/pipeline/influence_reduction.h"
 #include "tools/pipeline/mesh_writer.h"
-#include "tools/pipeline/triangle_order.h"
 
 namespace pipeline {
 
@@ -346,7 +345,7 @@ void AnimatedModelProcessor::ProcessMeshes(ModelData& model) {
         }
         model.vertices.push_back(vertex);
       }
-      OptimizeTriangleOrder(model, part);
+      OptimizePartOrder(model, part, vertexOrder_);
       model.parts.push_back(part);
     }
     meshData.partCount = uint32_t(model.parts.size()) - meshData.firstPart;

@@ -7,7 +7,8 @@
 // (authored tracks plus the chapter's flat, time-sorted keyframes); ConvertMaterial() maps each
 // material to the effect's LightMaterial values; the base model processing then emits vertices
 // (position, normal, uv0, four bone indices and renormalised weights), indices and parts in the
-// source's order, and the bounds; last, ReduceKeys() thins the clips within the key tolerance.
+// source's order, each part then in vertex-cache and vertex-fetch order (mesh_order.h), and the
+// bounds; last, ReduceKeys() thins the clips within the key tolerance.
 // Problems the pipeline can live with are collected as warnings; anything else throws ContentError
 // naming the source file.
 
@@ -16,6 +17,7 @@
 
 #include "engine/content/model_data.h"
 #include "tools/pipeline/key_reduction.h"
+#include "tools/pipeline/mesh_order.h"
 #include "tools/pipeline/raw_scene.h"
 
 namespace pipeline {
@@ -23,9 +25,11 @@ namespace pipeline {
 class AnimatedModelProcessor {
  public:
   // keyTolerance: the key reduction's tolerance as a fraction of the model's size
-  // (key_reduction.h); 0 keeps every key.
-  explicit AnimatedModelProcessor(const RawScene& scene, float keyTolerance = kDefaultKeyTolerance)
-      : scene_(scene), keyTolerance_(keyTolerance) {}
+  // (key_reduction.h); 0 keeps every key. vertexOrder: whether each part's vertices are renumbered
+  // in fetch order or keep the source's (mesh_order.h).
+  explicit AnimatedModelProcessor(const RawScene& scene, float keyTolerance = kDefaultKeyTolerance,
+                                  VertexOrder vertexOrder = VertexOrder::kFetch)
+      : scene_(scene), keyTolerance_(keyTolerance), vertexOrder_(vertexOrder) {}
 
   engine::ModelData Process();
   const std::vector<std::string>& Warnings() const { return warnings_; }
@@ -41,6 +45,7 @@ class AnimatedModelProcessor {
 
   const RawScene& scene_;
   float keyTolerance_;
+  VertexOrder vertexOrder_;
   std::vector<int> sceneOrder_;  // nodes reachable from the scene roots, depth-first
   std::vector<int> boneOfNode_;  // bone index per node, or -1
   std::vector<int> textureOfImage_;

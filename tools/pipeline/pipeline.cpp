@@ -13,7 +13,7 @@ namespace {
 
 engine::ModelData ProcessScene(const RawScene& scene, const std::string& importerName,
                                std::vector<std::string>* warnings, const CompileOptions& options) {
-  AnimatedModelProcessor processor(scene, options.keyTolerance);
+  AnimatedModelProcessor processor(scene, options.keyTolerance, options.vertexOrder);
   engine::ModelData model = processor.Process();
   model.importer = importerName;
   if (warnings) {
@@ -41,7 +41,7 @@ engine::ModelData CompileModelFromMemory(const uint8_t* bytes, size_t size, cons
 void BuildModelFile(const std::string& inputPath, const std::string& outputPath,
                     std::vector<std::string>* warnings, const CompileOptions& options) {
   engine::ModelData model = CompileModel(inputPath, warnings, options);
-  std::vector<uint8_t> bytes = WriteModel(model);
+  std::vector<uint8_t> bytes = WriteModel(model, {options.meshCodecs});
   // The runtime reader's checks are stricter than the writer's inputs; refuse to ship a file that
   // the game would reject, and report it against the source.
   try {

@@ -9,6 +9,9 @@
 // replaces OUT atomically. Both throw engine::ContentError naming the file and the problem;
 // warnings go to `warnings` when given. CompileOptions::keyTolerance sets the key reduction
 // (key_reduction.h): a fraction of the model's size, 2e-5 by default, 0 to keep every key.
+// CompileOptions::vertexOrder keeps the source's vertex order when kSource (mesh_order.h), and
+// CompileOptions::meshCodecs turns on meshoptimizer's mesh codecs in the written file
+// (mesh_writer.h).
 
 #include <cstddef>
 #include <cstdint>
@@ -17,11 +20,15 @@
 
 #include "engine/content/model_data.h"
 #include "tools/pipeline/key_reduction.h"
+#include "tools/pipeline/mesh_order.h"
+#include "tools/pipeline/mesh_writer.h"
 
 namespace pipeline {
 
 struct CompileOptions {
   float keyTolerance = kDefaultKeyTolerance;
+  VertexOrder vertexOrder = VertexOrder::kFetch;
+  MeshCodecs meshCodecs;  // BuildModelFile only
 };
 
 engine::ModelData CompileModel(const std::string& inputPath,
