@@ -41,7 +41,12 @@ void ExpectNear(const glm::mat4& a, const glm::mat4& b, const char* what) {
 
 class ThreeJoint : public ::testing::Test {
  protected:
-  void SetUp() override { model = pipeline::CompileModel(kThreeJoint, &warnings); }
+  // In the source's vertex order, so vertex i is the file's vertex i.
+  void SetUp() override {
+    pipeline::CompileOptions sourceOrder;
+    sourceOrder.vertexOrder = pipeline::VertexOrder::kSource;
+    model = pipeline::CompileModel(kThreeJoint, &warnings, sourceOrder);
+  }
   engine::ModelData model;
   std::vector<std::string> warnings;
 };
@@ -99,6 +104,22 @@ TEST_F(ThreeJoint, VerticesAreRemappedToBonesAndRenormalised) {
   }
 }
 
+// The default compile renumbers the vertices in the order the cache-ordered triangles first use
+// them: 0 3 1 1 3 2 becomes 0 1 2 2 1 3, vertex 1 being the file's vertex 3, and so on.
+TEST_F(ThreeJoint, VerticesAreRenumberedInFetchOrder) {
+  const engine::ModelData fetch = pipeline::CompileModel(kThreeJoint);
+  EXPECT_EQ(fetch.indices, (std::vector<uint32_t>{0, 1, 2, 2, 1, 3}));
+  ASSERT_EQ(fetch.vertices.size(), 4u);
+  const size_t sourceOf[4] = {0, 3, 1, 2};
+  for (size_t v = 0; v < 4; ++v) {
+    const engine::SkinnedVertex &a = fetch.vertices[v], &b = model.vertices[sourceOf[v]];
+    EXPECT_EQ(a.position, b.position) << v;
+    EXPECT_EQ(a.normal, b.normal) << v;
+    EXPECT_EQ(a.weights, b.weights) << v;
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(a.joints[k], b.joints[k]) << v;
+  }
+}
+
 TEST_F(ThreeJoint, ClipKeepsTracksAndBuildsTimeSortedKeyframes) {
   ASSERT_EQ(model.skeleton.animations.size(), 1u);
   const engine::AnimationData& clip = model.skeleton.animations[0];
@@ -135,7 +156,8 @@ TEST_F(ThreeJoint, MaterialIsConverted) {
 TEST_F(ThreeJoint, CompiledFileReadsBackEqual) {
   content_test::TempDir dir;
   pipeline::BuildModelFile(kThreeJoint, dir / "three.model");
-  content_test::ExpectSameModel(model, engine::ReadModelFile(dir / "three.model"));
+  content_test::ExpectSameModel(pipeline::CompileModel(kThreeJoint),
+                                engine::ReadModelFile(dir / "three.model"));
 }
 
 }  // namespace
