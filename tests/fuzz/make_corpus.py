@@ -3,16 +3,19 @@
 
 glTF seeds (fuzz_gltf_import), from tests/data/three_joint.gltf: the valid file (text and .glb),
 then one file per malformed case the pipeline tests pin down (each a small edit of the valid
-one), so the fuzzer starts next to every error path, and a textured variant with an embedded
-PNG. Model seeds (fuzz_model_reader), from .model files compiled by contentc: the valid file plus
-the container cases of the reader tests (truncations, bad magic, version, byte order, section
-count, checksum), the quantised keys' cases when the model has quantised tracks (unknown key
-encoding, a range that is not finite, a negative step, a rotation range outside [-1, 1], a bad
-smallest-three index; valid.gltf's clip is too short to be quantised, so none today), and, from the
-textured one, the texture section's cases (wrong size, unknown encoding, damaged PNG).
+one), so the fuzzer starts next to every error path, a textured variant with an embedded PNG, and
+a dense variant (a strip of 288 triangles) for the mesh codecs. Model seeds (fuzz_model_reader),
+from .model files compiled by contentc: the valid file plus the container cases of the reader
+tests (truncations, bad magic, version, byte order, section count, checksum), the quantised keys'
+cases when the model has quantised tracks (unknown key encoding, a range that is not finite, a
+negative step, a rotation range outside [-1, 1], a bad smallest-three index; valid.gltf's clip is
+too short to be quantised, so none today), from the textured one, the texture section's cases
+(wrong size, unknown encoding, damaged PNG), and, from the dense one built with the mesh codecs,
+their decode paths (damaged codec headers, cut streams, a flipped byte).
 Usage: make_corpus.py SOURCE_DIR GLTF_OUT_DIR [MODEL_FILE MODEL_OUT_DIR [TEXTURED_MODEL_FILE
-[KEYED_MODEL_FILE]]] where the model files are `contentc build` of GLTF_OUT_DIR/valid.gltf,
-textured.gltf and keyed.gltf (whose clip has enough keys to be quantised).
+[KEYED_MODEL_FILE [CODECS_MODEL_FILE]]]] where the model files are `contentc build` of
+GLTF_OUT_DIR/valid.gltf, textured.gltf and keyed.gltf (whose clip has enough keys to be
+quantised), and `contentc build --mesh-codecs` of GLTF_OUT_DIR/dense.gltf.
 """
 import base64
 import copy
@@ -83,6 +86,49 @@ def keyed(doc):
     translation.update(input=accessor, output=accessor + 2, interpolation="LINEAR")
 
 
+def dense(doc):
+    """The leg's mesh replaced by a strip of 6 x 24 quads up the three joints, in a second buffer:
+    enough vertices and triangles that meshoptimizer's codecs make both mesh streams smaller."""
+    columns, rows = 6, 24
+    positions, joints, weights, indices = [], [], [], []
+    for y in range(rows + 1):
+        height = 2.0 * y / rows              # the joints sit at heights 2, 1 and 0
+        for x in range(columns + 1):
+            positions += [0.25 * x / columns - 0.125, 2.0 - height, 0.02 * math.sin(x + y)]
+            lower = min(int(height), 1)
+            blend = height - lower
+            joints += [lower, lower + 1, 0, 0]
+            weights += [1.0 - blend, blend, 0.0, 0.0]
+    for y in range(rows):
+        for x in range(columns):
+            a = y * (columns + 1) + x
+            b = a + columns + 1
+            indices += [a, a + 1, b, a + 1, b + 1, b]
+    count = len(positions) // 3
+    parts = [struct.pack("<%df" % len(positions), *positions),
+             struct.pack("<%dH" % len(joints), *joints),
+             struct.pack("<%df" % len(weights), *weights),
+             struct.pack("<%dH" % len(indices), *indices)]
+    buffer = len(doc["buffers"])
+    blob = b"".join(parts)
+    doc["buffers"].append({"byteLength": len(blob), "uri": "data:application/octet-stream;base64," +
+                           base64.b64encode(blob).decode()})
+    view, accessor, offset = len(doc["bufferViews"]), len(doc["accessors"]), 0
+    for part in parts:
+        doc["bufferViews"].append({"buffer": buffer, "byteOffset": offset, "byteLength": len(part)})
+        offset += len(part)
+    doc["accessors"] += [
+        {"bufferView": view, "componentType": 5126, "count": count, "type": "VEC3",
+         "min": [min(positions[i::3]) for i in range(3)],
+         "max": [max(positions[i::3]) for i in range(3)]},
+        {"bufferView": view + 1, "componentType": 5123, "count": count, "type": "VEC4"},
+        {"bufferView": view + 2, "componentType": 5126, "count": count, "type": "VEC4"},
+        {"bufferView": view + 3, "componentType": 5123, "count": len(indices), "type": "SCALAR"}]
+    doc["meshes"][0]["primitives"][0].update(
+        attributes={"POSITION": accessor, "JOINTS_0": accessor + 1, "WEIGHTS_0": accessor + 2},
+        indices=accessor + 3)
+
+
 def main():
     source, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
@@ -121,6 +167,7 @@ def main():
                           base64.b64encode(tiny_png(4, 2)).decode()}], textures=[{"source": 0}]),
         d["materials"][0]["pbrMetallicRoughness"].update(baseColorTexture={"index": 0})))
     edit("keyed.gltf", keyed)
+    edit("dense.gltf", dense)
     edit("bad_sampler.gltf", lambda d: d["animations"][0]["channels"][0].update(sampler=9))
     edit("sparse.gltf", lambda d: d["accessors"][0].update(
         sparse={"count": 1, "indices": {"bufferView": 0, "componentType": 5125},
@@ -271,6 +318,61 @@ def key_seeds(model_path, out):
             f.write(data)
 
 
+def section_at(data, tag):
+    """Offset of the payload of the section named `tag`, walking the section table."""
+    count = struct.unpack_from("<H", data, 14)[0]
+    at = 16
+    for _ in range(count):
+        length = struct.unpack_from("<I", data, at + 8)[0]
+        if data[at:at + 4] == tag:
+            return at + 16
+        at += 16 + length
+    sys.exit("no %r section" % tag)
+
+
+def codec_seeds(model_path, out):
+    """The mesh codecs' decode paths, from a model built with `contentc build --mesh-codecs`: the
+    valid file, then each stream's codec header byte damaged and each stream cut short (lengths and
+    checksums made to agree, so the reader reaches the codec)."""
+    with open(model_path, "rb") as f:
+        good = f.read()
+    section = section_at(good, b"MESH")
+    header = section - 16
+    vertex_encoding = good[section + 30]
+    vertex_length, = struct.unpack_from("<I", good, section + 72)
+    vertex_stream = section + 76
+    index_at = vertex_stream + vertex_length       # index count, encoding, 3 zero bytes, length
+    index_encoding = good[index_at + 4]
+    index_length, = struct.unpack_from("<I", good, index_at + 8)
+    index_stream = index_at + 12
+    if vertex_encoding != 1 or index_encoding != 2:
+        sys.exit("%s: the mesh streams are not codec-encoded (vertex %d, index %d); build it with "
+                 "--mesh-codecs" % (model_path, vertex_encoding, index_encoding))
+
+    def patched(offset, data):
+        return reseal(good[:offset] + data + good[offset + len(data):])
+
+    def cut(stream, length_at, length, by):
+        data = bytearray(good[:stream + length - by] + good[stream + length:])
+        struct.pack_into("<I", data, length_at, length - by)
+        section_length, = struct.unpack_from("<I", data, header + 8)
+        struct.pack_into("<I", data, header + 8, section_length - by)
+        return reseal(data)
+
+    seeds = {
+        "codecs.model": good,
+        "codecs_vertex_header.model": patched(vertex_stream, b"\x00"),
+        "codecs_index_header.model": patched(index_stream, b"\x00"),
+        "codecs_vertex_cut.model": cut(vertex_stream, section + 72, vertex_length, 5),
+        "codecs_index_cut.model": cut(index_stream, index_at + 8, index_length, 3),
+        "codecs_vertex_flipped.model": patched(vertex_stream + vertex_length // 2,
+                                               bytes([good[vertex_stream + vertex_length // 2] ^ 0xA5])),
+    }
+    for name, data in seeds.items():
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data)
+
+
 if __name__ == "__main__":
     main()
     if len(sys.argv) > 4:
@@ -279,3 +381,5 @@ if __name__ == "__main__":
         texture_seeds(sys.argv[5], sys.argv[4])
     if len(sys.argv) > 6:
         key_seeds(sys.argv[6], sys.argv[4])
+    if len(sys.argv) > 7:
+        codec_seeds(sys.argv[7], sys.argv[4])
