@@ -184,7 +184,22 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       values = clip_->Values(track);
     } else if (!cubic) {
       DecodedKeys& decoded = decoded_[track.firstRange / 2];
-      if (decoded.key != key) DecodeKeys(track, decoded, key, decodes);
+      if (decoded.key + 1 == key && decoded.key != kNoKey) {
+        // Playing forward, inline: DecodeKeys' first case.
+        decoded.value[0] = decoded.value[1];
+        decoded.value[1] = decoded.value[2];
+        const uint16_t* next =
+            clip_->Words(track) + size_t(std::min(key + 2, count - 1)) * kValueWords;
+        const glm::vec4* ranges = clip_->Ranges(track);
+        if (track.target == TrackTarget::kRotation) {
+          decodes.Push(next, ranges, &decoded.value[2]);
+        } else {
+          decoded.value[2] = DecodeWords(next, ranges, 3);
+        }
+        decoded.key = key;
+      } else if (decoded.key != key) {
+        DecodeKeys(track, decoded, key, decodes);
+      }
       values = decoded.value;
       at = 0;
     } else {
