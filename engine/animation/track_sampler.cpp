@@ -119,31 +119,16 @@ void TrackSampler::RotationQueue::Flush() {
   count = 0;
 }
 
-void TrackSampler::DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key,
-                              RotationQueue& queue) const {
+void TrackSampler::DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d,
+                                     uint32_t key) const {
   const uint16_t* words = clip_->Words(track);
   const glm::vec4* ranges = clip_->Ranges(track);
   const uint32_t last = track.keyCount - 1;
-  const bool rotation = track.target == TrackTarget::kRotation;
-  auto at = [&](uint32_t k) { return words + size_t(k < last ? k : last) * kValueWords; };
-  auto decode = [&](uint32_t k) {
-    return rotation ? DecodeRotation(at(k), ranges) : DecodeWords(at(k), ranges, 3);
-  };
-  if (d.key != kNoKey && d.key + 1 == key) {
-    // Playing forward: the two keys needed now were decoded a move ago, and the key decoded now
-    // is only needed at the next move, so it can wait for three more of its kind.
-    d.value[0] = d.value[1];
-    d.value[1] = d.value[2];
-  } else {
-    d.value[0] = decode(key);
-    d.value[1] = decode(key + 1);
+  for (uint32_t k = 0; k < 2; ++k) {
+    const uint16_t* at = words + size_t(std::min(key + k, last)) * kValueWords;
+    d.value[k] = track.target == TrackTarget::kRotation ? DecodeRotation(at, ranges)
+                                                        : DecodeWords(at, ranges, 3);
   }
-  if (rotation) {
-    queue.Push(at(key + 2), ranges, &d.value[2]);
-  } else {
-    d.value[2] = decode(key + 2);
-  }
-  d.key = key;
 }
 
 void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
@@ -184,10 +169,16 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
       values = clip_->Values(track);
     } else if (!cubic) {
       DecodedKeys& decoded = decoded_[track.firstRange / 2];
-      if (decoded.key + 1 == key && decoded.key != kNoKey) {
-        // Playing forward, inline: DecodeKeys' first case.
-        decoded.value[0] = decoded.value[1];
-        decoded.value[1] = decoded.value[2];
+      if (decoded.key != key) {
+        if (decoded.key != kNoKey && decoded.key + 1 == key) {
+          // Playing forward: the two keys needed now were decoded a move ago.
+          decoded.value[0] = decoded.value[1];
+          decoded.value[1] = decoded.value[2];
+        } else {
+          DecodeCurrentKeys(track, decoded, key);
+        }
+        // The key after them is only needed at the next move, so a rotation waits for three
+        // more of its kind.
         const uint16_t* next =
             clip_->Words(track) + size_t(std::min(key + 2, count - 1)) * kValueWords;
         const glm::vec4* ranges = clip_->Ranges(track);
@@ -197,8 +188,6 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
           decoded.value[2] = DecodeWords(next, ranges, 3);
         }
         decoded.key = key;
-      } else if (decoded.key != key) {
-        DecodeKeys(track, decoded, key, decodes);
       }
       values = decoded.value;
       at = 0;

@@ -77,10 +77,9 @@ class TrackSampler {
     void Push(const uint16_t* w, const glm::vec4* r, glm::vec4* o);
     void Flush();
   };
-  // Decodes keys `key` and key + 1 of the quantised `track` into `d` now (when its cursor moved),
-  // and key + 2 now or, for a rotation, through `queue`.
-  void DecodeKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key,
-                  RotationQueue& queue) const;
+  // Decodes keys `key` and key + 1 of the quantised `track` into d.value[0] and [1], after a seek
+  // (Sample decodes key + 2, and shifts the keys along when playing forward).
+  void DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
   const AnimationData* clip_ = nullptr;
   bool simd_ = SimdAvailable();
