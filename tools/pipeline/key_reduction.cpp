@@ -158,6 +158,7 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
     valid = valid && track.bone < bones && !track.Quantised() && original.RunsInRange(track);
   if (!valid) return original;  // nothing to thin, or ValidateSkeleton's to report
   const double grid = std::ceil(double(original.duration) * kSampleRate) + 1.0;
+  // Checked before the times below are allocated: a hostile clip's grid alone can be huge.
   overBudget = (grid + double(original.keyTimes.size())) * double(bones) > checkBudget;
   if (overBudget) return original;
 
