@@ -151,7 +151,11 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
 
     // The common case, inline: time is still inside the cursor's key interval.
     uint32_t key = cursors_[i];
-    if (key >= count || time < times[key] || (key + 1 < count && time >= times[key + 1])) {
+    if (key + 1 < count && time >= times[key + 1]) {
+      // Past the interval: one key forward, the usual move playing forward, is taken here.
+      key = key + 2 >= count || time < times[key + 2] ? key + 1 : FindKey(times, count, time, key);
+      cursors_[i] = key;
+    } else if (key >= count || time < times[key]) {
       key = FindKey(times, count, time, key);
       cursors_[i] = key;
     }
