@@ -36,7 +36,7 @@ void CharacterRig::Load(const Options& options, engine::ContentManager& content,
   clips_ = ResolveLocomotionClips(skeleton, {options.idleClip, options.walkClip, options.runClip});
   MeasureGroundSpeeds();
   std::printf("%s: %zu bones, %zu clips; walk %.2f m/s, run %.2f m/s\n", Name(),
-              skeleton.BoneCount(), skeleton.animations.size(), tuning_.walkSpeed,
+              skeleton.BoneCount(), skeleton.Animations().size(), tuning_.walkSpeed,
               tuning_.runSpeed);
 
   posing_ = !options.clipName.empty() || options.poseTime.has_value();
@@ -60,9 +60,11 @@ void CharacterRig::ReadModel(const Options& options, engine::ContentManager& con
   if (options.teachKeys > 0) {
     // For teaching only: the game's own copy gets sparse keys; the content file is untouched.
     auto thinned = std::make_shared<engine::ModelData>(*model_.data);
-    for (engine::AnimationData& clip : thinned->skeleton.animations) {
+    engine::RawAnimatedModel skeleton = thinned->skeleton.ToRaw();
+    for (engine::AnimationData& clip : skeleton.animations) {
       clip = engine::ThinKeys(clip, thinned->skeleton, options.teachKeys);
     }
+    thinned->skeleton = engine::AnimatedModelData::Build(std::move(skeleton), model_.sourceName);
     model_.data = std::move(thinned);
   }
   const engine::AnimatedModelData& skeleton = model_.data->skeleton;
@@ -95,7 +97,7 @@ void CharacterRig::PoseOnClip(const Options& options) {
                                             : FindClipByName(skeleton, options.clipName);
   if (clip < 0 || clip >= animation_->ClipCount()) {
     std::string list;
-    for (const auto& a : skeleton.animations) list += (list.empty() ? "" : ", ") + a.name;
+    for (const auto& a : skeleton.Animations()) list += (list.empty() ? "" : ", ") + a.name;
     throw std::runtime_error(model_.sourceName + ": no clip named '" + options.clipName +
                              "'; its clips are: " + (list.empty() ? "(none)" : list));
   }
@@ -116,7 +118,7 @@ void CharacterRig::FindPelvis() {
     if (bone >= 0 && pelvisBone_ == 0) pelvisBone_ = bone;
   }
   if (skeleton.BoneCount() > 0) {
-    const glm::mat4 bind = glm::inverse(skeleton.bonesInverseBindPose[pelvisBone_]);
+    const glm::mat4 bind = glm::inverse(skeleton.BonesInverseBindPose()[pelvisBone_]);
     pelvisRestHeight_ = (World(glm::vec3(0.0f), 0.0f) * bind[3]).y;
   }
 }

@@ -68,7 +68,7 @@ bool WordFits(const std::string& word, const RoleWords& role) {
 
 std::string ClipList(const engine::AnimatedModelData& skeleton) {
   std::string list;
-  for (const auto& clip : skeleton.animations) list += (list.empty() ? "" : ", ") + clip.name;
+  for (const auto& clip : skeleton.Animations()) list += (list.empty() ? "" : ", ") + clip.name;
   return list.empty() ? "(none)" : list;
 }
 
@@ -78,8 +78,8 @@ int FindClipForRole(const engine::AnimatedModelData& skeleton, ClipRole role) {
   const RoleWords words = WordsOf(role);
   int best = -1;
   size_t bestWords = 0;
-  for (size_t i = 0; i < skeleton.animations.size(); ++i) {
-    const std::vector<std::string> clipWords = Words(skeleton.animations[i].name);
+  for (size_t i = 0; i < skeleton.Animations().size(); ++i) {
+    const std::vector<std::string> clipWords = Words(skeleton.Animations()[i].name);
     for (const std::string& word : clipWords) {
       // Of several fits, the name with the fewest words is the plainest ("Walk" over "Walk_Old").
       if (WordFits(word, words) && (best < 0 || clipWords.size() < bestWords)) {
@@ -93,8 +93,8 @@ int FindClipForRole(const engine::AnimatedModelData& skeleton, ClipRole role) {
 
 int FindClipByName(const engine::AnimatedModelData& skeleton, const std::string& name) {
   const std::string wanted = Lower(name);
-  for (size_t i = 0; i < skeleton.animations.size(); ++i) {
-    if (Lower(skeleton.animations[i].name) == wanted) return static_cast<int>(i);
+  for (size_t i = 0; i < skeleton.Animations().size(); ++i) {
+    if (Lower(skeleton.Animations()[i].name) == wanted) return static_cast<int>(i);
   }
   return -1;
 }

@@ -85,8 +85,9 @@ void DebugOverlay::DrawSkeleton(const engine::Camera& camera, const glm::mat4& h
                                 const ViewChoices& choices) {
   const engine::AnimatedModel& model = rig_->Animation();
   const engine::AnimatedModelData& skeleton = rig_->Skeleton();
-  lines_->Skeleton(model.BonesAbsolute().data(), skeleton.bonesParent.data(), skeleton.BoneCount(),
-                   heroWorld, glm::vec4(1.0f, 0.9f, 0.2f, 1.0f), glm::vec4(0.2f, 0.9f, 1.0f, 1.0f));
+  lines_->Skeleton(model.BonesAbsolute().data(), skeleton.BonesParent().data(),
+                   skeleton.BoneCount(), heroWorld, glm::vec4(1.0f, 0.9f, 0.2f, 1.0f),
+                   glm::vec4(0.2f, 0.9f, 1.0f, 1.0f));
   if (choices.view == DebugView::kWeights &&
       choices.debugBone < static_cast<int>(skeleton.BoneCount())) {
     lines_->Point(glm::vec3(heroWorld * model.BoneAbsolute(choices.debugBone)[3]),
@@ -189,7 +190,7 @@ void DebugOverlay::DrawStatusText(const FrameTimings& timings, const ViewChoices
   for (int i = 0; i < activeCount && room(); ++i) {
     written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
                              "clip %-16s weight %.2f\n",
-                             skeleton.animations[active[i].clip].name.c_str(), active[i].weight);
+                             skeleton.Animations()[active[i].clip].name.c_str(), active[i].weight);
   }
   if (browsedClip >= 0 && room()) {
     written += std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
@@ -199,7 +200,7 @@ void DebugOverlay::DrawStatusText(const FrameTimings& timings, const ViewChoices
   if (heatmap && room() && choices.debugBone < static_cast<int>(skeleton.BoneCount())) {
     std::snprintf(textBuffer_ + written, sizeof(textBuffer_) - written,
                   "heatmap bone %d: %s (Q/E to change)\n", choices.debugBone,
-                  skeleton.boneNames[choices.debugBone].c_str());
+                  skeleton.BoneNames()[choices.debugBone].c_str());
   }
   text_->Panel(8, 8, 560, 16 + 24.0f * (2 + activeCount + heatmap + (browsedClip >= 0)),
                glm::vec4(0.05f, 0.07f, 0.1f, 0.55f));
@@ -254,7 +255,7 @@ void DebugOverlay::BuildPanel(const FrameTimings& timings, ViewChoices* choices)
   ImGui::SetNextWindowSize(ImVec2(390.0f, 0.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("walker");
   ImGui::Text("%s: %zu bones, %zu clips", rig_->Name(), skeleton.BoneCount(),
-              skeleton.animations.size());
+              skeleton.Animations().size());
   ImGui::Text("frame %.2f ms   update %.3f ms", timings.frameMs, timings.updateMs);
   ImGui::Text("%s   %.2f m/s   heading %.0f deg", rig_->ModeName(), hero_->Speed(),
               glm::degrees(hero_->Heading()));
@@ -270,14 +271,15 @@ void DebugOverlay::BuildPanelClips() {
   const engine::AnimatedModelData& skeleton = rig_->Skeleton();
   const engine::AnimatedModel& animation = rig_->Animation();
   ImGui::TextDisabled("click a clip to play it in place (C)");
-  for (int i = 0; i < static_cast<int>(skeleton.animations.size()); ++i) {
+  for (int i = 0; i < static_cast<int>(skeleton.Animations().size()); ++i) {
     ImGui::PushID(i);
     const bool browsed = rig_->BrowsedClip() == i;
-    if (ImGui::Selectable(skeleton.animations[i].name.c_str(), browsed, 0, ImVec2(200.0f, 0.0f))) {
+    if (ImGui::Selectable(skeleton.Animations()[i].name.c_str(), browsed, 0,
+                          ImVec2(200.0f, 0.0f))) {
       rig_->Browse(browsed ? -1 : i);
     }
     ImGui::SameLine(220.0f);
-    ImGui::Text("%.2f s", skeleton.animations[i].duration);
+    ImGui::Text("%.2f s", skeleton.Animations()[i].duration);
     ImGui::PopID();
   }
   if (ImGui::Button("back to play")) rig_->Browse(-1);
@@ -290,7 +292,7 @@ void DebugOverlay::BuildPanelClips() {
   const int count = ActiveClips(animation, active);
   for (int i = 0; i < count; ++i) {
     ImGui::ProgressBar(active[i].weight, ImVec2(200.0f, 0.0f),
-                       skeleton.animations[active[i].clip].name.c_str());
+                       skeleton.Animations()[active[i].clip].name.c_str());
     ImGui::SameLine();
     ImGui::Text(i == 0 ? "current"
                        : (animation.LayerClip() == active[i].clip ? "layer" : "fading out"));
@@ -309,11 +311,11 @@ void DebugOverlay::BuildPanelViews(ViewChoices* choices) {
   }
   choices->view = static_cast<DebugView>(view);
   const char* current = choices->debugBone < static_cast<int>(skeleton.BoneCount())
-                            ? skeleton.boneNames[choices->debugBone].c_str()
+                            ? skeleton.BoneNames()[choices->debugBone].c_str()
                             : "";
   if (ImGui::BeginCombo("heatmap bone", current)) {
     for (int i = 0; i < static_cast<int>(skeleton.BoneCount()); ++i) {
-      if (ImGui::Selectable(skeleton.boneNames[i].c_str(), choices->debugBone == i)) {
+      if (ImGui::Selectable(skeleton.BoneNames()[i].c_str(), choices->debugBone == i)) {
         choices->debugBone = i;
         choices->view = DebugView::kWeights;
       }

@@ -43,8 +43,8 @@ const char* GaitName(Gait gait) {
 
 int FindUpperBodyBone(const engine::AnimatedModelData& skeleton) {
   for (const char* part : {"chest", "spine", "torso"}) {
-    for (size_t i = 0; i < skeleton.boneNames.size(); ++i) {
-      if (NameHas(skeleton.boneNames[i], part)) return static_cast<int>(i);
+    for (size_t i = 0; i < skeleton.BoneNames().size(); ++i) {
+      if (NameHas(skeleton.BoneNames()[i], part)) return static_cast<int>(i);
     }
   }
   return -1;
@@ -52,8 +52,8 @@ int FindUpperBodyBone(const engine::AnimatedModelData& skeleton) {
 
 std::vector<int32_t> FindFootBones(const engine::AnimatedModelData& skeleton) {
   std::vector<int32_t> feet;
-  for (size_t i = 0; i < skeleton.boneNames.size(); ++i) {
-    const std::string& name = skeleton.boneNames[i];
+  for (size_t i = 0; i < skeleton.BoneNames().size(); ++i) {
+    const std::string& name = skeleton.BoneNames()[i];
     if (NameHas(name, "foot") || NameHas(name, "toe") || NameHas(name, "ankle")) {
       feet.push_back(static_cast<int32_t>(i));
     }
@@ -63,7 +63,7 @@ std::vector<int32_t> FindFootBones(const engine::AnimatedModelData& skeleton) {
 
 float EstimateGroundSpeed(const engine::PoseRig& rig, int clip, float fallback) {
   const engine::AnimatedModelData& skeleton = rig.Skeleton();
-  if (clip < 0 || clip >= static_cast<int>(skeleton.animations.size())) return fallback;
+  if (clip < 0 || clip >= static_cast<int>(skeleton.Animations().size())) return fallback;
   const std::vector<int32_t> feet = FindFootBones(skeleton);
   if (feet.empty()) return fallback;
   const float speed = engine::FootContactSpeed(rig, clip, feet.data(), feet.size());

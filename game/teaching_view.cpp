@@ -61,8 +61,8 @@ void TeachingView::ChooseTracks(int clip) {
   std::fill(group_.begin(), group_.end(), -1);
   groupBone_.clear();
   const engine::AnimationData* data =
-      clip >= 0 && clip < static_cast<int>(model_->skeleton.animations.size())
-          ? &model_->skeleton.animations[clip]
+      clip >= 0 && clip < static_cast<int>(model_->skeleton.Animations().size())
+          ? &model_->skeleton.Animations()[clip]
           : nullptr;
   if (!data) return;
   // A keyed track says more than a held one (a constant track is compiled to one key), and
@@ -106,7 +106,7 @@ void TeachingView::Update(const engine::AnimatedModel& character) {
   if (clip >= 0) {
     if (snapped_.CurrentClip() != clip) snapped_.Play(clip, character.Looping());
     snapped_.Seek(time_);
-    const engine::AnimationData& data = model_->skeleton.animations[clip];
+    const engine::AnimationData& data = model_->skeleton.Animations()[clip];
     for (size_t b = 0; b < track_.size(); ++b) {
       if (track_[b] < 0) continue;
       const engine::AnimationTrack& track = data.tracks[track_[b]];
@@ -124,7 +124,7 @@ void TeachingView::Update(const engine::AnimatedModel& character) {
 float TeachingView::KeyTime(int bone) const {
   const int key = KeyIndex(bone);
   if (key < 0 || clip_ < 0) return 0.0f;
-  const engine::AnimationData& data = model_->skeleton.animations[clip_];
+  const engine::AnimationData& data = model_->skeleton.Animations()[clip_];
   return data.Times(data.tracks[track_[bone]])[key];
 }
 
@@ -195,7 +195,7 @@ void TeachingView::AddKeyPanel(engine::TextOverlay& text, int width, int height)
 
 void TeachingView::AddKeyRows(PanelRows& rows) {
   const engine::AnimatedModelData& skeleton = model_->skeleton;
-  const engine::AnimationData* clip = clip_ >= 0 ? &skeleton.animations[clip_] : nullptr;
+  const engine::AnimationData* clip = clip_ >= 0 ? &skeleton.Animations()[clip_] : nullptr;
   std::snprintf(line_, sizeof(line_), "teaching view (T)   speed x%g", TimeScale());
   rows.Line(line_, kTitle);
   rows.Line("M slower   N single step   P resume", kNote);
@@ -241,7 +241,7 @@ void TeachingView::AddBoneNames(PanelRows& rows, int group, bool hasClip) {
   for (int b = 0; b < bones; ++b) {
     const int32_t g = b < static_cast<int>(group_.size()) && hasClip ? group_[b] : -1;
     if (g != group) continue;
-    const char* name = skeleton.boneNames[b].c_str();
+    const char* name = skeleton.BoneNames()[b].c_str();
     char* end = line_ + used;
     const int written = std::snprintf(end, sizeof(line_) - used, "%s%s", used ? " " : "", name);
     if (written < 0 || used + written >= sizeof(line_) ||

@@ -289,7 +289,8 @@ void WalkerGame::WriteStatsFile() {
     ClipWeight active[3];
     const int count = ActiveClips(rig_.Animation(), active);
     for (int i = 0; i < count; ++i) {
-      report.clips.emplace_back(rig_.Skeleton().animations[active[i].clip].name, active[i].weight);
+      report.clips.emplace_back(rig_.Skeleton().Animations()[active[i].clip].name,
+                                active[i].weight);
     }
   }
   report.frameMs = FrameTimes().Summary();

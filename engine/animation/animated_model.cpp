@@ -14,13 +14,13 @@ AnimatedModel::AnimatedModel(GameHost* game) : GameComponent(game) {}
 
 void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   if (!model) throw std::invalid_argument("AnimatedModel::Load: no model");
-  rig_ = PoseRig::Build(model->skeleton, "AnimatedModel::Load");
+  rig_ = PoseRig::Build(model->skeleton);
   model_ = std::move(model);
   skeleton_ = &model_->skeleton;
   const size_t count = skeleton_->BoneCount();
   boneIndexByName_.clear();
-  for (size_t i = 0; i < skeleton_->boneNames.size(); ++i) {
-    boneIndexByName_.emplace(skeleton_->boneNames[i], static_cast<int>(i));
+  for (size_t i = 0; i < skeleton_->BoneNames().size(); ++i) {
+    boneIndexByName_.emplace(skeleton_->BoneNames()[i], static_cast<int>(i));
   }
   bones_.assign(count, glm::mat4(1.0f));
   bonesAbsolute_.assign(count, glm::mat4(1.0f));
@@ -31,7 +31,7 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   custom_.assign(count, AffineIdentity());
   local_.assign(count, AffineIdentity());
   anyCustomTransform_ = false;
-  pose_.assign(skeleton_->bonesBindPose.begin(), skeleton_->bonesBindPose.end());
+  pose_.assign(skeleton_->BonesBindPose().begin(), skeleton_->BonesBindPose().end());
   scratchPose_ = pose_;
   basePose_ = pose_;
   snapshotPose_ = pose_;
@@ -67,18 +67,18 @@ int AnimatedModel::BoneIndex(const std::string& name) const {
 
 int AnimatedModel::ClipIndex(const std::string& name) const {
   if (!skeleton_) return -1;
-  for (size_t i = 0; i < skeleton_->animations.size(); ++i) {
-    if (skeleton_->animations[i].name == name) return static_cast<int>(i);
+  for (size_t i = 0; i < skeleton_->Animations().size(); ++i) {
+    if (skeleton_->Animations()[i].name == name) return static_cast<int>(i);
   }
   return -1;
 }
 
 int AnimatedModel::ClipCount() const {
-  return skeleton_ ? static_cast<int>(skeleton_->animations.size()) : 0;
+  return skeleton_ ? static_cast<int>(skeleton_->Animations().size()) : 0;
 }
 
 const AnimationData* AnimatedModel::ClipData(int clip) const {
-  return clip >= 0 && clip < ClipCount() ? &skeleton_->animations[clip] : nullptr;
+  return clip >= 0 && clip < ClipCount() ? &skeleton_->Animations()[clip] : nullptr;
 }
 
 bool AnimatedModel::Play(int clip, bool loop) {
@@ -286,10 +286,10 @@ void AnimatedModel::SampleReference() {
   const size_t count = bones_.size();
   const glm::mat4* custom = anyCustomTransform_ ? bonesTransform_.data() : nullptr;
   if (active_.Active()) {
-    referenceSampler_.Sample(skeleton_->animations[active_.clip], active_.time,
-                             skeleton_->bonesBindPose.data(), custom, count, bones_.data());
+    referenceSampler_.Sample(skeleton_->Animations()[active_.clip], active_.time,
+                             skeleton_->BonesBindPose().data(), custom, count, bones_.data());
   } else {
-    PoseToMatrices(skeleton_->bonesBindPose.data(), custom, count, bones_.data());
+    PoseToMatrices(skeleton_->BonesBindPose().data(), custom, count, bones_.data());
   }
 }
 

@@ -14,7 +14,7 @@ BoneAttachment AttachInBindSpace(const AnimatedModel& character, const std::stri
   BoneAttachment attachment;
   attachment.bone = character.BoneIndex(boneName);
   if (attachment.bone >= 0 && character.Model()) {
-    attachment.offset = character.Model()->skeleton.bonesInverseBindPose[attachment.bone];
+    attachment.offset = character.Model()->skeleton.BonesInverseBindPose()[attachment.bone];
   }
   return attachment;
 }

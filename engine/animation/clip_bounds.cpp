@@ -63,7 +63,7 @@ ClipBounds::ClipBounds(const std::shared_ptr<const ModelData>& model, float samp
   const int clipCount = crowd.ClipCount();
   clips_.reserve(clipCount);
   for (int clip = 0; clip < clipCount; ++clip) {
-    const float duration = model->skeleton.animations[clip].duration;
+    const float duration = model->skeleton.Animations()[clip].duration;
     const int samples = std::max(1, static_cast<int>(std::ceil(duration * samplesPerSecond)));
     Box box = EmptyBox();
     for (int s = 0; s <= samples; ++s) {

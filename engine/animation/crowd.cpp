@@ -17,7 +17,7 @@ constexpr size_t kInstancesPerChunk = 64;
 
 Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
   if (!model) throw std::invalid_argument("Crowd: no model");
-  rig_ = PoseRig::Build(model->skeleton, "Crowd");
+  rig_ = PoseRig::Build(model->skeleton);
   model_ = std::move(model);
   boneCount_ = rig_.BoneCount();
   instances_.reserve(capacity);
@@ -48,7 +48,7 @@ bool Crowd::Play(size_t instance, int clip, float time, bool loop) {
     target.sampler.Bind(nullptr);
     return false;
   }
-  const AnimationData& data = model_->skeleton.animations[clip];
+  const AnimationData& data = model_->skeleton.Animations()[clip];
   target.clip.clip = clip;
   target.clip.duration = data.duration;
   target.clip.loop = loop;

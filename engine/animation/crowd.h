@@ -49,7 +49,7 @@ class Crowd {
   const ModelData& Model() const { return *model_; }
   size_t BoneCount() const { return boneCount_; }
   size_t Count() const { return instances_.size(); }
-  int ClipCount() const { return static_cast<int>(model_->skeleton.animations.size()); }
+  int ClipCount() const { return static_cast<int>(model_->skeleton.Animations().size()); }
 
   // Adds an instance playing `clip` (-1: the bind pose) from `time` at `speed`, placed at `world`;
   // returns its index. Set-up time only: it may allocate. An unknown clip plays nothing.

@@ -41,8 +41,8 @@ bool FootIk::Bind(const AnimatedModelData& skeleton, const LegSet& legs, float f
   // differ from the inverse bind matrices' space when nodes above the skin turn it).
   const size_t count = skeleton.BoneCount();
   std::vector<glm::mat4> local(count), bind(count);
-  PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, count, local.data());
-  LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f), bind.data());
+  PoseToMatrices(skeleton.BonesBindPose().data(), nullptr, count, local.data());
+  LocalToAbsolute(skeleton.BonesParent().data(), local.data(), count, glm::mat4(1.0f), bind.data());
   bones_[0] = legs.pelvis;
   for (int leg = 0; leg < 2; ++leg) {
     bones_[1 + 3 * leg] = legs.legs[leg].thigh;

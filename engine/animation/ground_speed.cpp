@@ -18,8 +18,8 @@ glm::vec3 Horizontal(const glm::vec3& v, const glm::vec3& up) {
 
 float RootMotionSpeed(const PoseRig& rig, int clip, int32_t rootBone, const glm::vec3& up) {
   const AnimatedModelData& skeleton = rig.Skeleton();
-  if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
-  const AnimationData& data = skeleton.animations[clip];
+  if (clip < 0 || static_cast<size_t>(clip) >= skeleton.Animations().size()) return 0.0f;
+  const AnimationData& data = skeleton.Animations()[clip];
   if (!(data.duration > 0.0f)) return 0.0f;
   const glm::vec3 upAxis = glm::normalize(up);
   for (const AnimationTrack& track : data.tracks) {
@@ -39,8 +39,8 @@ float RootMotionSpeed(const PoseRig& rig, int clip, int32_t rootBone, const glm:
 float FootContactSpeed(const PoseRig& rig, int clip, const int32_t* feet, size_t footCount,
                        const glm::vec3& up, int samples) {
   const AnimatedModelData& skeleton = rig.Skeleton();
-  if (clip < 0 || static_cast<size_t>(clip) >= skeleton.animations.size()) return 0.0f;
-  const AnimationData& data = skeleton.animations[clip];
+  if (clip < 0 || static_cast<size_t>(clip) >= skeleton.Animations().size()) return 0.0f;
+  const AnimationData& data = skeleton.Animations()[clip];
   const size_t count = skeleton.BoneCount();
   if (!(data.duration > 0.0f) || footCount == 0 || samples < 2) return 0.0f;
   for (size_t f = 0; f < footCount; ++f) {
@@ -55,10 +55,10 @@ float FootContactSpeed(const PoseRig& rig, int clip, const int32_t* feet, size_t
   std::vector<glm::mat4> local(count), absolute(count);
   std::vector<glm::vec3> footPositions((samples + 1) * footCount);
   for (int s = 0; s <= samples; ++s) {
-    pose = skeleton.bonesBindPose;
+    pose.assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
     sampler.Sample(step * static_cast<float>(s), pose.data(), count);
     PoseToMatrices(pose.data(), nullptr, count, local.data());
-    LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f),
+    LocalToAbsolute(skeleton.BonesParent().data(), local.data(), count, glm::mat4(1.0f),
                     absolute.data());
     for (size_t f = 0; f < footCount; ++f) {
       footPositions[s * footCount + f] = glm::vec3(absolute[feet[f]][3]);

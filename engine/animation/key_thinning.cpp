@@ -25,7 +25,7 @@ AnimationData ThinKeys(const AnimationData& clip, const AnimatedModelData& skele
   TrackSampler sampler;
   sampler.Bind(&clip);
   for (int k = 0; k < keys; ++k) {
-    poses[k] = skeleton.bonesBindPose;
+    poses[k].assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
     poses[k].resize(bones);
     sampler.Sample(thin.keyTimes[k], poses[k].data(), bones);
   }

@@ -83,14 +83,14 @@ Side SplitSide(const std::string& s, std::string* core) {
 }
 
 bool IsAncestor(const AnimatedModelData& skeleton, int ancestor, int bone) {
-  for (int b = skeleton.bonesParent[bone]; b >= 0; b = skeleton.bonesParent[b]) {
+  for (int b = skeleton.BonesParent()[bone]; b >= 0; b = skeleton.BonesParent()[b]) {
     if (b == ancestor) return true;
   }
   return false;
 }
 
 int CommonAncestor(const AnimatedModelData& skeleton, int a, int b) {
-  for (int x = skeleton.bonesParent[a]; x >= 0; x = skeleton.bonesParent[x]) {
+  for (int x = skeleton.BonesParent()[a]; x >= 0; x = skeleton.BonesParent()[x]) {
     if (x == b || IsAncestor(skeleton, x, b)) return x;
   }
   return -1;
@@ -99,8 +99,8 @@ int CommonAncestor(const AnimatedModelData& skeleton, int a, int b) {
 std::vector<glm::vec3> BindPositions(const AnimatedModelData& skeleton) {
   const size_t count = skeleton.BoneCount();
   std::vector<glm::mat4> local(count), absolute(count);
-  PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, count, local.data());
-  LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f),
+  PoseToMatrices(skeleton.BonesBindPose().data(), nullptr, count, local.data());
+  LocalToAbsolute(skeleton.BonesParent().data(), local.data(), count, glm::mat4(1.0f),
                   absolute.data());
   std::vector<glm::vec3> positions(count);
   for (size_t i = 0; i < count; ++i) positions[i] = glm::vec3(absolute[i][3]);
@@ -124,7 +124,7 @@ LegSet FindLegsByName(const AnimatedModelData& skeleton) {
   std::vector<Side> sides(count, Side::kNone);
   for (int i = 0; i < count; ++i) {
     std::string core;
-    sides[i] = SplitSide(Normalise(skeleton.boneNames[i]), &core);
+    sides[i] = SplitSide(Normalise(skeleton.BoneNames()[i]), &core);
     if (sides[i] != Side::kNone) roles[i] = RoleOf(core);
   }
   LegSet legs;
@@ -156,7 +156,7 @@ LegSet FindLegsByShape(const AnimatedModelData& skeleton) {
   const std::vector<glm::vec3> position = BindPositions(skeleton);
   std::vector<bool> leaf(count, true);
   for (int i = 0; i < count; ++i) {
-    if (skeleton.bonesParent[i] >= 0) leaf[skeleton.bonesParent[i]] = false;
+    if (skeleton.BonesParent()[i] >= 0) leaf[skeleton.BonesParent()[i]] = false;
   }
   std::vector<int> leaves;
   for (int i = 0; i < count; ++i) {
@@ -184,7 +184,7 @@ LegSet FindLegsByShape(const AnimatedModelData& skeleton) {
     for (int leg = 0; leg < 2 && ok; ++leg) {
       const int end = leg == 0 ? first : second;
       std::vector<int> chain;  // from below the pelvis down to the leaf
-      for (int x = end; x != pelvis; x = skeleton.bonesParent[x]) chain.push_back(x);
+      for (int x = end; x != pelvis; x = skeleton.BonesParent()[x]) chain.push_back(x);
       std::reverse(chain.begin(), chain.end());
       // The thigh: the first bone of the chain away from the pelvis (a zero-length hip bone
       // before it is skipped).
@@ -226,8 +226,8 @@ LegSet FindLegs(const AnimatedModelData& skeleton) {
 
 LegSet LegsFromNames(const AnimatedModelData& skeleton, const std::string& spec) {
   auto boneIndex = [&](const std::string& name) {
-    for (size_t i = 0; i < skeleton.boneNames.size(); ++i) {
-      if (skeleton.boneNames[i] == name) return static_cast<int>(i);
+    for (size_t i = 0; i < skeleton.BoneNames().size(); ++i) {
+      if (skeleton.BoneNames()[i] == name) return static_cast<int>(i);
     }
     throw std::invalid_argument("no bone named '" + name + "'");
   };
@@ -261,10 +261,10 @@ std::string DescribeLegs(const AnimatedModelData& skeleton, const LegSet& legs) 
   if (!legs.Found()) return "no legs";
   std::string text;
   for (const LegChain& chain : legs.legs) {
-    text += skeleton.boneNames[chain.thigh] + " > " + skeleton.boneNames[chain.shin] + " > " +
-            skeleton.boneNames[chain.foot] + "; ";
+    text += skeleton.BoneNames()[chain.thigh] + " > " + skeleton.BoneNames()[chain.shin] + " > " +
+            skeleton.BoneNames()[chain.foot] + "; ";
   }
-  return text + "pelvis " + skeleton.boneNames[legs.pelvis] + ", by " + legs.method;
+  return text + "pelvis " + skeleton.BoneNames()[legs.pelvis] + ", by " + legs.method;
 }
 
 }  // namespace engine

@@ -4,18 +4,6 @@
 
 namespace engine {
 
-std::string ValidateHierarchy(const int32_t* parents, size_t count) {
-  for (size_t i = 0; i < count; ++i) {
-    const int32_t parent = parents[i];
-    if (parent == kNoParent) continue;
-    if (parent < 0 || static_cast<size_t>(parent) >= i) {
-      return "bone " + std::to_string(i) + " has parent " + std::to_string(parent) +
-             ", which does not come before it";
-    }
-  }
-  return {};
-}
-
 void LocalToAbsolute(const int32_t* parents, const glm::mat4* local, size_t count,
                      const glm::mat4& parentMatrix, glm::mat4* absolute) {
   for (size_t i = 0; i < count; ++i) {

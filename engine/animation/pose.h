@@ -11,7 +11,7 @@
 // job is one forward loop: absolute[i] = absolute[parent[i]] * local[i] (roots use the parent
 // matrix instead), then palette[i] = absolute[i] * inverseBind[i]. Products are in GLM's
 // column-vector order. Neither job allocates; both expect arrays of `count` elements and a skeleton
-// whose parents come before their children (ValidateHierarchy checks that once, at load).
+// whose parents come before their children (AnimatedModelData::Build checks that once).
 
 #include <cstddef>
 #include <cstdint>
@@ -23,10 +23,6 @@
 #include "engine/content/bone_transform.h"
 
 namespace engine {
-
-// Returns an empty string when every parent index is kNoParent or smaller than its bone's index,
-// otherwise a message naming the first bad bone.
-std::string ValidateHierarchy(const int32_t* parents, size_t count);
 
 // absolute[i] = (parents[i] < 0 ? parentMatrix : absolute[parents[i]]) * local[i].
 void LocalToAbsolute(const int32_t* parents, const glm::mat4* local, size_t count,

@@ -34,7 +34,7 @@ std::vector<float> SubtreeMask(const AnimatedModelData& skeleton, int32_t rootBo
   inside[rootBone] = true;
   mask[rootBone] = weight;
   for (size_t i = rootBone + 1; i < count; ++i) {
-    const int32_t parent = skeleton.bonesParent[i];
+    const int32_t parent = skeleton.BonesParent()[i];
     if (parent >= 0 && static_cast<size_t>(parent) < i && inside[parent]) {
       inside[i] = true;
       mask[i] = weight;

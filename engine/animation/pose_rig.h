@@ -5,8 +5,8 @@
 // Layout: per bone, in the skeleton's depth-first order, its parent, its bind pose (TRS), its
 // inverse bind matrix in 3x4 form and one past the last bone of its subtree (a subtree is a range,
 // since bones are depth-first); plus the largest clip's track count, so that samplers reserve their
-// cursors once. Build() validates the skeleton and its clips (ValidateSkeleton) and throws, so a
-// rig that exists is consistent and the jobs that read it check nothing per frame.
+// cursors once. The skeleton was validated when it was built (AnimatedModelData::Build), so making
+// a rig checks nothing, and neither do the jobs that read it per frame.
 //
 // The pose pipeline, shared by AnimatedModel and each Crowd instance: SampleClipPose (below) gives
 // the clip's local pose, then PoseToPalette (pose.h) turns it into model-space matrices and the
@@ -15,7 +15,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "engine/animation/affine_transform.h"
@@ -28,14 +27,13 @@ namespace engine {
 class PoseRig {
  public:
   PoseRig() = default;
-  // Throws std::invalid_argument "WHO: problem" when the skeleton or one of its clips is
-  // inconsistent. The rig keeps a pointer to `skeleton`, which must outlive it.
-  static PoseRig Build(const AnimatedModelData& skeleton, const std::string& who);
+  // The rig keeps a pointer to `skeleton`, which must outlive it.
+  static PoseRig Build(const AnimatedModelData& skeleton);
 
   const AnimatedModelData& Skeleton() const { return *skeleton_; }
   size_t BoneCount() const { return inverseBind_.size(); }
-  const int32_t* Parents() const { return skeleton_->bonesParent.data(); }
-  const BoneTransform* BindPose() const { return skeleton_->bonesBindPose.data(); }
+  const int32_t* Parents() const { return skeleton_->BonesParent().data(); }
+  const BoneTransform* BindPose() const { return skeleton_->BonesBindPose().data(); }
   const AffineTransform* InverseBind() const { return inverseBind_.data(); }
   const int* SubtreeEnds() const { return subtreeEnd_.data(); }
   size_t MaxTracks() const { return maxTracks_; }

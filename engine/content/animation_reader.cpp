@@ -134,7 +134,7 @@ void CheckRotations(const ByteReader& in, const AnimationData& clip, const Anima
 
 }  // namespace
 
-void AnimationReader::Read(ByteReader& in, AnimatedModelData& skeleton) {
+void AnimationReader::Read(ByteReader& in, RawAnimatedModel& skeleton) {
   const uint32_t boneCount = uint32_t(skeleton.BoneCount());
   uint32_t clipCount = in.Count("clip count", cf::kMaxClips, 20);
   skeleton.animations.resize(clipCount);

@@ -20,7 +20,7 @@ struct AnimationReader {
   static constexpr uint32_t kSection = content_format::kAnimationSection;
   static constexpr uint16_t kVersion = content_format::kAnimationVersion;
   // Fills into.animations; needs the bones of `into` read.
-  static void Read(ByteReader& in, AnimatedModelData& into);
+  static void Read(ByteReader& in, RawAnimatedModel& into);
 };
 
 }  // namespace engine

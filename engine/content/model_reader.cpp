@@ -1,5 +1,7 @@
 #include "engine/content/model_reader.h"
 
+#include <utility>
+
 #include "engine/content/animation_reader.h"
 #include "engine/content/content_file.h"
 #include "engine/content/content_format.h"
@@ -28,9 +30,13 @@ ModelData ReadModel(const uint8_t* data, size_t size, const std::string& file) {
   ModelData model;
   ReadSection<TextureReader>(content, model);
   ReadSection<MaterialReader>(content, model);
-  ReadSection<SkeletonReader>(content, model.skeleton);
+  // The skeleton and its clips are read in editable form and checked once, here, as they become
+  // the read-only runtime model; the mesh reader then checks its joints against the bones.
+  RawAnimatedModel skeleton;
+  ReadSection<SkeletonReader>(content, skeleton);
+  ReadSection<AnimationReader>(content, skeleton);
+  model.skeleton = AnimatedModelData::Build(std::move(skeleton), file);
   ReadSection<MeshReader>(content, model);
-  ReadSection<AnimationReader>(content, model.skeleton);
   // The source section is optional: files written before it existed have none.
   for (const ContentSection& section : content.sections) {
     if (section.tag != cf::kSourceSection) continue;

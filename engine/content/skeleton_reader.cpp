@@ -20,7 +20,7 @@ BoneTransform ReadTransform(ByteReader& in, const char* what) {
 
 }  // namespace
 
-void SkeletonReader::Read(ByteReader& in, AnimatedModelData& skeleton) {
+void SkeletonReader::Read(ByteReader& in, RawAnimatedModel& skeleton) {
   // name length + parent + joint flag + TRS + matrix
   constexpr size_t kMinBoneBytes = 4 + 4 + 1 + 40 + 64;
   uint32_t count = in.Count("bone count", uint32_t(kMaxPaletteBones), kMinBoneBytes);

@@ -19,7 +19,7 @@ struct SkeletonReader {
   static constexpr uint32_t kSection = content_format::kSkeletonSection;
   static constexpr uint16_t kVersion = content_format::kSkeletonVersion;
   // Fills the bone arrays of `into` (not its clips).
-  static void Read(ByteReader& in, AnimatedModelData& into);
+  static void Read(ByteReader& in, RawAnimatedModel& into);
 };
 
 }  // namespace engine

@@ -34,7 +34,7 @@ constexpr float kKeyRate = 30.0f;
 
 std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
   auto model = std::make_shared<engine::ModelData>();
-  engine::AnimatedModelData& skeleton = model->skeleton;
+  engine::RawAnimatedModel skeleton;
   // Joint 0 is the hips; 1-6 the spine to the head; the rest are five limbs of 7-8 joints hanging
   // from spine joints or the hips, each a chain.
   const int limbRoots[] = {0, 0, 3, 3, 5};
@@ -100,6 +100,7 @@ std::shared_ptr<const engine::ModelData> SyntheticCharacter() {
     }
   }
   skeleton.animations.push_back(std::move(clip));
+  model->skeleton = engine::AnimatedModelData::Build(std::move(skeleton), "synthetic character");
   return model;
 }
 

@@ -70,12 +70,12 @@ inspect::ContactSheetRequest WalkSheet(const Fixture& f, int frames, int columns
   request.cellWidth = request.cellHeight = kCell;
   request.columns = columns;
   const int walk = [&] {
-    for (size_t c = 0; c < f.hero->skeleton.animations.size(); ++c)
-      if (f.hero->skeleton.animations[c].name == "walk") return static_cast<int>(c);
+    for (size_t c = 0; c < f.hero->skeleton.Animations().size(); ++c)
+      if (f.hero->skeleton.Animations()[c].name == "walk") return static_cast<int>(c);
     return -1;
   }();
   EXPECT_GE(walk, 0) << "the hero has no 'walk' clip";
-  if (walk >= 0) request.frames = inspect::EvenFrames(f.hero->skeleton.animations[walk], frames);
+  if (walk >= 0) request.frames = inspect::EvenFrames(f.hero->skeleton.Animations()[walk], frames);
   return request;
 }
 

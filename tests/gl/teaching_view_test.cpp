@@ -11,6 +11,7 @@
 #include "engine/animation/key_thinning.h"
 #include "engine/content/model_reader.h"
 #include "game/teaching_view.h"
+#include "support/synthetic_models.h"
 
 namespace {
 
@@ -21,8 +22,8 @@ std::shared_ptr<engine::ModelData> LoadHero() {
 }
 
 int ClipIndex(const engine::ModelData& model, const char* name) {
-  for (size_t c = 0; c < model.skeleton.animations.size(); ++c)
-    if (model.skeleton.animations[c].name == name) return static_cast<int>(c);
+  for (size_t c = 0; c < model.skeleton.Animations().size(); ++c)
+    if (model.skeleton.Animations()[c].name == name) return static_cast<int>(c);
   return -1;
 }
 
@@ -34,10 +35,10 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   ASSERT_GE(wave, 0);
   // Every walk track on the same 31 times (the compiler keeps a constant track as one held key,
   // which would be a key-time set of its own), and the wave's tracks on 4 other shared times.
-  hero->skeleton.animations[walk] =
-      engine::ThinKeys(hero->skeleton.animations[walk], hero->skeleton, 31);
-  hero->skeleton.animations[wave] =
-      engine::ThinKeys(hero->skeleton.animations[wave], hero->skeleton, 4);
+  engine::RawAnimatedModel raw = hero->skeleton.ToRaw();
+  raw.animations[walk] = engine::ThinKeys(raw.animations[walk], hero->skeleton, 31);
+  raw.animations[wave] = engine::ThinKeys(raw.animations[wave], hero->skeleton, 4);
+  hero->skeleton = engine::AnimatedModelData::Build(std::move(raw), "hero");
   engine::AnimatedModel character(nullptr);
   character.Load(hero);
   walker::TeachingView view;
@@ -59,7 +60,7 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   EXPECT_EQ(animated, 5);  // the wave moves five bones of the right arm and chest
 
   // Two sets of key times: half of the walk's tracks thinned to 3 keys, the rest at the 31.
-  engine::AnimationData& clip = hero->skeleton.animations[walk];
+  const engine::AnimationData& clip = hero->skeleton.Animations()[walk];
   const engine::AnimationData thin = engine::ThinKeys(clip, hero->skeleton, 3);
   engine::AnimationData mixed;
   mixed.name = "mixed";
@@ -71,12 +72,12 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
                      std::vector<float>(from.Times(track), from.Times(track) + track.KeyCount()),
                      engine::TrackValues(from, track));
   }
-  hero->skeleton.animations.push_back(mixed);
+  testing_support::AppendClips(*hero, {mixed});
   engine::AnimatedModel other(nullptr);
   other.Load(hero);
   walker::TeachingView view2;
   view2.Load(hero);
-  other.Play(static_cast<int>(hero->skeleton.animations.size()) - 1);
+  other.Play(static_cast<int>(hero->skeleton.Animations().size()) - 1);
   other.Seek(0.4f);
   view2.Update(other);
   EXPECT_EQ(view2.GroupCount(), 2);
@@ -87,7 +88,7 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
   // so it joins the bones keyed at the same times instead of a row of its own.
   // (The push_back above may have moved the clips: look the walk up again.)
   const engine::AnimationData even =
-      engine::ThinKeys(hero->skeleton.animations[walk], hero->skeleton, 3);
+      engine::ThinKeys(hero->skeleton.Animations()[walk], hero->skeleton, 3);
   engine::AnimationData held;
   held.name = "held";
   held.duration = even.duration;
@@ -102,12 +103,12 @@ TEST(TeachingViewPanel, BonesSharingKeyTimesShareARow) {
                                             even.Values(track) + keys * track.ValuesPerKey()));
   }
   ASSERT_TRUE(heldOne);
-  hero->skeleton.animations.push_back(held);
+  testing_support::AppendClips(*hero, {held});
   engine::AnimatedModel third(nullptr);
   third.Load(hero);
   walker::TeachingView view3;
   view3.Load(hero);
-  third.Play(static_cast<int>(hero->skeleton.animations.size()) - 1);
+  third.Play(static_cast<int>(hero->skeleton.Animations().size()) - 1);
   view3.Update(third);
   EXPECT_EQ(view3.GroupCount(), 1);
   EXPECT_EQ(view3.Group(0), view3.Group(1));

@@ -9,7 +9,7 @@ namespace testing_support {
 engine::ModelData MakeChainTube(int boneCount, float segment, float radius,
                                 const glm::vec4& color) {
   engine::ModelData model;
-  auto& skeleton = model.skeleton;
+  engine::RawAnimatedModel skeleton;
   glm::mat4 absolute(1.0f);
   for (int i = 0; i < boneCount; ++i) {
     engine::BoneTransform bind;
@@ -20,6 +20,7 @@ engine::ModelData MakeChainTube(int boneCount, float segment, float radius,
     skeleton.bonesBindPose.push_back(bind);
     skeleton.bonesInverseBindPose.push_back(glm::inverse(absolute));
   }
+  model.skeleton = engine::AnimatedModelData::Build(std::move(skeleton), "chain tube");
   constexpr int kSides = 12;
   const int rings = boneCount + 1;
   for (int ring = 0; ring < rings; ++ring) {
@@ -62,7 +63,7 @@ engine::ModelData MakeChainTube(int boneCount, float segment, float radius,
 
 std::vector<engine::BoneTransform> CurlPose(const engine::ModelData& chain, float bendPerBone,
                                             float twistPerBone) {
-  std::vector<engine::BoneTransform> pose = chain.skeleton.bonesBindPose;
+  std::vector<engine::BoneTransform> pose = engine::ToVector(chain.skeleton.BonesBindPose());
   for (size_t i = 1; i < pose.size(); ++i) {
     const glm::quat rotation = glm::angleAxis(twistPerBone, glm::vec3(0, 1, 0)) *
                                glm::angleAxis(bendPerBone, glm::vec3(0, 0, 1));
@@ -71,15 +72,21 @@ std::vector<engine::BoneTransform> CurlPose(const engine::ModelData& chain, floa
   return pose;
 }
 
+void AppendClips(engine::ModelData& model, std::vector<engine::AnimationData> clips) {
+  engine::RawAnimatedModel skeleton = model.skeleton.ToRaw();
+  for (engine::AnimationData& clip : clips) skeleton.animations.push_back(std::move(clip));
+  model.skeleton = engine::AnimatedModelData::Build(std::move(skeleton), "test clips");
+}
+
 std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
                                   const std::vector<engine::BoneTransform>& pose) {
   const auto& skeleton = model.skeleton;
   const size_t count = skeleton.BoneCount();
   std::vector<glm::mat4> local(count), absolute(count), palette(count);
   engine::PoseToMatrices(pose.data(), nullptr, count, local.data());
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f),
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local.data(), count, glm::mat4(1.0f),
                           absolute.data());
-  engine::ComputePalette(absolute.data(), skeleton.bonesInverseBindPose.data(), count,
+  engine::ComputePalette(absolute.data(), skeleton.BonesInverseBindPose().data(), count,
                          palette.data());
   return palette;
 }

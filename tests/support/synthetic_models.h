@@ -19,6 +19,10 @@ engine::ModelData MakeChainTube(int boneCount, float segment, float radius, cons
 std::vector<engine::BoneTransform> CurlPose(const engine::ModelData& chain, float bendPerBone,
                                             float twistPerBone);
 
+// Builds `model`'s skeleton again with `clips` appended to its clips (the runtime form is
+// read-only, so tests that add clips to a loaded model go through this).
+void AppendClips(engine::ModelData& model, std::vector<engine::AnimationData> clips);
+
 // The skinning palette (absolute * inverse bind) of `pose` for `model`'s skeleton.
 std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
                                   const std::vector<engine::BoneTransform>& pose);

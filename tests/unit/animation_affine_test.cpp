@@ -118,7 +118,7 @@ TEST(AffineTransform, AnimatedModelBuildsItsFourByFourFormsOnDemand) {
       EXPECT_EQ(absolute[i], engine::ToMat4(model.AffineAbsolute()[i]));
       EXPECT_EQ(palette[i], engine::ToMat4(model.AffinePalette()[i]));
       EXPECT_EQ(model.BoneAbsolute(int(i)), absolute[i]);
-      const int32_t parent = model.Model()->skeleton.bonesParent[i];
+      const int32_t parent = model.Model()->skeleton.BonesParent()[i];
       const glm::mat4 base = parent < 0 ? model.Parent() : absolute[size_t(parent)];
       EXPECT_LT(rig::MaxDifference(base * local[i], absolute[i]), 1e-5f);
     }

@@ -143,7 +143,7 @@ TEST(AnimationSkinning, BlendsFourPaletteMatricesLikeTheShader) {
 // second, then lifted (y = 0.3) and swung forward; the other foot does the opposite. The ground
 // speed is therefore 1 unit per second.
 engine::AnimatedModelData WalkingFeet() {
-  engine::AnimatedModelData skeleton;
+  engine::RawAnimatedModel skeleton;
   skeleton.boneNames = {"hips", "left", "right"};
   skeleton.bonesParent = {engine::kNoParent, 0, 0};
   skeleton.bonesBindPose = {rig::Bone({0, 1, 0}), rig::Bone({0, -1, 0}), rig::Bone({0, -1, 0})};
@@ -171,12 +171,12 @@ engine::AnimatedModelData WalkingFeet() {
   rig::SortClip(walk);
   rig::SortClip(travel);
   skeleton.animations = {walk, travel};
-  return skeleton;
+  return engine::AnimatedModelData::Build(std::move(skeleton), "WalkingFeet");
 }
 
 TEST(AnimationGroundSpeed, FromPlantedFootAndFromRootMotion) {
   const engine::AnimatedModelData skeleton = WalkingFeet();
-  const engine::PoseRig rig = engine::PoseRig::Build(skeleton, "WalkingFeet");
+  const engine::PoseRig rig = engine::PoseRig::Build(skeleton);
   const int32_t feet[] = {1, 2};
   EXPECT_NEAR(engine::FootContactSpeed(rig, 0, feet, 2), 1.0f, 0.02f);
   EXPECT_NEAR(engine::RootMotionSpeed(rig, 1, 0), 1.5f, 1e-5f);

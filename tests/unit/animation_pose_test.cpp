@@ -7,7 +7,8 @@
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/pose.h"
-#include "engine/animation/skeleton_validation.h"
+#include "engine/content/content_error.h"
+#include "engine/content/skeleton_validation.h"
 #include "unit/animation_rig.h"
 
 namespace {
@@ -19,13 +20,14 @@ void ExpectNear(const glm::vec3& actual, const glm::vec3& expected, float tolera
 }
 
 TEST(AnimationPose, LocalToAbsoluteVisitsParentsFirst) {
-  const engine::AnimatedModelData skeleton = rig::ArmSkeleton();
+  const engine::AnimatedModelData skeleton =
+      engine::AnimatedModelData::Build(rig::ArmSkeleton(), "arm");
   glm::mat4 local[3];
-  engine::PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, 3, local);
+  engine::PoseToMatrices(skeleton.BonesBindPose().data(), nullptr, 3, local);
   // Bend the upper bone a quarter turn about Z: lower's offset (1,0,0) turns to (0,1,0).
   local[1] = rig::Bone({0, 2, 0}, rig::kQuarterTurn).ToMatrix();
   glm::mat4 absolute[3];
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local, 3, glm::mat4(1.0f), absolute);
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local, 3, glm::mat4(1.0f), absolute);
   ExpectNear(rig::Position(absolute[0]), {0, 1, 0});
   ExpectNear(rig::Position(absolute[1]), {0, 3, 0});
   ExpectNear(rig::Position(absolute[2]), {0, 4, 0});
@@ -34,18 +36,19 @@ TEST(AnimationPose, LocalToAbsoluteVisitsParentsFirst) {
 }
 
 TEST(AnimationPose, PaletteIsAbsoluteTimesInverseBind) {
-  const engine::AnimatedModelData skeleton = rig::ArmSkeleton();
+  const engine::AnimatedModelData skeleton =
+      engine::AnimatedModelData::Build(rig::ArmSkeleton(), "arm");
   glm::mat4 local[3], absolute[3], palette[3];
-  engine::PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, 3, local);
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local, 3, glm::mat4(1.0f), absolute);
-  engine::ComputePalette(absolute, skeleton.bonesInverseBindPose.data(), 3, palette);
+  engine::PoseToMatrices(skeleton.BonesBindPose().data(), nullptr, 3, local);
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local, 3, glm::mat4(1.0f), absolute);
+  engine::ComputePalette(absolute, skeleton.BonesInverseBindPose().data(), 3, palette);
   for (int i = 0; i < 3; ++i) EXPECT_LT(rig::MaxDifference(palette[i], glm::mat4(1.0f)), 1e-6f);
 
   local[1] = rig::Bone({0, 2, 0}, rig::kQuarterTurn).ToMatrix();
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local, 3, glm::mat4(1.0f), absolute);
-  engine::ComputePalette(absolute, skeleton.bonesInverseBindPose.data(), 3, palette);
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local, 3, glm::mat4(1.0f), absolute);
+  engine::ComputePalette(absolute, skeleton.BonesInverseBindPose().data(), 3, palette);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_LT(rig::MaxDifference(palette[i], absolute[i] * skeleton.bonesInverseBindPose[i]),
+    EXPECT_LT(rig::MaxDifference(palette[i], absolute[i] * skeleton.BonesInverseBindPose()[i]),
               1e-6f);
   }
   // A bind-pose vertex at the lower joint, (1,3,0), follows the joint to (0,4,0); one a unit
@@ -67,31 +70,43 @@ TEST(AnimationPose, ValidateHierarchyRejectsChildBeforeParent) {
   EXPECT_NE(engine::ValidateHierarchy(negative, 2), "");
 }
 
-TEST(AnimationPose, LoadRejectsInconsistentSkeletons) {
-  engine::AnimatedModel model(nullptr);
-  auto broken = rig::ArmModel();
-  broken->skeleton.bonesParent[1] = 2;
-  EXPECT_THROW(model.Load(broken), std::invalid_argument);
+// The one check of a skeleton runs when it is built; a runtime model that exists is consistent, so
+// AnimatedModel::Load and Crowd check nothing more.
+TEST(AnimationPose, BuildRejectsInconsistentSkeletons) {
+  const engine::RawAnimatedModel good = rig::ArmModel()->skeleton.ToRaw();
+  auto expectRefused = [](engine::RawAnimatedModel raw, const std::string& words) {
+    try {
+      engine::AnimatedModelData::Build(std::move(raw), "arm.model");
+      ADD_FAILURE() << "accepted a skeleton that should mention '" << words << "'";
+    } catch (const engine::ContentError& error) {
+      EXPECT_EQ(error.File(), "arm.model");
+      EXPECT_NE(error.Problem().find(words), std::string::npos) << error.what();
+    }
+  };
+  engine::RawAnimatedModel broken = good;
+  broken.bonesParent[1] = 2;
+  expectRefused(broken, "bone 1");
 
-  auto badTrack = rig::ArmModel();
-  badTrack->skeleton.animations[0].tracks[0].bone = 9;
-  try {
-    model.Load(badTrack);
-    FAIL() << "a track naming bone 9 of 3 was accepted";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("bend"), std::string::npos) << error.what();
-  }
+  engine::RawAnimatedModel badTrack = good;
+  badTrack.animations[0].tracks[0].bone = 9;
+  expectRefused(badTrack, "bend");
 
-  auto shortValues = rig::ArmModel();
+  engine::RawAnimatedModel shortValues = good;
   // The last track's values now run past the end of the clip's pool.
-  shortValues->skeleton.animations[1].keyValues.pop_back();
-  EXPECT_THROW(model.Load(shortValues), std::invalid_argument);
+  shortValues.animations[1].keyValues.pop_back();
+  expectRefused(shortValues, "outside the clip's pools");
 
-  auto unsorted = rig::ArmModel();
-  engine::AnimationData& unsortedClip = unsorted->skeleton.animations[0];
+  engine::RawAnimatedModel unsorted = good;
+  engine::AnimationData& unsortedClip = unsorted.animations[0];
   std::swap(unsortedClip.Times(unsortedClip.tracks[0])[0],
             unsortedClip.Times(unsortedClip.tracks[0])[2]);
-  EXPECT_THROW(model.Load(unsorted), std::invalid_argument);
+  expectRefused(unsorted, "unsorted");
+
+  engine::RawAnimatedModel shortBind = good;
+  shortBind.bonesBindPose.pop_back();
+  expectRefused(shortBind, "bone count");
+
+  EXPECT_EQ(engine::AnimatedModelData::Build(good, "arm.model").BoneCount(), 3u);
 
   auto badVertex = rig::ArmModel();
   badVertex->vertices.resize(1);
@@ -99,6 +114,7 @@ TEST(AnimationPose, LoadRejectsInconsistentSkeletons) {
   EXPECT_NE(engine::ValidateModel(*badVertex).find("vertex 0"), std::string::npos);
   EXPECT_EQ(engine::ValidateModel(*rig::ArmModel()), "");
 
+  engine::AnimatedModel model(nullptr);
   EXPECT_THROW(model.Load(std::shared_ptr<const engine::ModelData>()), std::invalid_argument);
 }
 

@@ -130,7 +130,7 @@ TEST(AnimationRealFiles, RobotLoopSeamAndSkinnedVerticesArePlausible) {
   for (size_t bone = 0; bone < model.BoneCount(); ++bone) {
     EXPECT_LT(glm::length(Position(beforeSeam[bone]) - Position(model.BonesAbsolute()[bone])),
               0.02f * height)
-        << robot->skeleton.boneNames[bone];
+        << robot->skeleton.BoneNames()[bone];
   }
 
   std::vector<glm::vec3> positions(robot->vertices.size());
@@ -165,7 +165,7 @@ TEST(AnimationRealFiles, RobotSamplersAgreeAtKeyTimes) {
   ASSERT_GE(clip, 0);
   reference.Play(clip, false);
   interpolating.Play(clip, false);
-  const std::vector<engine::Keyframe>& keys = robot->skeleton.animations[clip].keyframes;
+  const std::vector<engine::Keyframe>& keys = robot->skeleton.Animations()[clip].keyframes;
   ASSERT_FALSE(keys.empty());
   const float height = Height(*robot);
   for (size_t k = 0; k < keys.size(); k += std::max<size_t>(1, keys.size() / 12)) {
@@ -177,7 +177,7 @@ TEST(AnimationRealFiles, RobotSamplersAgreeAtKeyTimes) {
       EXPECT_LT(glm::length(Position(reference.BonesAbsolute()[bone]) -
                             Position(interpolating.BonesAbsolute()[bone])),
                 1e-3f * height)
-          << "t=" << keys[k].time << " " << robot->skeleton.boneNames[bone];
+          << "t=" << keys[k].time << " " << robot->skeleton.BoneNames()[bone];
     }
   }
 }

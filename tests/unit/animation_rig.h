@@ -74,8 +74,8 @@ inline void SortClip(engine::AnimationData& clip) {
                    });
 }
 
-inline engine::AnimatedModelData ArmSkeleton() {
-  engine::AnimatedModelData skeleton;
+inline engine::RawAnimatedModel ArmSkeleton() {
+  engine::RawAnimatedModel skeleton;
   skeleton.boneNames = {"root", "upper", "lower"};
   skeleton.bonesParent = {engine::kNoParent, 0, 1};
   skeleton.bonesBindPose = {Bone({0, 1, 0}), Bone({0, 2, 0}), Bone({1, 0, 0})};
@@ -93,7 +93,7 @@ constexpr float kQuarterTurn = 1.57079632679f;
 // X by a quarter turn and back over 1 s. Clip 3 "step": like bend, but Step-interpolated.
 inline std::shared_ptr<engine::ModelData> ArmModel() {
   auto model = std::make_shared<engine::ModelData>();
-  model->skeleton = ArmSkeleton();
+  engine::RawAnimatedModel skeleton = ArmSkeleton();
 
   engine::AnimationData bend;
   bend.name = "bend";
@@ -119,7 +119,8 @@ inline std::shared_ptr<engine::ModelData> ArmModel() {
               engine::Interpolation::kStep);
   SortClip(step);
 
-  model->skeleton.animations = {bend, slide, wave, step};
+  skeleton.animations = {bend, slide, wave, step};
+  model->skeleton = engine::AnimatedModelData::Build(std::move(skeleton), "arm");
   return model;
 }
 
@@ -139,7 +140,7 @@ inline float MaxDifference(const glm::mat4& a, const glm::mat4& b) {
 // plus a spine. The floor is y = 0.
 inline std::shared_ptr<engine::ModelData> LegsModel() {
   auto model = std::make_shared<engine::ModelData>();
-  engine::AnimatedModelData& s = model->skeleton;
+  engine::RawAnimatedModel s;
   s.boneNames = {"hips",   "spine",   "thigh_l",       "thigh_twist_l", "shin_l",
                  "foot_l", "thigh_r", "thigh_twist_r", "shin_r",        "foot_r"};
   s.bonesParent = {engine::kNoParent, 0, 0, 2, 3, 4, 0, 6, 7, 8};
@@ -153,6 +154,7 @@ inline std::shared_ptr<engine::ModelData> LegsModel() {
                           absolute.data());
   for (const glm::mat4& a : absolute) s.bonesInverseBindPose.push_back(glm::inverse(a));
   s.bonesIsJoint.assign(s.BoneCount(), 1);
+  model->skeleton = engine::AnimatedModelData::Build(std::move(s), "legs");
   model->boundsMin = glm::vec3(-0.2f, 0.0f, -0.1f);
   model->boundsMax = glm::vec3(0.2f, 1.4f, 0.1f);
   return model;

@@ -42,7 +42,7 @@ TEST(AnimationSampler, FindKeyFromAnyHint) {
 
 TEST(AnimationSampler, CursorsMatchAFreshSearchWhateverTheOrder) {
   auto model = rig::ArmModel();
-  const engine::AnimationData& clip = model->skeleton.animations[0];
+  const engine::AnimationData& clip = model->skeleton.Animations()[0];
   engine::TrackSampler playing;
   playing.Bind(&clip);
   std::mt19937 random(11);
@@ -54,7 +54,7 @@ TEST(AnimationSampler, CursorsMatchAFreshSearchWhateverTheOrder) {
     t = kind == 9   ? anyTime(random)
         : kind == 8 ? std::max(0.0f, t - 0.3f)
                     : std::fmod(t + 0.016f, clip.duration);
-    std::vector<engine::BoneTransform> a = model->skeleton.bonesBindPose, b = a;
+    std::vector<engine::BoneTransform> a = engine::ToVector(model->skeleton.BonesBindPose()), b = a;
     playing.Sample(t, a.data(), a.size());
     engine::TrackSampler fresh;
     fresh.Bind(&clip);
@@ -68,10 +68,10 @@ TEST(AnimationSampler, CursorsMatchAFreshSearchWhateverTheOrder) {
 
 TEST(AnimationSampler, LinearStepAndCubicValues) {
   auto model = rig::ArmModel();
-  std::vector<engine::BoneTransform> pose = model->skeleton.bonesBindPose;
+  std::vector<engine::BoneTransform> pose = engine::ToVector(model->skeleton.BonesBindPose());
   engine::TrackSampler sampler;
 
-  sampler.Bind(&model->skeleton.animations[0]);  // bend, linear
+  sampler.Bind(&model->skeleton.Animations()[0]);  // bend, linear
   sampler.Sample(0.5f, pose.data(), pose.size());
   EXPECT_NEAR(RotationAngle(pose[1]), rig::kQuarterTurn / 2, 1e-5f);
   sampler.Sample(0.25f, pose.data(), pose.size());
@@ -79,7 +79,7 @@ TEST(AnimationSampler, LinearStepAndCubicValues) {
   // 2 atan(0.25 sin45 / (0.75 + 0.25 cos45)), 1.6e-2 rad short).
   EXPECT_NEAR(RotationAngle(pose[1]), rig::kQuarterTurn / 4, 1e-5f);
 
-  sampler.Bind(&model->skeleton.animations[1]);  // slide, linear translation
+  sampler.Bind(&model->skeleton.Animations()[1]);  // slide, linear translation
   sampler.Sample(0.5f, pose.data(), pose.size());
   EXPECT_NEAR(pose[0].translation.x, 0.5f, 1e-6f);
   sampler.Sample(5.0f, pose.data(), pose.size());  // past the end holds the last key
@@ -87,8 +87,8 @@ TEST(AnimationSampler, LinearStepAndCubicValues) {
   sampler.Sample(-1.0f, pose.data(), pose.size());  // before the start holds the first key
   EXPECT_NEAR(pose[0].translation.x, 0.0f, 1e-6f);
 
-  sampler.Bind(&model->skeleton.animations[3]);  // step
-  pose = model->skeleton.bonesBindPose;
+  sampler.Bind(&model->skeleton.Animations()[3]);  // step
+  pose.assign(model->skeleton.BonesBindPose().begin(), model->skeleton.BonesBindPose().end());
   sampler.Sample(0.99f, pose.data(), pose.size());
   EXPECT_NEAR(RotationAngle(pose[1]), 0.0f, 1e-3f);
   sampler.Sample(1.0f, pose.data(), pose.size());
@@ -123,7 +123,7 @@ TEST(AnimationSampler, CubicRotationStaysUnitLength) {
   rig::SortClip(clip);
   engine::TrackSampler sampler;
   sampler.Bind(&clip);
-  std::vector<engine::BoneTransform> pose = model->skeleton.bonesBindPose;
+  std::vector<engine::BoneTransform> pose = engine::ToVector(model->skeleton.BonesBindPose());
   for (float t = 0.0f; t <= 1.0f; t += 0.05f) {
     sampler.Sample(t, pose.data(), pose.size());
     EXPECT_NEAR(glm::length(pose[1].rotation), 1.0f, 1e-5f);
@@ -139,7 +139,7 @@ TEST(AnimationSampler, ReferenceAndInterpolatingAgreeAtKeyTimes) {
   for (int clip = 0; clip < reference.ClipCount(); ++clip) {
     ASSERT_TRUE(reference.Play(clip, false));
     ASSERT_TRUE(interpolating.Play(clip, false));
-    for (const engine::Keyframe& key : data->skeleton.animations[clip].keyframes) {
+    for (const engine::Keyframe& key : data->skeleton.Animations()[clip].keyframes) {
       reference.Seek(key.time);
       interpolating.Seek(key.time);
       reference.UpdateAnimation();

@@ -59,15 +59,15 @@ struct Reference {
 
 int BoneNamed(const engine::AnimatedModelData& s, const std::string& name) {
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    if (s.boneNames[i] == name) return int(i);
+    if (s.BoneNames()[i] == name) return int(i);
   }
   return -1;
 }
 
 std::vector<glm::mat4> BindAbsolute(const engine::AnimatedModelData& s) {
   std::vector<glm::mat4> local(s.BoneCount()), absolute(s.BoneCount());
-  engine::PoseToMatrices(s.bonesBindPose.data(), nullptr, s.BoneCount(), local.data());
-  engine::LocalToAbsolute(s.bonesParent.data(), local.data(), s.BoneCount(), glm::mat4(1.0f),
+  engine::PoseToMatrices(s.BonesBindPose().data(), nullptr, s.BoneCount(), local.data());
+  engine::LocalToAbsolute(s.BonesParent().data(), local.data(), s.BoneCount(), glm::mat4(1.0f),
                           absolute.data());
   return absolute;
 }
@@ -110,18 +110,18 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
   }
   ASSERT_FALSE(boneNames.empty());
   size_t joints = 0;
-  for (uint8_t j : s.bonesIsJoint) joints += j;
+  for (uint8_t j : s.BonesIsJoint()) joints += j;
   EXPECT_EQ(joints, boneNames.size());
   for (const std::string& name : boneNames) {
     const int bone = BoneNamed(s, name);
     ASSERT_GE(bone, 0) << name;
-    EXPECT_TRUE(s.bonesIsJoint[size_t(bone)]) << name;
+    EXPECT_TRUE(s.BonesIsJoint()[size_t(bone)]) << name;
   }
 
-  ASSERT_EQ(s.animations.size(), ai.mNumAnimations);
+  ASSERT_EQ(s.Animations().size(), ai.mNumAnimations);
   for (unsigned a = 0; a < ai.mNumAnimations; ++a) {
     const aiAnimation& clip = *ai.mAnimations[a];
-    const engine::AnimationData& compiled = s.animations[a];
+    const engine::AnimationData& compiled = s.Animations()[a];
     EXPECT_EQ(compiled.name, clip.mName.C_Str());
     // Every key, per track, at ticks / ticks-per-second: tracks keep their own key counts, except
     // that a constant track keeps its first key alone.
@@ -183,7 +183,7 @@ TEST_P(AssimpSkinned, WeightsAndSkinningMatchAssimp) {
   const engine::AnimatedModelData& s = model.skeleton;
   const std::vector<glm::mat4> absolute = BindAbsolute(s);
   std::vector<glm::mat4> palette(s.BoneCount());
-  for (size_t i = 0; i < s.BoneCount(); ++i) palette[i] = absolute[i] * s.bonesInverseBindPose[i];
+  for (size_t i = 0; i < s.BoneCount(); ++i) palette[i] = absolute[i] * s.BonesInverseBindPose()[i];
   float unit = 1.0f;
   if (ai.mMetaData && ai.mMetaData->Get("UnitScaleFactor", unit)) unit *= 0.01f;
   std::map<std::string, glm::mat4> globalOf;

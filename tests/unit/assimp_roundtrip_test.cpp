@@ -22,19 +22,19 @@ struct Posed {
 // Poses `model` at `time` of `clip` (or the rest pose for clip < 0) and skins every vertex.
 Posed Pose(const engine::ModelData& model, int clip, float time) {
   const engine::AnimatedModelData& s = model.skeleton;
-  std::vector<engine::BoneTransform> pose = s.bonesBindPose;
+  std::vector<engine::BoneTransform> pose = engine::ToVector(s.BonesBindPose());
   if (clip >= 0) {
     engine::TrackSampler sampler;
-    sampler.Bind(&s.animations[size_t(clip)]);
+    sampler.Bind(&s.Animations()[size_t(clip)]);
     sampler.Sample(time, pose.data(), pose.size());
   }
   std::vector<glm::mat4> local(s.BoneCount()), palette(s.BoneCount());
   Posed out;
   out.absolute.resize(s.BoneCount());
   engine::PoseToMatrices(pose.data(), nullptr, pose.size(), local.data());
-  engine::LocalToAbsolute(s.bonesParent.data(), local.data(), s.BoneCount(), glm::mat4(1.0f),
+  engine::LocalToAbsolute(s.BonesParent().data(), local.data(), s.BoneCount(), glm::mat4(1.0f),
                           out.absolute.data());
-  engine::ComputePalette(out.absolute.data(), s.bonesInverseBindPose.data(), s.BoneCount(),
+  engine::ComputePalette(out.absolute.data(), s.BonesInverseBindPose().data(), s.BoneCount(),
                          palette.data());
   for (const engine::SkinnedVertex& v : model.vertices) {
     glm::vec3 p(0.0f);
@@ -52,7 +52,7 @@ engine::ModelData Process(const pipeline::RawScene& scene) {
 
 int BoneNamed(const engine::AnimatedModelData& s, const std::string& name) {
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    if (s.boneNames[i] == name) return int(i);
+    if (s.BoneNames()[i] == name) return int(i);
   }
   return -1;
 }
@@ -74,18 +74,18 @@ TEST_P(ImportersAgree, SameSkeletonAndPoses) {
   std::vector<int> match(a.BoneCount(), -1);
   size_t joints = 0;
   for (size_t i = 0; i < a.BoneCount(); ++i) {
-    if (!a.bonesIsJoint[i]) continue;
+    if (!a.BonesIsJoint()[i]) continue;
     ++joints;
-    match[i] = BoneNamed(b, a.boneNames[i]);
-    ASSERT_GE(match[i], 0) << "joint " << a.boneNames[i] << " is missing through Assimp";
-    EXPECT_TRUE(b.bonesIsJoint[size_t(match[i])]) << a.boneNames[i];
-    const int parent = a.bonesParent[i];
-    if (parent >= 0 && a.bonesIsJoint[size_t(parent)]) {
-      EXPECT_EQ(b.bonesParent[size_t(match[i])], match[size_t(parent)]) << a.boneNames[i];
+    match[i] = BoneNamed(b, a.BoneNames()[i]);
+    ASSERT_GE(match[i], 0) << "joint " << a.BoneNames()[i] << " is missing through Assimp";
+    EXPECT_TRUE(b.BonesIsJoint()[size_t(match[i])]) << a.BoneNames()[i];
+    const int parent = a.BonesParent()[i];
+    if (parent >= 0 && a.BonesIsJoint()[size_t(parent)]) {
+      EXPECT_EQ(b.BonesParent()[size_t(match[i])], match[size_t(parent)]) << a.BoneNames()[i];
     }
   }
   size_t assimpJoints = 0;
-  for (uint8_t j : b.bonesIsJoint) assimpJoints += j;
+  for (uint8_t j : b.BonesIsJoint()) assimpJoints += j;
   EXPECT_EQ(assimpJoints, joints);
   ASSERT_EQ(gltf.vertices.size() > 0, true);
 
@@ -105,13 +105,13 @@ TEST_P(ImportersAgree, SameSkeletonAndPoses) {
     ASSERT_LT(best, tolerance) << "vertex " << v << " has no counterpart through Assimp";
   }
 
-  ASSERT_EQ(a.animations.size(), b.animations.size());
-  ASSERT_FALSE(a.animations.empty());
-  for (size_t c = 0; c < a.animations.size(); ++c) {
-    EXPECT_EQ(a.animations[c].name, b.animations[c].name);
-    EXPECT_NEAR(a.animations[c].duration, b.animations[c].duration, 1e-3f);
+  ASSERT_EQ(a.Animations().size(), b.Animations().size());
+  ASSERT_FALSE(a.Animations().empty());
+  for (size_t c = 0; c < a.Animations().size(); ++c) {
+    EXPECT_EQ(a.Animations()[c].name, b.Animations()[c].name);
+    EXPECT_NEAR(a.Animations()[c].duration, b.Animations()[c].duration, 1e-3f);
     for (float f : {0.0f, 0.25f, 0.5f, 0.9f}) {
-      const float time = f * a.animations[c].duration;
+      const float time = f * a.Animations()[c].duration;
       const Posed pa = Pose(gltf, int(c), time), pb = Pose(assimp, int(c), time);
       for (size_t i = 0; i < a.BoneCount(); ++i) {
         if (match[i] < 0) continue;
@@ -119,12 +119,12 @@ TEST_P(ImportersAgree, SameSkeletonAndPoses) {
         const glm::mat4& mb = pb.absolute[size_t(match[i])];
         for (int col = 0; col < 4; ++col) {
           ASSERT_LT(glm::length(ma[col] - mb[col]), col == 3 ? tolerance : 1e-3f)
-              << a.animations[c].name << " at " << time << " joint " << a.boneNames[i];
+              << a.Animations()[c].name << " at " << time << " joint " << a.BoneNames()[i];
         }
       }
       for (size_t v = 0; v < gltf.vertices.size(); ++v) {
         ASSERT_LT(glm::length(pa.skinned[v] - pb.skinned[vertexMatch[v]]), tolerance)
-            << a.animations[c].name << " at " << time << " vertex " << v;
+            << a.Animations()[c].name << " at " << time << " vertex " << v;
       }
     }
   }

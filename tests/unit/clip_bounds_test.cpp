@@ -42,7 +42,7 @@ size_t VerticesOutside(const std::shared_ptr<const engine::ModelData>& model,
   std::vector<glm::mat4> palette(crowd.BoneCount());
   size_t outside = 0;
   for (int clip = 0; clip < crowd.ClipCount(); ++clip) {
-    const float duration = model->skeleton.animations[clip].duration;
+    const float duration = model->skeleton.Animations()[clip].duration;
     for (float t = 0.0137f; t < duration; t += 1.0f / timesPerSecond) {
       crowd.Play(0, clip, t, false);
       crowd.Update(0.0f);
@@ -71,7 +71,7 @@ TEST(ClipBounds, EverySkinnedVertexOfEveryClipOfTheSharedAssetsIsInsideItsClipsB
     }
     // Every clip's box holds the bind pose's box or moves away from it, never smaller than the
     // mesh: a box of a moving clip is at least as tall as a tenth of the model.
-    for (int clip = 0; clip < static_cast<int>(model->skeleton.animations.size()); ++clip) {
+    for (int clip = 0; clip < static_cast<int>(model->skeleton.Animations().size()); ++clip) {
       const engine::Box& box = bounds.ForClip(clip);
       EXPECT_GT(box.max.y - box.min.y, 0.1f * (model->boundsMax.y - model->boundsMin.y));
       EXPECT_TRUE(Contains(bounds.AllClips(), box.min) && Contains(bounds.AllClips(), box.max));

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -40,10 +41,42 @@ uint64_t ExpectError(const std::vector<uint8_t>& bytes, const std::string& words
   return engine::ContentError::kNoOffset;
 }
 
+using SkeletonEdit = std::function<void(engine::RawAnimatedModel&)>;
+
+// The sample model with its skeleton edited in editable form and built again.
+engine::ModelData EditedSample(const SkeletonEdit& edit) {
+  engine::ModelData m = MakeSampleModel();
+  engine::RawAnimatedModel raw = m.skeleton.ToRaw();
+  edit(raw);
+  m.skeleton = engine::AnimatedModelData::Build(std::move(raw), "edited sample");
+  return m;
+}
+
+// The sample model's file with one field overwritten by `value`: a runtime model cannot hold what
+// the reader must refuse, so the field is found as the first byte of section `tag` that a valid
+// edit (`locate`, which changes only that field's lowest byte) changes.
+std::vector<uint8_t> SampleWithField(uint32_t tag, const SkeletonEdit& locate, uint32_t value) {
+  std::vector<uint8_t> bytes = pipeline::WriteModel(MakeSampleModel());
+  const std::vector<uint8_t> moved = pipeline::WriteModel(EditedSample(locate));
+  EXPECT_EQ(bytes.size(), moved.size());
+  size_t at = FindSection(bytes, tag);
+  while (at < bytes.size() && bytes[at] == moved[at]) ++at;
+  EXPECT_LT(at + 4, bytes.size());
+  if (at + 4 < bytes.size()) PutU32(bytes, at, value);
+  Reseal(bytes);
+  return bytes;
+}
+
+uint32_t FloatBits(float v) {
+  uint32_t bits;
+  std::memcpy(&bits, &v, 4);
+  return bits;
+}
+
 // What a successful read must always satisfy, whatever the bytes were.
 void ExpectConsistent(const engine::ModelData& m) {
   const size_t bones = m.skeleton.BoneCount();
-  for (size_t i = 0; i < bones; ++i) EXPECT_LT(m.skeleton.bonesParent[i], int32_t(i));
+  for (size_t i = 0; i < bones; ++i) EXPECT_LT(m.skeleton.BonesParent()[i], int32_t(i));
   for (const auto& v : m.vertices) {
     for (uint16_t j : v.joints) EXPECT_LT(j, bones);
   }
@@ -54,7 +87,7 @@ void ExpectConsistent(const engine::ModelData& m) {
     EXPECT_LT(p.material, m.materials.size());
   }
   for (const auto& t : m.textures) EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
-  for (const auto& clip : m.skeleton.animations) {
+  for (const auto& clip : m.skeleton.Animations()) {
     for (const auto& k : clip.keyframes) EXPECT_LT(k.bone, bones);
     for (const auto& t : clip.tracks) EXPECT_TRUE(clip.RunsInRange(t));
   }
@@ -403,7 +436,7 @@ TEST(ContentMalformed, CodecStreamsAreChecked) {
 TEST(ContentMalformed, WideJointsAndIndicesReadBack) {
   // Over 256 bones: 16-bit joints; a part over 65536 vertices: 32-bit (or codec) indices.
   engine::ModelData m = MakeGridModel(4);
-  engine::AnimatedModelData& s = m.skeleton;
+  engine::RawAnimatedModel s = m.skeleton.ToRaw();
   s.animations.clear();
   while (s.BoneCount() < 300) {
     s.boneNames.push_back("extra" + std::to_string(s.BoneCount()));
@@ -412,6 +445,7 @@ TEST(ContentMalformed, WideJointsAndIndicesReadBack) {
     s.bonesBindPose.push_back(s.bonesBindPose[0]);
     s.bonesInverseBindPose.push_back(glm::mat4(1.0f));
   }
+  m.skeleton = engine::AnimatedModelData::Build(std::move(s), "grid");
   m.vertices[7].joints[2] = 299;
   m.vertices[7].weights = glm::vec4(0.5f, 0.25f, 0.25f, 0.0f);
   const std::vector<uint8_t> bytes = pipeline::WriteModel(m);
@@ -424,18 +458,25 @@ TEST(ContentMalformed, WideJointsAndIndicesReadBack) {
 TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  engine::ModelData m = MakeSampleModel();
-  m.skeleton.animations[0].Times(m.skeleton.animations[0].tracks[0])[1] = nan;
-  ExpectError(pipeline::WriteModel(m), "key time");
-  m = MakeSampleModel();
-  m.skeleton.animations[0].Values(m.skeleton.animations[0].tracks[1])[4].x = nan;
-  ExpectError(pipeline::WriteModel(m), "not finite");
-  m = MakeSampleModel();
-  m.skeleton.bonesBindPose[1].scale.z = nan;
-  ExpectError(pipeline::WriteModel(m), "bind pose");
-  m = MakeSampleModel();
-  m.skeleton.bonesInverseBindPose[2][3][0] = -inf;
-  ExpectError(pipeline::WriteModel(m), "inverse bind");
+  // A non-finite key time cannot be built into a model, so it is written into the file.
+  const SkeletonEdit secondKeyTime = [](engine::RawAnimatedModel& raw) {
+    engine::AnimationData& clip = raw.animations[0];
+    clip.Times(clip.tracks[0])[1] = std::nextafter(1.0f, 2.0f);
+  };
+  ExpectError(SampleWithField(cf::kAnimationSection, secondKeyTime, FloatBits(nan)), "key time");
+  ExpectError(pipeline::WriteModel(EditedSample([&](engine::RawAnimatedModel& raw) {
+                engine::AnimationData& clip = raw.animations[0];
+                clip.Values(clip.tracks[1])[4].x = nan;
+              })),
+              "not finite");
+  ExpectError(pipeline::WriteModel(EditedSample(
+                  [&](engine::RawAnimatedModel& raw) { raw.bonesBindPose[1].scale.z = nan; })),
+              "bind pose");
+  ExpectError(pipeline::WriteModel(EditedSample([&](engine::RawAnimatedModel& raw) {
+                raw.bonesInverseBindPose[2][3][0] = -inf;
+              })),
+              "inverse bind");
+  engine::ModelData m;
   // Vertices are quantised by the writer, which refuses what it cannot store.
   m = MakeSampleModel();
   m.vertices[0].position.x = nan;
@@ -446,10 +487,12 @@ TEST(ContentMalformed, NaNAndInfinityInKeysAndTransforms) {
 }
 
 TEST(ContentMalformed, SemanticRanges) {
+  // Bone 2's parent made bone 2 itself; a runtime model cannot hold it, so it goes into the file.
+  ExpectError(
+      SampleWithField(
+          cf::kSkeletonSection, [](engine::RawAnimatedModel& raw) { raw.bonesParent[2] = 0; }, 2),
+      "not an earlier bone");
   engine::ModelData m = MakeSampleModel();
-  m.skeleton.bonesParent[1] = 1;
-  ExpectError(pipeline::WriteModel(m), "not an earlier bone");
-  m = MakeSampleModel();
   m.indices[4] = 3;  // the second part has 3 vertices
   ExpectError(pipeline::WriteModel(m), "past its part");
   m = MakeSampleModel();
@@ -467,9 +510,10 @@ TEST(ContentMalformed, SemanticRanges) {
   m = MakeSampleModel();
   m.meshes[1].partCount = 2;
   ExpectError(pipeline::WriteModel(m), "part range");
-  m = MakeSampleModel();
-  m.skeleton.animations[0].tracks[0].bone = 3;
-  ExpectError(pipeline::WriteModel(m), "track bone 3");
+  ExpectError(SampleWithField(
+                  cf::kAnimationSection,
+                  [](engine::RawAnimatedModel& raw) { raw.animations[0].tracks[0].bone = 0; }, 3),
+              "track bone 3");
 }
 
 // The texture section of the sample model: count, name "checker", then the fields below.

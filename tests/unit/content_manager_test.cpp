@@ -27,7 +27,8 @@ TEST(ContentManager, SameNameGivesSameInstanceUntilUnload) {
   auto second = content.Load<engine::ModelData>("./chars\\hero.model");
   EXPECT_EQ(first.get(), second.get());
   EXPECT_EQ(content.LoadedCount(), 1u);
-  EXPECT_EQ(first->skeleton.boneNames, content_test::MakeSampleModel().skeleton.boneNames);
+  EXPECT_EQ(engine::ToVector(first->skeleton.BoneNames()),
+            engine::ToVector(content_test::MakeSampleModel().skeleton.BoneNames()));
   content.Unload();
   EXPECT_EQ(content.LoadedCount(), 0u);
   auto third = content.Load<engine::ModelData>("chars/hero");

@@ -28,7 +28,7 @@ constexpr float kWeightBound = 1.0f / 65535.0f + 1e-7f;
 
 inline engine::ModelData MakeSampleModel() {
   engine::ModelData m;
-  engine::AnimatedModelData& s = m.skeleton;
+  engine::RawAnimatedModel s;
   s.boneNames = {"root", "spine", "arm"};
   s.bonesParent = {engine::kNoParent, 0, 1};
   s.bonesIsJoint = {0, 1, 1};
@@ -56,6 +56,7 @@ inline engine::ModelData MakeSampleModel() {
   engine::AnimationData empty;
   empty.name = "still";
   s.animations.push_back(empty);
+  m.skeleton = engine::AnimatedModelData::Build(std::move(s), "sample model");
 
   for (int v = 0; v < 5; ++v) {
     engine::SkinnedVertex vertex;
@@ -201,17 +202,17 @@ inline void ExpectSameModel(const engine::ModelData& a, const engine::ModelData&
   EXPECT_EQ(a.boundsMin, b.boundsMin);
   EXPECT_EQ(a.boundsMax, b.boundsMax);
   const auto &s = a.skeleton, &t = b.skeleton;
-  EXPECT_EQ(s.boneNames, t.boneNames);
-  EXPECT_EQ(s.bonesParent, t.bonesParent);
-  EXPECT_EQ(s.bonesIsJoint, t.bonesIsJoint);
-  ASSERT_EQ(s.bonesBindPose.size(), t.bonesBindPose.size());
-  for (size_t i = 0; i < s.bonesBindPose.size(); ++i) {
-    EXPECT_TRUE(SameTransform(s.bonesBindPose[i], t.bonesBindPose[i])) << "bone " << i;
+  EXPECT_EQ(engine::ToVector(s.BoneNames()), engine::ToVector(t.BoneNames()));
+  EXPECT_EQ(engine::ToVector(s.BonesParent()), engine::ToVector(t.BonesParent()));
+  EXPECT_EQ(engine::ToVector(s.BonesIsJoint()), engine::ToVector(t.BonesIsJoint()));
+  ASSERT_EQ(s.BonesBindPose().size(), t.BonesBindPose().size());
+  for (size_t i = 0; i < s.BonesBindPose().size(); ++i) {
+    EXPECT_TRUE(SameTransform(s.BonesBindPose()[i], t.BonesBindPose()[i])) << "bone " << i;
   }
-  EXPECT_EQ(s.bonesInverseBindPose, t.bonesInverseBindPose);
-  ASSERT_EQ(s.animations.size(), t.animations.size());
-  for (size_t c = 0; c < s.animations.size(); ++c) {
-    const auto &x = s.animations[c], &y = t.animations[c];
+  EXPECT_EQ(engine::ToVector(s.BonesInverseBindPose()), engine::ToVector(t.BonesInverseBindPose()));
+  ASSERT_EQ(s.Animations().size(), t.Animations().size());
+  for (size_t c = 0; c < s.Animations().size(); ++c) {
+    const auto &x = s.Animations()[c], &y = t.Animations()[c];
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.duration, y.duration);
     ASSERT_EQ(x.keyframes.size(), y.keyframes.size());
@@ -303,7 +304,8 @@ class TempDir {
 // run, a linear rotation about y (w the largest component throughout), and a cubic translation.
 inline engine::ModelData MakeKeyedSampleModel() {
   engine::ModelData m = MakeSampleModel();
-  engine::AnimationData& clip = m.skeleton.animations[0];
+  engine::RawAnimatedModel raw = m.skeleton.ToRaw();
+  engine::AnimationData& clip = raw.animations[0];
   clip = engine::AnimationData();
   clip.name = "wave";
   clip.duration = 11.0f;
@@ -321,7 +323,8 @@ inline engine::ModelData MakeKeyedSampleModel() {
                    rotations);
   engine::AddTrack(clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kCubicSpline,
                    times, translations);
-  engine::BuildKeyframes(clip, m.skeleton.bonesBindPose);
+  engine::BuildKeyframes(clip, raw.bonesBindPose);
+  m.skeleton = engine::AnimatedModelData::Build(std::move(raw), "keyed sample model");
   return m;
 }
 

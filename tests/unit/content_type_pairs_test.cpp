@@ -17,49 +17,64 @@
 
 namespace {
 
-// Per pair: what its writer takes from a model (Of), what its reader fills (Into), and the model
-// with that part removed.
+// Per pair: what its writer takes from a model (Of), and ReadBack, which removes that part from a
+// model and runs the pair's reader to fill it again. The skeleton's and the clips' readers fill
+// the editable form, which is then built into the read-only runtime model as the model reader does.
 template <typename Writer>
 struct Part;
+template <typename Writer>
+void ReadModelPart(engine::ByteReader& in, engine::ModelData& model) {
+  Writer::RuntimeReader::Read(in, model);
+}
 template <>
 struct Part<pipeline::TextureWriter> {
-  static engine::ModelData& Of(engine::ModelData& model) { return model; }
-  static auto& Into(engine::ModelData& model) { return Of(model); }
-  static void Remove(engine::ModelData& model) { model.textures.clear(); }
+  static const engine::ModelData& Of(const engine::ModelData& model) { return model; }
+  static void ReadBack(engine::ByteReader& in, engine::ModelData& model) {
+    model.textures.clear();
+    ReadModelPart<pipeline::TextureWriter>(in, model);
+  }
 };
 template <>
 struct Part<pipeline::MaterialWriter> {
-  static engine::ModelData& Of(engine::ModelData& model) { return model; }
-  static auto& Into(engine::ModelData& model) { return Of(model); }
-  static void Remove(engine::ModelData& model) { model.materials.clear(); }
+  static const engine::ModelData& Of(const engine::ModelData& model) { return model; }
+  static void ReadBack(engine::ByteReader& in, engine::ModelData& model) {
+    model.materials.clear();
+    ReadModelPart<pipeline::MaterialWriter>(in, model);
+  }
 };
 template <>
 struct Part<pipeline::SkeletonWriter> {
-  static engine::AnimatedModelData& Of(engine::ModelData& model) { return model.skeleton; }
-  static auto& Into(engine::ModelData& model) { return Of(model); }
-  static void Remove(engine::ModelData& model) {
-    std::vector<engine::AnimationData> clips = std::move(model.skeleton.animations);
-    model.skeleton = {};
-    model.skeleton.animations = std::move(clips);
+  static const engine::AnimatedModelData& Of(const engine::ModelData& model) {
+    return model.skeleton;
+  }
+  static void ReadBack(engine::ByteReader& in, engine::ModelData& model) {
+    engine::RawAnimatedModel raw;
+    raw.animations = model.skeleton.ToRaw().animations;
+    pipeline::SkeletonWriter::RuntimeReader::Read(in, raw);
+    model.skeleton = engine::AnimatedModelData::Build(std::move(raw), "pair.model");
   }
 };
 template <>
 struct Part<pipeline::MeshWriter> {
-  static engine::ModelData& Of(engine::ModelData& model) { return model; }
-  static auto& Into(engine::ModelData& model) { return Of(model); }
-  static void Remove(engine::ModelData& model) {
+  static const engine::ModelData& Of(const engine::ModelData& model) { return model; }
+  static void ReadBack(engine::ByteReader& in, engine::ModelData& model) {
     model.vertices.clear();
     model.indices.clear();
     model.parts.clear();
     model.meshes.clear();
     model.boundsMin = model.boundsMax = glm::vec3(0.0f);
+    ReadModelPart<pipeline::MeshWriter>(in, model);
   }
 };
 template <>
 struct Part<pipeline::AnimationWriter> {
-  static engine::ModelData& Of(engine::ModelData& model) { return model; }
-  static engine::AnimatedModelData& Into(engine::ModelData& model) { return model.skeleton; }
-  static void Remove(engine::ModelData& model) { model.skeleton.animations.clear(); }
+  static const engine::ModelData& Of(const engine::ModelData& model) { return model; }
+  static void ReadBack(engine::ByteReader& in, engine::ModelData& model) {
+    engine::RawAnimatedModel raw = model.skeleton.ToRaw();
+    raw.animations.clear();
+    pipeline::AnimationWriter::RuntimeReader::Read(in, raw);
+    model.skeleton = engine::AnimatedModelData::Build(std::move(raw), "pair.model");
+  }
 };
 
 template <typename Writer>
@@ -80,10 +95,9 @@ TYPED_TEST(ContentTypePair, ReaderTurnsWriterBytesBackIntoTheSameSection) {
   ASSERT_GT(first.Size(), 4u);
 
   engine::ModelData back = model;
-  Part<Writer>::Remove(back);
   const std::string file = "pair.model";
   engine::ByteReader in(first.Bytes().data(), first.Size(), file);
-  Writer::RuntimeReader::Read(in, Part<Writer>::Into(back));
+  Part<Writer>::ReadBack(in, back);
   EXPECT_EQ(in.Remaining(), 0u);
 
   pipeline::ByteWriter second;

@@ -135,21 +135,15 @@ TEST(Crowd, MultithreadedUpdateEqualsSingleThreadedOnRobot) {
   const std::string path = std::string(WALKER_SHARED_ASSETS) + "/robot.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test asset missing: " << path;
   auto model = std::make_shared<engine::ModelData>(pipeline::CompileModel(path));
-  ASSERT_GE(model->skeleton.animations.size(), 2u);
+  ASSERT_GE(model->skeleton.Animations().size(), 2u);
   ExpectThreadedMatchesSingle(model, 300, 20);
 #endif
 }
 
-TEST(Crowd, RefusesMissingOrBrokenModels) {
+// A broken skeleton cannot reach a Crowd: AnimatedModelData::Build refuses it
+// (animation_pose_test).
+TEST(Crowd, RefusesMissingModelsAndUnknownClipsOrInstances) {
   EXPECT_THROW(engine::Crowd(nullptr), std::invalid_argument);
-  auto broken = rig::ArmModel();
-  broken->skeleton.bonesParent[1] = 2;  // a parent after its child
-  try {
-    engine::Crowd crowd(broken);
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("Crowd"), std::string::npos) << error.what();
-  }
   engine::Crowd crowd(rig::ArmModel());
   EXPECT_FALSE(crowd.Play(0, 0, 0.0f));  // no such instance yet
   crowd.Add(0, 0.0f, 1.0f, glm::mat4(1.0f));

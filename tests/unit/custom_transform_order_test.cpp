@@ -16,7 +16,7 @@ namespace {
 // child joint at (0, 1, 0) in that bone's frame.
 std::shared_ptr<engine::ModelData> Chain() {
   auto model = std::make_shared<engine::ModelData>();
-  engine::AnimatedModelData& s = model->skeleton;
+  engine::RawAnimatedModel s;
   s.boneNames = {"root", "bone", "child"};
   s.bonesParent = {engine::kNoParent, 0, 1};
   engine::BoneTransform up;
@@ -25,6 +25,7 @@ std::shared_ptr<engine::ModelData> Chain() {
   for (float y : {0.0f, 1.0f, 2.0f}) {
     s.bonesInverseBindPose.push_back(glm::translate(glm::mat4(1.0f), glm::vec3(0, -y, 0)));
   }
+  model->skeleton = engine::AnimatedModelData::Build(std::move(s), "chain");
   return model;
 }
 

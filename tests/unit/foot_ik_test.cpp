@@ -177,7 +177,7 @@ TEST(FootIk, FeetLandOnBothStepsInsideTheSameUpdate) {
   const int foot = model.BoneIndex("foot_l");
   const glm::mat4 palette = model.BonesAnimation()[foot];
   EXPECT_LT(rig::MaxDifference(
-                palette, model.BoneAbsolute(foot) * data->skeleton.bonesInverseBindPose[foot]),
+                palette, model.BoneAbsolute(foot) * data->skeleton.BonesInverseBindPose()[foot]),
             1e-5f);
   // A second update starts from the animation again: the same result, no drift.
   model.UpdateAnimation();
@@ -350,10 +350,11 @@ TEST(LegFinder, RecognisesCommonNamingSchemes) {
   };
   for (const auto& names : schemes) {
     auto data = rig::LegsModel();
-    engine::AnimatedModelData& s = data->skeleton;
+    engine::RawAnimatedModel raw = data->skeleton.ToRaw();
     // Keep the shape (hips, two legs of three), renamed: drop spine and the twist bones.
-    s.boneNames = {names[0], "spine",  names[1],  "extra_l", names[2],
-                   names[3], names[4], "extra_r", names[5],  names[6]};
+    raw.boneNames = {names[0], "spine",  names[1],  "extra_l", names[2],
+                     names[3], names[4], "extra_r", names[5],  names[6]};
+    const engine::AnimatedModelData s = engine::AnimatedModelData::Build(std::move(raw), "legs");
     const engine::LegSet legs = engine::FindLegsByName(s);
     ASSERT_TRUE(legs.Found()) << names[1];
     EXPECT_EQ(legs.legs[0].thigh, 2) << names[1];
@@ -365,8 +366,9 @@ TEST(LegFinder, RecognisesCommonNamingSchemes) {
 
 TEST(LegFinder, FindsUnnamedLegsByShape) {
   auto data = rig::LegsModel();
-  engine::AnimatedModelData& s = data->skeleton;
-  for (size_t i = 0; i < s.boneNames.size(); ++i) s.boneNames[i] = "joint" + std::to_string(i);
+  engine::RawAnimatedModel raw = data->skeleton.ToRaw();
+  for (size_t i = 0; i < raw.boneNames.size(); ++i) raw.boneNames[i] = "joint" + std::to_string(i);
+  const engine::AnimatedModelData s = engine::AnimatedModelData::Build(std::move(raw), "legs");
   EXPECT_FALSE(engine::FindLegsByName(s).Found());
   const engine::LegSet legs = engine::FindLegs(s);
   ASSERT_TRUE(legs.Found());

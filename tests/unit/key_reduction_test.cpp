@@ -15,6 +15,7 @@
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/pose.h"
+#include "support/synthetic_models.h"
 #include "tools/pipeline/key_reduction.h"
 #include "tools/pipeline/pipeline.h"
 
@@ -30,7 +31,7 @@ glm::vec4 TurnZ(float angle) {
 // A chain of `bones` bones one unit apart along x, no vertices, with inverse binds to match.
 engine::ModelData Chain(size_t bones) {
   engine::ModelData model;
-  engine::AnimatedModelData& s = model.skeleton;
+  engine::RawAnimatedModel s;
   for (size_t i = 0; i < bones; ++i) {
     s.boneNames.push_back("b" + std::to_string(i));
     s.bonesParent.push_back(i == 0 ? engine::kNoParent : int32_t(i - 1));
@@ -41,19 +42,20 @@ engine::ModelData Chain(size_t bones) {
         glm::translate(glm::mat4(1.0f), glm::vec3(-float(i), 0.0f, 0.0f)));
     s.bonesIsJoint.push_back(1);
   }
+  model.skeleton = engine::AnimatedModelData::Build(std::move(s), "chain");
   return model;
 }
 
 std::vector<glm::vec3> JointPositions(const engine::ModelData& model,
                                       const engine::AnimationData& clip, float time) {
   const engine::AnimatedModelData& s = model.skeleton;
-  std::vector<engine::BoneTransform> pose = s.bonesBindPose;
+  std::vector<engine::BoneTransform> pose = engine::ToVector(s.BonesBindPose());
   engine::TrackSampler sampler;
   sampler.Bind(&clip);
   sampler.Sample(time, pose.data(), pose.size());
   std::vector<glm::mat4> local(pose.size()), absolute(pose.size());
   engine::PoseToMatrices(pose.data(), nullptr, pose.size(), local.data());
-  engine::LocalToAbsolute(s.bonesParent.data(), local.data(), pose.size(), glm::mat4(1.0f),
+  engine::LocalToAbsolute(s.BonesParent().data(), local.data(), pose.size(), glm::mat4(1.0f),
                           absolute.data());
   std::vector<glm::vec3> positions;
   for (const glm::mat4& m : absolute) positions.emplace_back(m[3]);
@@ -85,11 +87,11 @@ TEST(KeyReduction, EachInterpolationKeepsWhatItNeeds) {
     cubic.push_back(glm::vec4(0));
   }
   engine::AddTrack(clip, 1, TrackTarget::kScale, Interpolation::kCubicSpline, times, cubic);
-  model.skeleton.animations.push_back(clip);
+  testing_support::AppendClips(model, {clip});
 
   const pipeline::KeyReductionCounts counts = pipeline::ReduceKeys(model, 1e-4f);
   EXPECT_EQ(counts.keysBefore, 20u);
-  const engine::AnimationData& thin = model.skeleton.animations[0];
+  const engine::AnimationData& thin = model.skeleton.Animations()[0];
   ASSERT_EQ(thin.tracks.size(), 4u);
   auto timesOf = [&](size_t track) {
     const engine::AnimationTrack& t = thin.tracks[track];
@@ -105,10 +107,10 @@ TEST(KeyReduction, EachInterpolationKeepsWhatItNeeds) {
 
   // Tolerance 0 keeps every key.
   engine::ModelData untouched = Chain(2);
-  untouched.skeleton.animations.push_back(clip);
+  testing_support::AppendClips(untouched, {clip});
   const pipeline::KeyReductionCounts none = pipeline::ReduceKeys(untouched, 0.0f);
   EXPECT_EQ(none.keysAfter, none.keysBefore);
-  EXPECT_EQ(untouched.skeleton.animations[0].keyValues, clip.keyValues);
+  EXPECT_EQ(untouched.skeleton.Animations()[0].keyValues, clip.keyValues);
 }
 
 // Ten bones each bend by an amount that, alone, moves the chain's end by half the tolerance. Judged
@@ -135,15 +137,16 @@ TEST(KeyReduction, TheErrorOfAChainIsCarriedDownIt) {
                      {TurnZ(0), TurnZ(angle), TurnZ(0)});
   }
   ASSERT_GT(alone, 4.0f * tolerance);
-  model.skeleton.animations.push_back(clip);
+  testing_support::AppendClips(model, {clip});
   const engine::ModelData original = model;
 
   const pipeline::KeyReductionCounts counts = pipeline::ReduceKeys(model, tolerance);
   EXPECT_EQ(counts.keysBefore, 27u);
   for (float time : {0.5f, 1.0f, 1.5f}) {
     const std::vector<glm::vec3> expected =
-        JointPositions(original, original.skeleton.animations[0], time);
-    const std::vector<glm::vec3> actual = JointPositions(model, model.skeleton.animations[0], time);
+        JointPositions(original, original.skeleton.Animations()[0], time);
+    const std::vector<glm::vec3> actual =
+        JointPositions(model, model.skeleton.Animations()[0], time);
     for (size_t b = 0; b < bones; ++b) {
       EXPECT_LE(glm::length(expected[b] - actual[b]), tolerance) << "bone " << b << " t " << time;
     }

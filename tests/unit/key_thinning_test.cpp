@@ -11,9 +11,9 @@
 #include "engine/animation/animated_model.h"
 #include "engine/animation/key_thinning.h"
 #include "engine/animation/reference_sampler.h"
-#include "engine/animation/skeleton_validation.h"
 #include "engine/animation/track_sampler.h"
 #include "engine/content/model_reader.h"
+#include "engine/content/skeleton_validation.h"
 
 namespace {
 
@@ -24,7 +24,7 @@ std::shared_ptr<engine::ModelData> LoadHero() {
 }
 
 const engine::AnimationData* Clip(const engine::ModelData& model, const char* name) {
-  for (const engine::AnimationData& clip : model.skeleton.animations)
+  for (const engine::AnimationData& clip : model.skeleton.Animations())
     if (clip.name == name) return &clip;
   return nullptr;
 }
@@ -72,7 +72,7 @@ TEST(KeyThinning, KeepsEvenKeysOnTheAuthoredCurve) {
   }
   for (int k = 0; k < keys; ++k) {
     const float time = walk->duration * k / (keys - 1);
-    std::vector<engine::BoneTransform> a = hero->skeleton.bonesBindPose, b = a;
+    std::vector<engine::BoneTransform> a = engine::ToVector(hero->skeleton.BonesBindPose()), b = a;
     authored.Sample(time, a.data(), bones);
     thinned.Sample(time, b.data(), bones);
     for (size_t i = 0; i < bones; ++i) {
@@ -84,8 +84,8 @@ TEST(KeyThinning, KeepsEvenKeysOnTheAuthoredCurve) {
   engine::ReferenceSampler snapped;
   std::vector<glm::mat4> atKey(bones), later(bones);
   const float step = walk->duration / (keys - 1);
-  snapped.Sample(thin, step, hero->skeleton.bonesBindPose.data(), nullptr, bones, atKey.data());
-  snapped.Sample(thin, 1.9f * step, hero->skeleton.bonesBindPose.data(), nullptr, bones,
+  snapped.Sample(thin, step, hero->skeleton.BonesBindPose().data(), nullptr, bones, atKey.data());
+  snapped.Sample(thin, 1.9f * step, hero->skeleton.BonesBindPose().data(), nullptr, bones,
                  later.data());
   for (size_t i = 0; i < bones; ++i) EXPECT_EQ(atKey[i], later[i]) << i;
 }
@@ -93,16 +93,17 @@ TEST(KeyThinning, KeepsEvenKeysOnTheAuthoredCurve) {
 TEST(KeyThinning, ThinnedModelsValidateAndPlay) {
   const auto hero = LoadHero();
   if (!hero) GTEST_SKIP() << "build the content target first";
-  for (engine::AnimationData& clip : hero->skeleton.animations) {
+  engine::RawAnimatedModel raw = hero->skeleton.ToRaw();
+  for (engine::AnimationData& clip : raw.animations)
     clip = engine::ThinKeys(clip, hero->skeleton, 3);
-  }
+  hero->skeleton = engine::AnimatedModelData::Build(std::move(raw), "thinned hero");
   EXPECT_EQ(engine::ValidateModel(*hero), "");
   engine::AnimatedModel model(nullptr);
   model.Load(hero);
   ASSERT_TRUE(model.Play("walk"));
   model.Seek(0.3f);
   model.UpdateAnimation();
-  EXPECT_THROW(engine::ThinKeys(hero->skeleton.animations[0], hero->skeleton, 1),
+  EXPECT_THROW(engine::ThinKeys(hero->skeleton.Animations()[0], hero->skeleton, 1),
                std::invalid_argument);
 }
 

@@ -20,8 +20,8 @@ namespace {
 // In the bones' own chain, the space of the update's matrices.
 glm::vec3 BindPosition(const engine::AnimatedModelData& skeleton, int bone) {
   glm::mat4 absolute(1.0f);
-  for (int b = bone; b >= 0; b = skeleton.bonesParent[b]) {
-    absolute = skeleton.bonesBindPose[b].ToMatrix() * absolute;
+  for (int b = bone; b >= 0; b = skeleton.BonesParent()[b]) {
+    absolute = skeleton.BonesBindPose()[b].ToMatrix() * absolute;
   }
   return glm::vec3(absolute[3]);
 }
@@ -89,11 +89,11 @@ TEST(LegFinderAssets, HeroLegsByName) {
   const engine::LegSet legs = engine::FindLegs(hero->skeleton);
   ExpectLegsHangDown(hero->skeleton, legs, "hero");
   EXPECT_EQ(legs.method, "names");
-  EXPECT_EQ(hero->skeleton.boneNames[legs.legs[0].thigh], "upper_leg_l");
-  EXPECT_EQ(hero->skeleton.boneNames[legs.legs[0].shin], "lower_leg_l");
-  EXPECT_EQ(hero->skeleton.boneNames[legs.legs[0].foot], "foot_l");  // not toes_l
-  EXPECT_EQ(hero->skeleton.boneNames[legs.legs[1].foot], "foot_r");
-  EXPECT_EQ(hero->skeleton.boneNames[legs.pelvis], "hips");
+  EXPECT_EQ(hero->skeleton.BoneNames()[legs.legs[0].thigh], "upper_leg_l");
+  EXPECT_EQ(hero->skeleton.BoneNames()[legs.legs[0].shin], "lower_leg_l");
+  EXPECT_EQ(hero->skeleton.BoneNames()[legs.legs[0].foot], "foot_l");  // not toes_l
+  EXPECT_EQ(hero->skeleton.BoneNames()[legs.legs[1].foot], "foot_r");
+  EXPECT_EQ(hero->skeleton.BoneNames()[legs.pelvis], "hips");
   // By shape alone the same joints come out, toes aside.
   const engine::LegSet shape = engine::FindLegsByShape(hero->skeleton);
   ExpectLegsHangDown(hero->skeleton, shape, "hero by shape");

@@ -50,7 +50,7 @@ std::string DominantBone(const engine::ModelData& model, uint32_t vertex) {
   for (int i = 1; i < 4; ++i)
     if (v.weights[i] > v.weights[best]) best = i;
   const size_t bone = v.joints[best];
-  return bone < model.skeleton.boneNames.size() ? model.skeleton.boneNames[bone] : "?";
+  return bone < model.skeleton.BoneNames().size() ? model.skeleton.BoneNames()[bone] : "?";
 }
 
 TEST(MeshLod, LevelsShrinkStayInThePartAndKeepEveryRegionBorder) {

@@ -166,8 +166,8 @@ TEST(PipelineGltf, MissingInverseBindMatricesMeanIdentity) {
   pipeline_test::AddSkinnedScene(b, 2, pos, idx, {{"JOINTS_0", joints}, {"WEIGHTS_0", weights}},
                                  false);
   Compiled c = Compile(b, dir);
-  for (const glm::mat4& m : c.model.skeleton.bonesInverseBindPose) EXPECT_EQ(m, glm::mat4(1.0f));
-  EXPECT_EQ(c.model.skeleton.bonesIsJoint, (std::vector<uint8_t>{1, 1}));
+  for (const glm::mat4& m : c.model.skeleton.BonesInverseBindPose()) EXPECT_EQ(m, glm::mat4(1.0f));
+  EXPECT_EQ(engine::ToVector(c.model.skeleton.BonesIsJoint()), (std::vector<uint8_t>{1, 1}));
 }
 
 TEST(PipelineGltf, RigidMeshOnAJointBecomesABoneAtWeightOne) {
@@ -185,10 +185,10 @@ TEST(PipelineGltf, RigidMeshOnAJointBecomesABoneAtWeightOne) {
   Compiled c = Compile(b, dir);
   const auto& s = c.model.skeleton;
   ASSERT_EQ(s.BoneCount(), 3u);
-  EXPECT_EQ(s.boneNames[2], "Sword");
-  EXPECT_EQ(s.bonesParent[2], 1);
-  EXPECT_EQ(s.bonesIsJoint[2], 0);
-  EXPECT_EQ(s.bonesInverseBindPose[2], glm::mat4(1.0f));
+  EXPECT_EQ(s.BoneNames()[2], "Sword");
+  EXPECT_EQ(s.BonesParent()[2], 1);
+  EXPECT_EQ(s.BonesIsJoint()[2], 0);
+  EXPECT_EQ(s.BonesInverseBindPose()[2], glm::mat4(1.0f));
   ASSERT_EQ(c.model.meshes.size(), 2u);  // depth-first: the sword (under J0/J1) comes first
   EXPECT_EQ(c.model.meshes[0].name, "Sword");
   const engine::MeshPart& sword = c.model.parts[c.model.meshes[0].firstPart];
@@ -216,10 +216,10 @@ TEST(PipelineGltf, ModelWithoutSkinGetsOneBonePerMeshNode) {
   b.doc["meshes"] = json::array({MeshOf(Primitive(pos, idx))});
   Compiled c = Compile(b, dir);
   const auto& s = c.model.skeleton;
-  EXPECT_EQ(s.boneNames, (std::vector<std::string>{"Group", "A", "B"}));
-  EXPECT_EQ(s.bonesParent, (std::vector<int32_t>{-1, 0, 0}));
-  EXPECT_NEAR(s.bonesBindPose[2].scale.x, 2.0f, 1e-6f);  // matrix split into TRS
-  EXPECT_NEAR(s.bonesBindPose[2].translation.x, 1.0f, 1e-6f);
+  EXPECT_EQ(engine::ToVector(s.BoneNames()), (std::vector<std::string>{"Group", "A", "B"}));
+  EXPECT_EQ(engine::ToVector(s.BonesParent()), (std::vector<int32_t>{-1, 0, 0}));
+  EXPECT_NEAR(s.BonesBindPose()[2].scale.x, 2.0f, 1e-6f);  // matrix split into TRS
+  EXPECT_NEAR(s.BonesBindPose()[2].translation.x, 1.0f, 1e-6f);
   EXPECT_EQ(c.model.vertices[0].joints[0], 1);
   EXPECT_EQ(c.model.vertices[4].joints[0], 2);
   EXPECT_EQ(c.model.materials.size(), 1u);     // the default material
@@ -275,8 +275,8 @@ TEST(PipelineGltf, MorphTargetsAreIgnoredWithAWarning) {
   EXPECT_TRUE(HasWarning(c, "morph targets"));
   EXPECT_TRUE(HasWarning(c, "morph target weights"));
   EXPECT_EQ(c.model.vertices[0].position, glm::vec3(0.0f));
-  ASSERT_EQ(c.model.skeleton.animations.size(), 1u);
-  EXPECT_TRUE(c.model.skeleton.animations[0].tracks.empty());
+  ASSERT_EQ(c.model.skeleton.Animations().size(), 1u);
+  EXPECT_TRUE(c.model.skeleton.Animations()[0].tracks.empty());
 }
 
 TEST(PipelineGltf, CubicSplineKeepsTangentsAndUnnamedClipGetsAName) {
@@ -290,7 +290,8 @@ TEST(PipelineGltf, CubicSplineKeepsTangentsAndUnnamedClipGetsAName) {
   int v = b.Floats({0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 4, 0, 0, 0, 0, 0}, "VEC3");
   b.doc["animations"] = json::array({Clip(t, v, "CUBICSPLINE", 0, "translation")});
   Compiled c = Compile(b, dir);
-  const engine::AnimationData& clip = c.model.skeleton.animations.at(0);
+  ASSERT_EQ(c.model.skeleton.Animations().size(), 1u);
+  const engine::AnimationData& clip = c.model.skeleton.Animations()[0];
   EXPECT_EQ(clip.name, "clip0");
   EXPECT_FLOAT_EQ(clip.duration, 2.0f);
   ASSERT_EQ(clip.tracks.size(), 1u);

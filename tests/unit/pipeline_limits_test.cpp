@@ -232,9 +232,9 @@ TEST(PipelineLimits, ClipsTooLongToCheckKeepEveryKeyWithAWarning) {
     b.Write(path);
     std::vector<std::string> warnings;
     const engine::ModelData model = pipeline::CompileModel(path, &warnings);
-    ASSERT_EQ(model.skeleton.animations.size(), 1u);
+    ASSERT_EQ(model.skeleton.Animations().size(), 1u);
     size_t keys = 0;
-    for (const engine::AnimationTrack& track : model.skeleton.animations[0].tracks)
+    for (const engine::AnimationTrack& track : model.skeleton.Animations()[0].tracks)
       keys += track.keyCount;
     bool warned = false;
     for (const std::string& w : warnings)
@@ -258,8 +258,8 @@ TEST(PipelineLimits, ZeroLengthClipsBecomeStillPosesWithAWarning) {
     b.Write(path);
     std::vector<std::string> warnings;
     const engine::ModelData model = pipeline::CompileModel(path, &warnings);
-    ASSERT_EQ(model.skeleton.animations.size(), 1u);
-    EXPECT_EQ(model.skeleton.animations[0].duration, 0.0f);
+    ASSERT_EQ(model.skeleton.Animations().size(), 1u);
+    EXPECT_EQ(model.skeleton.Animations()[0].duration, 0.0f);
     bool warned = false;
     for (const std::string& w : warnings)
       warned |= w.find("clip 'Move' has zero length") != std::string::npos;
@@ -348,7 +348,8 @@ TEST(PipelineLimits, CompileFromMemoryMatchesTheFileAndRefusesExternalFiles) {
   engine::ModelData fromMemory = pipeline::CompileModelFromMemory(bytes, text.size(), "mem.gltf");
   EXPECT_EQ(fromMemory.vertices.size(), fromFile.vertices.size());
   EXPECT_EQ(fromMemory.indices, fromFile.indices);
-  EXPECT_EQ(fromMemory.skeleton.boneNames, fromFile.skeleton.boneNames);
+  EXPECT_EQ(engine::ToVector(fromMemory.skeleton.BoneNames()),
+            engine::ToVector(fromFile.skeleton.BoneNames()));
 
   // The same document with its buffer moved out to a file: refused in memory, by name.
   GltfBuilder b;

@@ -89,17 +89,17 @@ TEST_P(SharedAssets, CompilesAndLoadsWithTheListedContents) {
   const engine::AnimatedModelData& s = model->skeleton;
 
   size_t joints = 0;
-  for (uint8_t j : s.bonesIsJoint) joints += j;
+  for (uint8_t j : s.BonesIsJoint()) joints += j;
   EXPECT_EQ(joints, facts.joints);
   std::vector<std::string> clips;
-  for (const engine::AnimationData& clip : s.animations) clips.push_back(clip.name);
+  for (const engine::AnimationData& clip : s.Animations()) clips.push_back(clip.name);
   EXPECT_EQ(clips, facts.clips);
   EXPECT_EQ(model->vertices.size(), facts.vertices);
   EXPECT_EQ(model->parts.size(), facts.primitives);
   EXPECT_EQ(model->textures.size(), facts.images);
   for (const engine::TextureData& t : model->textures)
     EXPECT_EQ(t.rgba.size(), size_t(t.width) * t.height * 4);
-  for (const engine::AnimationData& clip : s.animations) {
+  for (const engine::AnimationData& clip : s.Animations()) {
     EXPECT_GT(clip.duration, 0.0f) << clip.name;
     EXPECT_FALSE(clip.tracks.empty()) << clip.name;
     EXPECT_FALSE(clip.keyframes.empty()) << clip.name;
@@ -134,7 +134,7 @@ TEST_P(SharedAssets, CountsAgreeWithTinyGltf) {
     }
   }
   size_t trackKeys = 0, tracks = 0;
-  for (const engine::AnimationData& clip : model.skeleton.animations) {
+  for (const engine::AnimationData& clip : model.skeleton.Animations()) {
     tracks += clip.tracks.size();
     for (const engine::AnimationTrack& t : clip.tracks) trackKeys += t.KeyCount();
   }
@@ -180,10 +180,10 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
   const engine::ModelData compiled = pipeline::CompileModel(AssetPath(facts.file));
   pipeline::BuildModelFile(AssetPath(facts.file), dir / "m.model");
   const engine::ModelData loaded = engine::ReadModelFile(dir / "m.model");
-  ASSERT_EQ(loaded.skeleton.animations.size(), compiled.skeleton.animations.size());
-  for (size_t c = 0; c < compiled.skeleton.animations.size(); ++c) {
-    const std::vector<engine::Keyframe>& a = compiled.skeleton.animations[c].keyframes;
-    const std::vector<engine::Keyframe>& b = loaded.skeleton.animations[c].keyframes;
+  ASSERT_EQ(loaded.skeleton.Animations().size(), compiled.skeleton.Animations().size());
+  for (size_t c = 0; c < compiled.skeleton.Animations().size(); ++c) {
+    const std::vector<engine::Keyframe>& a = compiled.skeleton.Animations()[c].keyframes;
+    const std::vector<engine::Keyframe>& b = loaded.skeleton.Animations()[c].keyframes;
     ASSERT_EQ(a.size(), b.size());
     ASSERT_FALSE(b.empty());
     for (size_t k = 0; k < a.size(); ++k) {
@@ -201,7 +201,7 @@ TEST_P(SharedAssets, KeyframesDerivedAtLoadMatchTheCompiledOnes) {
 TEST_P(SharedAssets, DerivedKeyframesAreEachBonesChannelsAtItsKeyTimes) {
   const engine::ModelData model = pipeline::CompileModel(AssetPath(GetParam().file));
   const engine::AnimatedModelData& s = model.skeleton;
-  for (const engine::AnimationData& clip : s.animations) {
+  for (const engine::AnimationData& clip : s.Animations()) {
     std::vector<uint32_t> boneOrder;
     std::map<uint32_t, std::set<float>> timesOf;
     for (const engine::AnimationTrack& track : clip.tracks) {
@@ -227,7 +227,7 @@ TEST_P(SharedAssets, DerivedKeyframesAreEachBonesChannelsAtItsKeyTimes) {
       }
       ASSERT_TRUE(timesOf[key.bone].count(key.time)) << clip.name << " " << k;
       ASSERT_TRUE(seen[key.bone].insert(key.time).second) << clip.name << " twice at " << k;
-      engine::BoneTransform want = s.bonesBindPose[key.bone];
+      engine::BoneTransform want = s.BonesBindPose()[key.bone];
       for (const engine::AnimationTrack& track : clip.tracks) {
         if (track.bone != key.bone) continue;
         const glm::vec4 v = engine::SampleTrack(clip, track, key.time);
@@ -249,15 +249,15 @@ TEST_P(SharedAssets, CompiledTracksPoseAsTheSourceChannels) {
   const engine::ModelData model =
       pipeline::CompileModel(AssetPath(facts.file), nullptr, EveryKey());
   const engine::AnimatedModelData& s = model.skeleton;
-  ASSERT_EQ(raw.clips.size(), s.animations.size());
+  ASSERT_EQ(raw.clips.size(), s.Animations().size());
   size_t collapsed = 0, compared = 0;
   for (size_t c = 0; c < raw.clips.size(); ++c) {
-    const engine::AnimationData& clip = s.animations[c];
+    const engine::AnimationData& clip = s.Animations()[c];
     for (const pipeline::RawChannel& channel : raw.clips[c].channels) {
       const std::string& node = raw.nodes[size_t(channel.node)].name;
-      const auto named = std::find(s.boneNames.begin(), s.boneNames.end(), node);
-      ASSERT_NE(named, s.boneNames.end()) << node;
-      const uint32_t bone = uint32_t(named - s.boneNames.begin());
+      const auto named = std::find(s.BoneNames().begin(), s.BoneNames().end(), node);
+      ASSERT_NE(named, s.BoneNames().end()) << node;
+      const uint32_t bone = uint32_t(named - s.BoneNames().begin());
       const engine::AnimationTrack* track = nullptr;
       for (const engine::AnimationTrack& t : clip.tracks)
         if (t.bone == bone && t.target == channel.target) track = &t;
@@ -361,7 +361,7 @@ class QuantisedMesh : public ::testing::TestWithParam<std::string> {
 std::vector<std::vector<glm::mat4>> PalettesAt30Hz(const engine::AnimatedModelData& s) {
   std::vector<std::vector<glm::mat4>> palettes;
   auto add = [&](const engine::AnimationData* clip, float time) {
-    std::vector<engine::BoneTransform> pose = s.bonesBindPose;
+    std::vector<engine::BoneTransform> pose = engine::ToVector(s.BonesBindPose());
     if (clip) {
       engine::TrackSampler sampler;
       sampler.Bind(clip);
@@ -369,14 +369,14 @@ std::vector<std::vector<glm::mat4>> PalettesAt30Hz(const engine::AnimatedModelDa
     }
     std::vector<glm::mat4> local(pose.size()), absolute(pose.size()), palette(pose.size());
     engine::PoseToMatrices(pose.data(), nullptr, pose.size(), local.data());
-    engine::LocalToAbsolute(s.bonesParent.data(), local.data(), pose.size(), glm::mat4(1.0f),
+    engine::LocalToAbsolute(s.BonesParent().data(), local.data(), pose.size(), glm::mat4(1.0f),
                             absolute.data());
-    engine::ComputePalette(absolute.data(), s.bonesInverseBindPose.data(), pose.size(),
+    engine::ComputePalette(absolute.data(), s.BonesInverseBindPose().data(), pose.size(),
                            palette.data());
     palettes.push_back(std::move(palette));
   };
   add(nullptr, 0.0f);
-  for (const engine::AnimationData& clip : s.animations) {
+  for (const engine::AnimationData& clip : s.Animations()) {
     for (int i = 0; i <= int(clip.duration * 30.0f); ++i) add(&clip, float(i) / 30.0f);
   }
   return palettes;

@@ -54,34 +54,35 @@ class ThreeJoint : public ::testing::Test {
 TEST_F(ThreeJoint, BoneListIsDepthFirstWithTheNonJointRoot) {
   const auto& s = model.skeleton;
   EXPECT_TRUE(warnings.empty());
-  EXPECT_EQ(s.boneNames, (std::vector<std::string>{"Rig", "Hip", "Knee", "Ankle"}));
-  EXPECT_EQ(s.bonesParent, (std::vector<int32_t>{engine::kNoParent, 0, 1, 2}));
-  EXPECT_EQ(s.bonesIsJoint, (std::vector<uint8_t>{0, 1, 1, 1}));
+  EXPECT_EQ(engine::ToVector(s.BoneNames()),
+            (std::vector<std::string>{"Rig", "Hip", "Knee", "Ankle"}));
+  EXPECT_EQ(engine::ToVector(s.BonesParent()), (std::vector<int32_t>{engine::kNoParent, 0, 1, 2}));
+  EXPECT_EQ(engine::ToVector(s.BonesIsJoint()), (std::vector<uint8_t>{0, 1, 1, 1}));
 }
 
 TEST_F(ThreeJoint, InverseBindMatricesMatchTheHandComputedOnes) {
   const auto& s = model.skeleton;
-  ExpectNear(s.bonesInverseBindPose[0], glm::mat4(1.0f), "Rig");
-  ExpectNear(s.bonesInverseBindPose[1], Translation(-1, -1, 0), "Hip");
-  ExpectNear(s.bonesInverseBindPose[2], RotZ90(-1) * Translation(-1, -2, 0), "Knee");
-  ExpectNear(s.bonesInverseBindPose[3], RotZ90(-1) * Translation(0, -2, 0), "Ankle");
-  EXPECT_NEAR(s.bonesInverseBindPose[2][3].x, -2.0f, 1e-6f);
-  EXPECT_NEAR(s.bonesInverseBindPose[2][3].y, 1.0f, 1e-6f);
+  ExpectNear(s.BonesInverseBindPose()[0], glm::mat4(1.0f), "Rig");
+  ExpectNear(s.BonesInverseBindPose()[1], Translation(-1, -1, 0), "Hip");
+  ExpectNear(s.BonesInverseBindPose()[2], RotZ90(-1) * Translation(-1, -2, 0), "Knee");
+  ExpectNear(s.BonesInverseBindPose()[3], RotZ90(-1) * Translation(0, -2, 0), "Ankle");
+  EXPECT_NEAR(s.BonesInverseBindPose()[2][3].x, -2.0f, 1e-6f);
+  EXPECT_NEAR(s.BonesInverseBindPose()[2][3].y, 1.0f, 1e-6f);
 }
 
 TEST_F(ThreeJoint, BindPoseComposesToTheHandComputedAbsolutes) {
   const auto& s = model.skeleton;
   std::vector<glm::mat4> absolute(s.BoneCount());
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    glm::mat4 local = s.bonesBindPose[i].ToMatrix();
-    absolute[i] = s.bonesParent[i] < 0 ? local : absolute[size_t(s.bonesParent[i])] * local;
+    glm::mat4 local = s.BonesBindPose()[i].ToMatrix();
+    absolute[i] = s.BonesParent()[i] < 0 ? local : absolute[size_t(s.BonesParent()[i])] * local;
   }
   ExpectNear(absolute[0], Translation(1, 0, 0), "Rig");
   ExpectNear(absolute[1], Translation(1, 1, 0), "Hip");
   ExpectNear(absolute[2], Translation(1, 2, 0) * RotZ90(1), "Knee");
   ExpectNear(absolute[3], Translation(0, 2, 0) * RotZ90(1), "Ankle");
   for (size_t i = 1; i < 4; ++i)
-    ExpectNear(absolute[i] * s.bonesInverseBindPose[i], glm::mat4(1.0f), "palette");
+    ExpectNear(absolute[i] * s.BonesInverseBindPose()[i], glm::mat4(1.0f), "palette");
 }
 
 TEST_F(ThreeJoint, VerticesAreRemappedToBonesAndRenormalised) {
@@ -121,8 +122,8 @@ TEST_F(ThreeJoint, VerticesAreRenumberedInFetchOrder) {
 }
 
 TEST_F(ThreeJoint, ClipKeepsTracksAndBuildsTimeSortedKeyframes) {
-  ASSERT_EQ(model.skeleton.animations.size(), 1u);
-  const engine::AnimationData& clip = model.skeleton.animations[0];
+  ASSERT_EQ(model.skeleton.Animations().size(), 1u);
+  const engine::AnimationData& clip = model.skeleton.Animations()[0];
   EXPECT_EQ(clip.name, "Bend");
   EXPECT_FLOAT_EQ(clip.duration, 1.0f);
   ASSERT_EQ(clip.tracks.size(), 2u);  // sorted by bone: Hip translation, then Knee rotation

@@ -185,8 +185,8 @@ TEST(QuantisedKeys, SamplerFollowsTheFloatTracksOnEveryPath) {
   const engine::ModelData floats = content_test::MakeKeyedSampleModel();
   const std::vector<uint8_t> bytes = pipeline::WriteModel(floats);
   const engine::ModelData quantised = engine::ReadModel(bytes.data(), bytes.size(), "keyed.model");
-  const engine::AnimationData& a = floats.skeleton.animations[0];
-  const engine::AnimationData& b = quantised.skeleton.animations[0];
+  const engine::AnimationData& a = floats.skeleton.Animations()[0];
+  const engine::AnimationData& b = quantised.skeleton.Animations()[0];
   ASSERT_EQ(b.tracks.size(), 2u);
   ASSERT_TRUE(b.tracks[0].Quantised() && b.tracks[1].Quantised());
   ASSERT_EQ(b.tracks[1].interpolation, engine::Interpolation::kCubicSpline);
@@ -199,7 +199,8 @@ TEST(QuantisedKeys, SamplerFollowsTheFloatTracksOnEveryPath) {
   for (int s = 330; s >= 0; s -= 7) times.push_back(s / 30.0f);
   float worstRotation = 0.0f, worstTranslation = 0.0f;
   for (float time : times) {
-    std::vector<engine::BoneTransform> pa(floats.skeleton.bonesBindPose), pb(pa);
+    std::vector<engine::BoneTransform> pa = engine::ToVector(floats.skeleton.BonesBindPose()),
+                                       pb(pa);
     sa.Sample(time, pa.data(), bones);
     sb.Sample(time, pb.data(), bones);
     worstRotation = std::max(worstRotation, glm::length(pa[1].rotation - pb[1].rotation));
@@ -220,13 +221,13 @@ struct Posed {
 void Pose(const engine::ModelData& model, engine::TrackSampler& sampler, float time, Posed& out) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const size_t bones = skeleton.BoneCount();
-  std::vector<engine::BoneTransform> pose(skeleton.bonesBindPose);
+  std::vector<engine::BoneTransform> pose = engine::ToVector(skeleton.BonesBindPose());
   sampler.Sample(time, pose.data(), bones);
   std::vector<glm::mat4> local(bones), absolute(bones), palette(bones);
   engine::PoseToMatrices(pose.data(), nullptr, bones, local.data());
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), bones, glm::mat4(1.0f),
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local.data(), bones, glm::mat4(1.0f),
                           absolute.data());
-  engine::ComputePalette(absolute.data(), skeleton.bonesInverseBindPose.data(), bones,
+  engine::ComputePalette(absolute.data(), skeleton.BonesInverseBindPose().data(), bones,
                          palette.data());
   out.joints.resize(bones);
   for (size_t b = 0; b < bones; ++b) out.joints[b] = glm::vec3(absolute[b][3]);
@@ -244,10 +245,10 @@ struct Comparison {
 Comparison CompareClips(const engine::ModelData& floats, const engine::ModelData& quantised) {
   Comparison result;
   const float size = pipeline::ModelSize(floats);
-  EXPECT_EQ(floats.skeleton.animations.size(), quantised.skeleton.animations.size());
-  for (size_t c = 0; c < floats.skeleton.animations.size(); ++c) {
-    const engine::AnimationData& a = floats.skeleton.animations[c];
-    const engine::AnimationData& b = quantised.skeleton.animations[c];
+  EXPECT_EQ(floats.skeleton.Animations().size(), quantised.skeleton.Animations().size());
+  for (size_t c = 0; c < floats.skeleton.Animations().size(); ++c) {
+    const engine::AnimationData& a = floats.skeleton.Animations()[c];
+    const engine::AnimationData& b = quantised.skeleton.Animations()[c];
     for (const engine::AnimationTrack& track : b.tracks) result.quantised += track.Quantised();
     result.tracks += b.tracks.size();
     engine::TrackSampler sa, sb;

@@ -69,14 +69,14 @@ bool ParseView(const std::string& name, glm::vec3* direction) {
 
 const engine::AnimationData* FindClip(const engine::AnimatedModelData& skeleton,
                                       const std::string& name) {
-  for (const engine::AnimationData& clip : skeleton.animations)
+  for (const engine::AnimationData& clip : skeleton.Animations())
     if (clip.name == name) return &clip;
   return nullptr;
 }
 
 std::string ClipNames(const engine::AnimatedModelData& skeleton) {
   std::string list;
-  for (const engine::AnimationData& clip : skeleton.animations)
+  for (const engine::AnimationData& clip : skeleton.Animations())
     list += (list.empty() ? "'" : ", '") + clip.name + "'";
   return list.empty() ? "none" : list;
 }
@@ -188,7 +188,8 @@ int RunContactSheet(const Args& args) {
     }
     if (!heatmapBone.empty()) {
       for (size_t b = 0; b < skeleton.BoneCount() && request.picture.heatmapBone < 0; ++b)
-        if (skeleton.boneNames[b] == heatmapBone) request.picture.heatmapBone = static_cast<int>(b);
+        if (skeleton.BoneNames()[b] == heatmapBone)
+          request.picture.heatmapBone = static_cast<int>(b);
       if (request.picture.heatmapBone < 0) return Error(file + ": no bone '" + heatmapBone + "'");
     }
     request.model = model;

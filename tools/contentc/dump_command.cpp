@@ -25,14 +25,14 @@ size_t TrackKeyCount(const engine::AnimationData& clip) {
 std::vector<int> BoneDepths(const engine::AnimatedModelData& s) {
   std::vector<int> depth(s.BoneCount(), 0);
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    const int32_t parent = s.bonesParent[i];
+    const int32_t parent = s.BonesParent()[i];
     if (parent >= 0 && static_cast<size_t>(parent) < i) depth[i] = depth[parent] + 1;
   }
   return depth;
 }
 
 bool IsRoot(const engine::AnimatedModelData& s, size_t bone) {
-  const int32_t parent = s.bonesParent[bone];
+  const int32_t parent = s.BonesParent()[bone];
   return parent < 0 || static_cast<size_t>(parent) >= bone;
 }
 
@@ -43,13 +43,13 @@ nlohmann::json HierarchyJson(const engine::AnimatedModelData& s) {
   std::vector<json> nodes(s.BoneCount());
   std::vector<std::vector<size_t>> children(s.BoneCount());
   for (size_t i = 0; i < s.BoneCount(); ++i)
-    if (!IsRoot(s, i)) children[s.bonesParent[i]].push_back(i);
+    if (!IsRoot(s, i)) children[s.BonesParent()[i]].push_back(i);
   for (size_t i = s.BoneCount(); i-- > 0;) {
     json kids = json::array();
     for (size_t child : children[i]) kids.push_back(std::move(nodes[child]));
-    nodes[i] = {{"name", s.boneNames[i]},
+    nodes[i] = {{"name", s.BoneNames()[i]},
                 {"index", i},
-                {"joint", s.bonesIsJoint[i] != 0},
+                {"joint", s.BonesIsJoint()[i] != 0},
                 {"children", std::move(kids)}};
   }
   json roots = json::array();
@@ -63,12 +63,12 @@ nlohmann::json ToJson(const engine::ModelData& model) {
   const engine::AnimatedModelData& s = model.skeleton;
   json bones = json::array();
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    bones.push_back({{"name", s.boneNames[i]},
-                     {"parent", s.bonesParent[i]},
-                     {"joint", s.bonesIsJoint[i] != 0}});
+    bones.push_back({{"name", s.BoneNames()[i]},
+                     {"parent", s.BonesParent()[i]},
+                     {"joint", s.BonesIsJoint()[i] != 0}});
   }
   json clips = json::array();
-  for (const engine::AnimationData& clip : s.animations) {
+  for (const engine::AnimationData& clip : s.Animations()) {
     clips.push_back({{"name", clip.name},
                      {"duration", clip.duration},
                      {"keyframes", clip.keyframes.size()},
@@ -105,7 +105,7 @@ nlohmann::json ToJson(const engine::ModelData& model) {
     textures.push_back({{"name", t.name}, {"width", t.width}, {"height", t.height}});
   }
   size_t joints = 0;
-  for (uint8_t j : s.bonesIsJoint) joints += j;
+  for (uint8_t j : s.BonesIsJoint()) joints += j;
   return {{"importer", model.importer.empty() ? json() : json(model.importer)},
           {"bones", bones},
           {"hierarchy", HierarchyJson(s)},
@@ -126,23 +126,23 @@ void PrintText(const engine::ModelData& model) {
   std::printf("importer: %s\n", model.importer.empty() ? "(not recorded)" : model.importer.c_str());
   std::printf("bones: %zu\n", s.BoneCount());
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    std::printf("  %3zu %-32s parent %3d%s\n", i, s.boneNames[i].c_str(), s.bonesParent[i],
-                s.bonesIsJoint[i] ? "  joint" : "");
+    std::printf("  %3zu %-32s parent %3d%s\n", i, s.BoneNames()[i].c_str(), s.BonesParent()[i],
+                s.BonesIsJoint()[i] ? "  joint" : "");
   }
   // The same bones as a tree: each child indented under its parent, joints marked with '*'.
   std::printf("hierarchy:\n");
   const std::vector<int> depth = BoneDepths(s);
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    std::printf("  %*s%s %s\n", 2 * depth[i], "", s.bonesIsJoint[i] ? "*" : "-",
-                s.boneNames[i].c_str());
+    std::printf("  %*s%s %s\n", 2 * depth[i], "", s.BonesIsJoint()[i] ? "*" : "-",
+                s.BoneNames()[i].c_str());
   }
-  std::printf("clips: %zu\n", s.animations.size());
-  for (const engine::AnimationData& clip : s.animations) {
+  std::printf("clips: %zu\n", s.Animations().size());
+  for (const engine::AnimationData& clip : s.Animations()) {
     std::printf("  %-32s %8.3f s  %6zu keyframes  %4zu tracks  %6zu track keys\n",
                 clip.name.c_str(), clip.duration, clip.keyframes.size(), clip.tracks.size(),
                 TrackKeyCount(clip));
   }
-  if (!s.animations.empty()) {
+  if (!s.Animations().empty()) {
     std::printf(
         "  (keyframes: the chapter's list, one per animated bone per key time of that bone;\n"
         "   track keys: the keys of all translation, rotation and scale tracks added up)\n");

@@ -171,12 +171,12 @@ int RunPlot(const Args& args) {
         extension == "model" ? engine::ReadModelFile(file) : pipeline::CompileModel(file);
     const engine::AnimatedModelData& skeleton = model.skeleton;
     const engine::AnimationData* authored = nullptr;
-    for (const engine::AnimationData& clip : skeleton.animations)
+    for (const engine::AnimationData& clip : skeleton.Animations())
       if (clip.name == clipName) authored = &clip;
     if (!authored) return Error(file + ": no clip '" + clipName + "'");
     size_t bone = skeleton.BoneCount();
     for (size_t b = 0; b < skeleton.BoneCount(); ++b)
-      if (skeleton.boneNames[b] == boneName) bone = b;
+      if (skeleton.BoneNames()[b] == boneName) bone = b;
     if (bone == skeleton.BoneCount()) return Error(file + ": no bone '" + boneName + "'");
     const engine::AnimationTrack* rotation = nullptr;
     for (const engine::AnimationTrack& track : authored->tracks) {
@@ -192,7 +192,7 @@ int RunPlot(const Args& args) {
       if (track.bone == bone && track.target == engine::TrackTarget::kRotation) shown = &track;
     }
     const float duration = std::max(played.duration, 1e-6f);
-    const glm::quat rest = skeleton.bonesBindPose[bone].Quaternion();
+    const glm::quat rest = skeleton.BonesBindPose()[bone].Quaternion();
 
     // Samples: interpolated (and authored, when thinned) from TrackSamplers; snapped from the
     // chapter's sampler, whose local matrix gives the rotation back.
@@ -208,7 +208,7 @@ int RunPlot(const Args& args) {
     for (int axisIndex = 0; axisIndex < 3; ++axisIndex) angles[axisIndex].resize(samples + 1);
     for (int s = 0; s <= samples; ++s) {
       const float t = duration * float(s) / float(samples);
-      pose = skeleton.bonesBindPose;
+      pose.assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
       interpolating.Sample(t, pose.data(), pose.size());
       for (int a = 0; a < 3; ++a) angles[a][s] = TwistDegrees(rest, AsQuat(pose[bone].rotation), a);
     }
@@ -222,13 +222,13 @@ int RunPlot(const Args& args) {
     for (int s = 0; s <= samples; ++s) {
       const float t = duration * float(s) / float(samples);
       smooth[s] = angles[axis][s];
-      snapping.Sample(played, t, skeleton.bonesBindPose.data(), nullptr, skeleton.BoneCount(),
+      snapping.Sample(played, t, skeleton.BonesBindPose().data(), nullptr, skeleton.BoneCount(),
                       locals.data());
       const glm::mat3 basis(glm::normalize(glm::vec3(locals[bone][0])),
                             glm::normalize(glm::vec3(locals[bone][1])),
                             glm::normalize(glm::vec3(locals[bone][2])));
       snapped[s] = TwistDegrees(rest, glm::quat_cast(basis), axis);
-      pose = skeleton.bonesBindPose;
+      pose.assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
       authoredSampler.Sample(t, pose.data(), pose.size());
       original[s] = TwistDegrees(rest, AsQuat(pose[bone].rotation), axis);
     }
@@ -282,7 +282,7 @@ int RunPlot(const Args& args) {
                   at(duration * (s + 1) / samples, smooth[s + 1]), 2.5f, kInterpolated);
     }
     for (uint32_t k = 0; k < shown->keyCount; ++k) {
-      pose = skeleton.bonesBindPose;
+      pose.assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
       interpolating.Sample(keyTimes[k], pose.data(), pose.size());
       canvas.Dot(at(keyTimes[k], TwistDegrees(rest, AsQuat(pose[bone].rotation), axis)), 4.5f,
                  kInk);

@@ -44,7 +44,7 @@ bool ParseTime(const std::string& text, float* time) {
 
 std::string ClipList(const engine::AnimatedModelData& skeleton) {
   std::string list;
-  for (const engine::AnimationData& clip : skeleton.animations) {
+  for (const engine::AnimationData& clip : skeleton.Animations()) {
     list += (list.empty() ? "" : ", ") + ("'" + clip.name + "'");
   }
   return list.empty() ? "none" : list;
@@ -73,10 +73,10 @@ void ExplainVertex(const engine::ModelData& model, int clip, size_t vertexIndex,
   const engine::SkinnedVertex& vertex = model.vertices[vertexIndex];
   std::vector<glm::mat4> palette(skeleton.BoneCount());
   for (size_t b = 0; b < palette.size(); ++b) {
-    palette[b] = frame.absolute[b] * skeleton.bonesInverseBindPose[b];
+    palette[b] = frame.absolute[b] * skeleton.BonesInverseBindPose()[b];
   }
   std::printf("vertex %zu, clip '%s' at t = %g s\n", vertexIndex,
-              skeleton.animations[clip].name.c_str(), frame.time);
+              skeleton.Animations()[clip].name.c_str(), frame.time);
   PrintVector("v (bind pose, model space)", vertex.position);
   // The shader's weights: the fourth is whatever the first three leave.
   const float w[4] = {vertex.weights.x, vertex.weights.y, vertex.weights.z,
@@ -85,8 +85,9 @@ void ExplainVertex(const engine::ModelData& model, int clip, size_t vertexIndex,
   for (int k = 0; k < 4; ++k) {
     if (w[k] == 0.0f || vertex.joints[k] >= palette.size()) continue;
     const size_t bone = vertex.joints[k];
-    std::printf("\nbone %zu '%s', weight w = %.3f\n", bone, skeleton.boneNames[bone].c_str(), w[k]);
-    const glm::mat4 inverseBind = skeleton.bonesInverseBindPose[bone];
+    std::printf("\nbone %zu '%s', weight w = %.3f\n", bone, skeleton.BoneNames()[bone].c_str(),
+                w[k]);
+    const glm::mat4 inverseBind = skeleton.BonesInverseBindPose()[bone];
     const char* titles[3] = {"B^-1 (inverse bind)", "A (absolute, now)", "P = A B^-1 (palette)"};
     const glm::mat4* matrices[3] = {&inverseBind, &frame.absolute[bone], &palette[bone]};
     PrintMatrices(titles, matrices);
@@ -143,11 +144,11 @@ int RunPose(const Args& args) {
                                         : engine::ReadModelFile(file);
     const engine::AnimatedModelData& skeleton = model.skeleton;
     int clip = -1;
-    for (size_t c = 0; c < skeleton.animations.size() && clip < 0; ++c) {
-      if (skeleton.animations[c].name == clipName) clip = static_cast<int>(c);
+    for (size_t c = 0; c < skeleton.Animations().size() && clip < 0; ++c) {
+      if (skeleton.Animations()[c].name == clipName) clip = static_cast<int>(c);
     }
     // Without --clip a file with a single clip (often unnamed) poses that one.
-    if (!clipGiven && skeleton.animations.size() == 1) clip = 0;
+    if (!clipGiven && skeleton.Animations().size() == 1) clip = 0;
     if (clip < 0) {
       return Error(file + ": " +
                    (clipGiven ? "no clip '" + clipName + "'" : std::string("--clip is required")) +

@@ -4,7 +4,7 @@
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/cpu_skinning.h"
-#include "engine/animation/skeleton_validation.h"
+#include "engine/content/skeleton_validation.h"
 
 namespace inspect {
 
@@ -30,7 +30,7 @@ std::vector<PoseFrame> ComputePoseReport(const engine::ModelData& model, int cli
                                          const std::vector<float>& times) {
   const std::string error = engine::ValidateModel(model);
   if (!error.empty()) throw std::invalid_argument(error);
-  if (clip < 0 || static_cast<size_t>(clip) >= model.skeleton.animations.size()) {
+  if (clip < 0 || static_cast<size_t>(clip) >= model.skeleton.Animations().size()) {
     throw std::invalid_argument("no clip " + std::to_string(clip));
   }
   // The report borrows the model: a non-owning shared_ptr keeps AnimatedModel's interface.
@@ -60,25 +60,29 @@ void WritePoseReportJson(std::FILE* out, const engine::ModelData& model, int cli
                          const std::vector<uint8_t>* isJoint) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const size_t boneCount = skeleton.BoneCount();
-  if (!isJoint) isJoint = &skeleton.bonesIsJoint;
-  bool filter = isJoint->size() == boneCount;
+  const engine::Span<const uint8_t> joints =
+      isJoint ? engine::Span<const uint8_t>(isJoint->data(), isJoint->size())
+              : skeleton.BonesIsJoint();
+  bool filter = joints.size() == boneCount;
   if (filter) {
     filter = false;
-    for (uint8_t flag : *isJoint) filter = filter || flag != 0;
+    for (uint8_t flag : joints) filter = filter || flag != 0;
   }
   std::fprintf(out, "{\"clip\": ");
-  WriteJsonString(out, skeleton.animations.at(clip).name);
-  std::fprintf(out, ", \"duration\": %.9g, \"poses\": [", skeleton.animations[clip].duration);
+  if (clip < 0 || size_t(clip) >= skeleton.Animations().size())
+    throw std::invalid_argument("no clip " + std::to_string(clip));
+  WriteJsonString(out, skeleton.Animations()[size_t(clip)].name);
+  std::fprintf(out, ", \"duration\": %.9g, \"poses\": [", skeleton.Animations()[clip].duration);
   for (size_t f = 0; f < frames.size(); ++f) {
     const PoseFrame& frame = frames[f];
     std::fprintf(out, "%s\n {\"time\": %.9g, \"joints\": {", f ? "," : "", frame.time);
     bool first = true;
     for (size_t b = 0; b < boneCount && b < frame.absolute.size(); ++b) {
-      if (filter && !(*isJoint)[b]) continue;
+      if (filter && !joints[b]) continue;
       std::fprintf(out, "%s\n  ", first ? "" : ",");
       first = false;
-      WriteJsonString(
-          out, b < skeleton.boneNames.size() ? skeleton.boneNames[b] : "bone" + std::to_string(b));
+      WriteJsonString(out, b < skeleton.BoneNames().size() ? skeleton.BoneNames()[b]
+                                                           : "bone" + std::to_string(b));
       std::fprintf(out, ": [");
       const float* m = &frame.absolute[b][0][0];
       for (int k = 0; k < 16; ++k) std::fprintf(out, "%s%.9g", k ? ", " : "", m[k]);

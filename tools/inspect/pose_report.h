@@ -31,8 +31,8 @@ struct PoseFrame {
 std::vector<PoseFrame> ComputePoseReport(const engine::ModelData& model, int clip,
                                          const std::vector<float>& times);
 
-// `isJoint` (one flag per bone) selects the bones listed; when null the skeleton's bonesIsJoint is
-// used. Flags of the wrong size, or none set (a model without a skin), list every bone.
+// `isJoint` (one flag per bone) selects the bones listed; when null the skeleton's BonesIsJoint()
+// is used. Flags of the wrong size, or none set (a model without a skin), list every bone.
 void WritePoseReportJson(std::FILE* out, const engine::ModelData& model, int clip,
                          const std::vector<PoseFrame>& frames,
                          const std::vector<uint8_t>* isJoint = nullptr);

@@ -81,7 +81,7 @@ void PosedModelRenderer::Draw(int width, int height, const engine::Bounds& frami
 
   if (options.skeleton) {
     const engine::AnimatedModelData& skeleton = model_->skeleton;
-    debugDraw_.Skeleton(character_.BonesAbsolute().data(), skeleton.bonesParent.data(),
+    debugDraw_.Skeleton(character_.BonesAbsolute().data(), skeleton.BonesParent().data(),
                         skeleton.BoneCount(), glm::mat4(1.0f), glm::vec4(1.0f, 0.85f, 0.2f, 1.0f),
                         glm::vec4(1.0f, 0.3f, 0.2f, 1.0f));
     debugDraw_.Flush(camera_.Projection() * camera_.View(), 9.0f, 4.0f);

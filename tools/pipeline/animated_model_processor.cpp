@@ -22,7 +22,10 @@ void AnimatedModelProcessor::Fail(const std::string& problem) const {
 
 engine::ModelData AnimatedModelProcessor::Process() {
   ModelData model;
-  ExtractSkeletonAndAnimations(model.skeleton);
+  engine::RawAnimatedModel skeleton;
+  ExtractSkeletonAndAnimations(skeleton);
+  // Checked once, here, as it becomes the read-only runtime form; a failure names the source.
+  model.skeleton = engine::AnimatedModelData::Build(std::move(skeleton), scene_.sourcePath);
   textureOfImage_.assign(scene_.images.size(), -1);
   for (const RawMaterial& material : scene_.materials) {
     model.materials.push_back(ConvertMaterial(material, model));
@@ -49,7 +52,7 @@ engine::ModelData AnimatedModelProcessor::Process() {
   return model;
 }
 
-void AnimatedModelProcessor::ExtractSkeletonAndAnimations(AnimatedModelData& skeleton) {
+void AnimatedModelProcessor::ExtractSkeletonAndAnimations(engine::RawAnimatedModel& skeleton) {
   const size_t nodeCount = scene_.nodes.size();
   sceneOrder_.clear();
   std::vector<int> stack(scene_.roots.rbegin(), scene_.roots.rend());
@@ -145,7 +148,7 @@ void CollapseConstantTracks(engine::AnimationData& clip) {
 
 }  // namespace
 
-void AnimatedModelProcessor::ExtractAnimations(AnimatedModelData& skeleton) {
+void AnimatedModelProcessor::ExtractAnimations(engine::RawAnimatedModel& skeleton) {
   for (size_t c = 0; c < scene_.clips.size(); ++c) {
     const RawClip& raw = scene_.clips[c];
     engine::AnimationData clip;
@@ -365,10 +368,11 @@ void AnimatedModelProcessor::ComputeBounds(ModelData& model) const {
   std::vector<glm::mat4> palette(s.BoneCount());
   std::vector<glm::mat4> absolute(s.BoneCount());
   for (size_t i = 0; i < s.BoneCount(); ++i) {
-    glm::mat4 local = s.bonesBindPose[i].ToMatrix();
-    absolute[i] =
-        s.bonesParent[i] == engine::kNoParent ? local : absolute[size_t(s.bonesParent[i])] * local;
-    palette[i] = absolute[i] * s.bonesInverseBindPose[i];
+    glm::mat4 local = s.BonesBindPose()[i].ToMatrix();
+    absolute[i] = s.BonesParent()[i] == engine::kNoParent
+                      ? local
+                      : absolute[size_t(s.BonesParent()[i])] * local;
+    palette[i] = absolute[i] * s.BonesInverseBindPose()[i];
   }
   bool first = true;
   for (const engine::SkinnedVertex& v : model.vertices) {

@@ -35,8 +35,8 @@ class AnimatedModelProcessor {
   const std::vector<std::string>& Warnings() const { return warnings_; }
 
  private:
-  void ExtractSkeletonAndAnimations(engine::AnimatedModelData& skeleton);
-  void ExtractAnimations(engine::AnimatedModelData& skeleton);
+  void ExtractSkeletonAndAnimations(engine::RawAnimatedModel& skeleton);
+  void ExtractAnimations(engine::RawAnimatedModel& skeleton);
   engine::MaterialData ConvertMaterial(const RawMaterial& material, engine::ModelData& model);
   void ProcessMeshes(engine::ModelData& model);
   void ComputeBounds(engine::ModelData& model) const;

@@ -54,8 +54,8 @@ void AnimationWriter::Write(ByteWriter& out, const engine::ModelData& model) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const float budget = kQuantisedTrackTolerance * ModelSize(model);
   const std::vector<float> reach = BoneReach(model);
-  out.U32(uint32_t(skeleton.animations.size()));
-  for (const engine::AnimationData& clip : skeleton.animations) {
+  out.U32(uint32_t(skeleton.Animations().size()));
+  for (const engine::AnimationData& clip : skeleton.Animations()) {
     out.String(clip.name);
     out.F32(clip.duration);
     // Tracks that share their key times (exporters usually sample every channel of a clip at the

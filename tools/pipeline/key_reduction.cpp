@@ -37,8 +37,8 @@ float LargestColumn(const glm::mat4& m) {
 std::vector<glm::mat4> BindAbsolute(const engine::AnimatedModelData& skeleton) {
   const size_t count = skeleton.BoneCount();
   std::vector<glm::mat4> local(count), absolute(count);
-  engine::PoseToMatrices(skeleton.bonesBindPose.data(), nullptr, count, local.data());
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), count, glm::mat4(1.0f),
+  engine::PoseToMatrices(skeleton.BonesBindPose().data(), nullptr, count, local.data());
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local.data(), count, glm::mat4(1.0f),
                           absolute.data());
   return absolute;
 }
@@ -142,10 +142,10 @@ AnimationData Thin(const AnimationData& original, const std::vector<double>& fac
 void Pose(engine::TrackSampler& sampler, const engine::AnimatedModelData& skeleton, float time,
           std::vector<engine::BoneTransform>& pose, std::vector<glm::mat4>& local,
           std::vector<glm::mat4>& absolute) {
-  pose = skeleton.bonesBindPose;
+  pose.assign(skeleton.BonesBindPose().begin(), skeleton.BonesBindPose().end());
   sampler.Sample(time, pose.data(), pose.size());
   engine::PoseToMatrices(pose.data(), nullptr, pose.size(), local.data());
-  engine::LocalToAbsolute(skeleton.bonesParent.data(), local.data(), pose.size(), glm::mat4(1.0f),
+  engine::LocalToAbsolute(skeleton.BonesParent().data(), local.data(), pose.size(), glm::mat4(1.0f),
                           absolute.data());
 }
 
@@ -153,10 +153,10 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
                          const std::vector<double>& parentScale, const std::vector<float>& reach,
                          double tolerance, double& checkBudget, bool& overBudget) {
   const size_t bones = skeleton.BoneCount();
-  bool valid = !original.tracks.empty() && original.duration >= 0.0f;
-  for (const AnimationTrack& track : original.tracks)
-    valid = valid && track.bone < bones && !track.Quantised() && original.RunsInRange(track);
-  if (!valid) return original;  // nothing to thin, or ValidateSkeleton's to report
+  // The skeleton was validated when built; quantised tracks are already past reducing.
+  bool reducible = !original.tracks.empty();
+  for (const AnimationTrack& track : original.tracks) reducible = reducible && !track.Quantised();
+  if (!reducible) return original;
   const double grid = std::ceil(double(original.duration) * kSampleRate) + 1.0;
   // Checked before the times below are allocated: a hostile clip's grid alone can be huge.
   overBudget = (grid + double(original.keyTimes.size())) * double(bones) > checkBudget;
@@ -202,7 +202,7 @@ AnimationData ReduceClip(const AnimationData& original, const engine::AnimatedMo
     for (size_t b = bones; b-- > 0;) {
       if (!failed[b]) continue;
       anyFailed = true;
-      for (int32_t up = skeleton.bonesParent[b]; up >= 0; up = skeleton.bonesParent[size_t(up)])
+      for (int32_t up = skeleton.BonesParent()[b]; up >= 0; up = skeleton.BonesParent()[size_t(up)])
         failed[size_t(up)] = 2;  // the chain above adds to the error too
     }
     if (!anyFailed) return thin;
@@ -235,15 +235,10 @@ float ModelSize(const engine::ModelData& model) {
 std::vector<float> BoneReach(const engine::ModelData& model) {
   const engine::AnimatedModelData& skeleton = model.skeleton;
   const size_t bones = skeleton.BoneCount();
-  // A hierarchy that is not a forest (which the readers refuse) cannot be walked up: every bone
-  // then reaches the whole model.
-  if (skeleton.bonesParent.size() != bones || skeleton.bonesBindPose.size() != bones ||
-      !engine::ValidateHierarchy(skeleton.bonesParent.data(), bones).empty())
-    return std::vector<float>(bones, ModelSize(model));
   const std::vector<glm::mat4> absolute = BindAbsolute(skeleton);
   std::vector<float> reach(bones, kMinReachOfSize * ModelSize(model));
   auto carry = [&](size_t bone, const glm::vec3& point) {
-    for (int32_t up = int32_t(bone); up >= 0; up = skeleton.bonesParent[size_t(up)]) {
+    for (int32_t up = int32_t(bone); up >= 0; up = skeleton.BonesParent()[size_t(up)]) {
       const float distance = glm::length(point - glm::vec3(absolute[size_t(up)][3]));
       reach[size_t(up)] = std::max(reach[size_t(up)], distance);
     }
@@ -259,33 +254,33 @@ std::vector<float> BoneReach(const engine::ModelData& model) {
 
 KeyReductionCounts ReduceKeys(engine::ModelData& model, float tolerance) {
   KeyReductionCounts counts;
-  engine::AnimatedModelData& skeleton = model.skeleton;
-  for (const AnimationData& clip : skeleton.animations) {
+  const engine::AnimatedModelData& skeleton = model.skeleton;
+  for (const AnimationData& clip : skeleton.Animations()) {
     for (const AnimationTrack& track : clip.tracks) counts.keysBefore += track.keyCount;
   }
   counts.keysAfter = counts.keysBefore;
   const size_t bones = skeleton.BoneCount();
-  if (!(tolerance > 0.0f) || bones == 0 || skeleton.bonesParent.size() != bones ||
-      skeleton.bonesBindPose.size() != bones ||
-      !engine::ValidateHierarchy(skeleton.bonesParent.data(), bones).empty()) {
-    return counts;
-  }
+  if (!(tolerance > 0.0f) || bones == 0) return counts;
   const std::vector<float> reach = BoneReach(model);
   const std::vector<glm::mat4> absolute = BindAbsolute(skeleton);
   std::vector<double> parentScale(bones, 1.0);
   for (size_t b = 0; b < bones; ++b) {
-    const int32_t parent = skeleton.bonesParent[b];
+    const int32_t parent = skeleton.BonesParent()[b];
     if (parent >= 0) parentScale[b] = LargestColumn(absolute[size_t(parent)]);
   }
   counts.keysAfter = 0;
   double checkBudget = kMaxCheckedBoneSamples;
-  for (AnimationData& clip : skeleton.animations) {
+  // The reduced clips replace the model's through a new build of it, since the runtime model is
+  // read-only; the original stays intact for measuring against until then.
+  engine::RawAnimatedModel reduced = skeleton.ToRaw();
+  for (AnimationData& clip : reduced.animations) {
     bool overBudget = false;
     clip = ReduceClip(clip, skeleton, parentScale, reach, tolerance, checkBudget, overBudget);
     if (overBudget) counts.clipsKeptWhole.push_back(clip.name);
-    engine::BuildKeyframes(clip, skeleton.bonesBindPose);
+    engine::BuildKeyframes(clip, reduced.bonesBindPose);
     for (const AnimationTrack& track : clip.tracks) counts.keysAfter += track.keyCount;
   }
+  model.skeleton = engine::AnimatedModelData::Build(std::move(reduced), "key reduction");
   return counts;
 }
 

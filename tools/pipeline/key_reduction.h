@@ -44,12 +44,12 @@ struct KeyReductionCounts {
 // it has no vertices; at least a tiny positive number.
 float ModelSize(const engine::ModelData& model);
 
-// Per bone, the farthest bind-pose joint or skinned vertex of its subtree, in model units (the
-// model's size for every bone when the hierarchy is not valid).
+// Per bone, the farthest bind-pose joint or skinned vertex of its subtree, in model units.
 std::vector<float> BoneReach(const engine::ModelData& model);
 
 // Thins every clip of `model` with a model-space tolerance of `tolerance` units (a tolerance of 0
-// or less leaves the clips alone) and rebuilds each clip's keyframe list. Returns the counts of
+// or less leaves the clips alone), rebuilds each clip's keyframe list and builds the model's
+// skeleton again with the reduced clips. Returns the counts of
 // track keys before and after, over all clips.
 KeyReductionCounts ReduceKeys(engine::ModelData& model, float tolerance);
 

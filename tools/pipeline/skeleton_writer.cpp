@@ -15,11 +15,11 @@ void WriteTransform(ByteWriter& out, const engine::BoneTransform& t) {
 void SkeletonWriter::Write(ByteWriter& out, const engine::AnimatedModelData& skeleton) {
   out.U32(uint32_t(skeleton.BoneCount()));
   for (size_t i = 0; i < skeleton.BoneCount(); ++i) {
-    out.String(skeleton.boneNames[i]);
-    out.I32(skeleton.bonesParent[i]);
-    out.U8(i < skeleton.bonesIsJoint.size() ? skeleton.bonesIsJoint[i] : 0);
-    WriteTransform(out, skeleton.bonesBindPose[i]);
-    for (int c = 0; c < 4; ++c) out.Vec(skeleton.bonesInverseBindPose[i][c]);
+    out.String(skeleton.BoneNames()[i]);
+    out.I32(skeleton.BonesParent()[i]);
+    out.U8(i < skeleton.BonesIsJoint().size() ? skeleton.BonesIsJoint()[i] : 0);
+    WriteTransform(out, skeleton.BonesBindPose()[i]);
+    for (int c = 0; c < 4; ++c) out.Vec(skeleton.BonesInverseBindPose()[i][c]);
   }
 }
 

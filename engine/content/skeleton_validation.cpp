@@ -1,8 +1,6 @@
-#include "engine/animation/skeleton_validation.h"
+#include "engine/content/skeleton_validation.h"
 
 #include <cmath>
-
-#include "engine/animation/pose.h"
 
 namespace engine {
 
@@ -49,7 +47,19 @@ std::string ValidateClip(const AnimationData& clip, size_t clipIndex, size_t bon
 
 }  // namespace
 
-std::string ValidateSkeleton(const AnimatedModelData& skeleton) {
+std::string ValidateHierarchy(const int32_t* parents, size_t count) {
+  for (size_t i = 0; i < count; ++i) {
+    const int32_t parent = parents[i];
+    if (parent == kNoParent) continue;
+    if (parent < 0 || static_cast<size_t>(parent) >= i) {
+      return "bone " + std::to_string(i) + " has parent " + std::to_string(parent) +
+             ", which does not come before it";
+    }
+  }
+  return {};
+}
+
+std::string ValidateSkeleton(const RawAnimatedModel& skeleton) {
   const size_t count = skeleton.BoneCount();
   if (skeleton.bonesBindPose.size() != count || skeleton.bonesInverseBindPose.size() != count ||
       (!skeleton.boneNames.empty() && skeleton.boneNames.size() != count)) {
@@ -65,8 +75,6 @@ std::string ValidateSkeleton(const AnimatedModelData& skeleton) {
 }
 
 std::string ValidateModel(const ModelData& model) {
-  std::string error = ValidateSkeleton(model.skeleton);
-  if (!error.empty()) return error;
   const size_t count = model.skeleton.BoneCount();
   for (size_t v = 0; v < model.vertices.size(); ++v) {
     for (uint16_t joint : model.vertices[v].joints) {
