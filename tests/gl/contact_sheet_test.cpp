@@ -64,6 +64,16 @@ int CellDifference(const engine::Image& image, int a, int b, int columns) {
   return differing;
 }
 
+// One unlabelled cell of the hero's bind pose, the set-up the picture tests change one thing of.
+inspect::ContactSheetRequest BindPoseCell(const Fixture& f) {
+  inspect::ContactSheetRequest request;
+  request.model = f.hero;
+  request.cellWidth = request.cellHeight = kCell;
+  request.labels = false;
+  request.frames = {inspect::SheetFrame{}};
+  return request;
+}
+
 inspect::ContactSheetRequest WalkSheet(const Fixture& f, int frames, int columns) {
   inspect::ContactSheetRequest request;
   request.model = f.hero;
@@ -106,11 +116,7 @@ TEST(ContactSheet, GridSizeCellsDrawnAndLabelled) {
 
 TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {
   Fixture f = Open();
-  inspect::ContactSheetRequest request;
-  request.model = f.hero;
-  request.cellWidth = request.cellHeight = kCell;
-  request.frames = {inspect::SheetFrame{}};
-  request.labels = false;
+  inspect::ContactSheetRequest request = BindPoseCell(f);
   const engine::Image plain = inspect::RenderContactSheet(*f.device, request);
   request.picture.skeleton = true;
   const engine::Image skeleton = inspect::RenderContactSheet(*f.device, request);
@@ -132,10 +138,8 @@ TEST(ContactSheet, SkeletonAndHeatmapChangeThePicture) {
 // mesh, and each label names the level and the triangles it drew.
 TEST(ContactSheet, LevelsOfDetailAndRegionsChangeThePicture) {
   Fixture f = Open();
-  inspect::ContactSheetRequest request;
-  request.model = f.hero;
-  request.cellWidth = request.cellHeight = kCell;
-  request.labels = false;
+  inspect::ContactSheetRequest request = BindPoseCell(f);
+  request.frames.clear();
   for (bool regions : {false, true}) {
     for (int lod : {0, 2}) request.frames.push_back({"", 0.0f, lod, regions});
   }
@@ -161,11 +165,7 @@ TEST(ContactSheet, LevelsOfDetailAndRegionsChangeThePicture) {
 // A close-up (zoom 3 at the chest's height) fills more of the cell than the whole figure does.
 TEST(ContactSheet, ACloseUpFillsMoreOfTheCell) {
   Fixture f = Open();
-  inspect::ContactSheetRequest request;
-  request.model = f.hero;
-  request.cellWidth = request.cellHeight = kCell;
-  request.labels = false;
-  request.frames = {inspect::SheetFrame{}};
+  inspect::ContactSheetRequest request = BindPoseCell(f);
   const engine::Image whole = inspect::RenderContactSheet(*f.device, request);
   request.picture.zoom = 3.0f;
   request.picture.focus.y = 0.75f;

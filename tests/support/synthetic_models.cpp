@@ -79,7 +79,8 @@ void AppendClips(engine::ModelData& model, std::vector<engine::AnimationData> cl
 }
 
 std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
-                                  const std::vector<engine::BoneTransform>& pose) {
+                                  const std::vector<engine::BoneTransform>& pose,
+                                  std::vector<glm::mat4>* absoluteOut) {
   const auto& skeleton = model.skeleton;
   const size_t count = skeleton.BoneCount();
   std::vector<glm::mat4> local(count), absolute(count), palette(count);
@@ -88,6 +89,7 @@ std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
                           absolute.data());
   engine::ComputePalette(absolute.data(), skeleton.BonesInverseBindPose().data(), count,
                          palette.data());
+  if (absoluteOut) *absoluteOut = std::move(absolute);
   return palette;
 }
 

@@ -23,8 +23,10 @@ std::vector<engine::BoneTransform> CurlPose(const engine::ModelData& chain, floa
 // read-only, so tests that add clips to a loaded model go through this).
 void AppendClips(engine::ModelData& model, std::vector<engine::AnimationData> clips);
 
-// The skinning palette (absolute * inverse bind) of `pose` for `model`'s skeleton.
+// The skinning palette (absolute * inverse bind) of `pose` for `model`'s skeleton; the absolute
+// (model-space) matrices too when `absolute` is given.
 std::vector<glm::mat4> PaletteFor(const engine::ModelData& model,
-                                  const std::vector<engine::BoneTransform>& pose);
+                                  const std::vector<engine::BoneTransform>& pose,
+                                  std::vector<glm::mat4>* absolute = nullptr);
 
 }  // namespace testing_support

@@ -141,7 +141,9 @@ TEST_P(AssimpSkinned, BonesAndClipsMatchAssimp) {
       ASSERT_NE(rotation, nullptr) << channel.mNodeName.C_Str();
       ASSERT_NE(translation, nullptr) << channel.mNodeName.C_Str();
       const bool rotationCollapsed = rotation->KeyCount() == 1 && channel.mNumRotationKeys > 1;
-      if (!rotationCollapsed) ASSERT_EQ(rotation->KeyCount(), channel.mNumRotationKeys);
+      if (!rotationCollapsed) {
+        ASSERT_EQ(rotation->KeyCount(), channel.mNumRotationKeys);
+      }
       if (translation->KeyCount() != 1) {
         ASSERT_EQ(translation->KeyCount(), channel.mNumPositionKeys);
       }
@@ -259,7 +261,9 @@ TEST_P(AssimpSkinned, WeightsAndSkinningMatchAssimp) {
     }
   }
   EXPECT_GT(checked, 0u);
-  if (file == "FBX/animation_with_skeleton.fbx") EXPECT_GT(overFour, 0u);  // the case that matters
+  if (file == "FBX/animation_with_skeleton.fbx") {
+    EXPECT_GT(overFour, 0u);  // the case that matters
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(TestModels, AssimpSkinned, ::testing::ValuesIn(kSkinned),

@@ -16,6 +16,7 @@
 #include "engine/animation/track_sampler.h"
 #include "engine/content/key_quantisation.h"
 #include "engine/content/model_reader.h"
+#include "support/synthetic_models.h"
 #include "tools/pipeline/key_quantiser.h"
 #include "tools/pipeline/key_reduction.h"
 #include "tools/pipeline/model_writer.h"
@@ -223,12 +224,8 @@ void Pose(const engine::ModelData& model, engine::TrackSampler& sampler, float t
   const size_t bones = skeleton.BoneCount();
   std::vector<engine::BoneTransform> pose = engine::ToVector(skeleton.BonesBindPose());
   sampler.Sample(time, pose.data(), bones);
-  std::vector<glm::mat4> local(bones), absolute(bones), palette(bones);
-  engine::PoseToMatrices(pose.data(), nullptr, bones, local.data());
-  engine::LocalToAbsolute(skeleton.BonesParent().data(), local.data(), bones, glm::mat4(1.0f),
-                          absolute.data());
-  engine::ComputePalette(absolute.data(), skeleton.BonesInverseBindPose().data(), bones,
-                         palette.data());
+  std::vector<glm::mat4> absolute;
+  const std::vector<glm::mat4> palette = testing_support::PaletteFor(model, pose, &absolute);
   out.joints.resize(bones);
   for (size_t b = 0; b < bones; ++b) out.joints[b] = glm::vec3(absolute[b][3]);
   out.vertices.resize(model.vertices.size());
