@@ -15,6 +15,9 @@ check() {  # PATH CLIP-ARGS... : pose at three times and compare
 
 # Rotation keys 30 and 60 degrees apart, a second long: the sampler must follow slerp.
 check "$SRC/tests/data/two_bone.gltf" --clip Bend
+# A Step translation, a skinned node's own transform (ignored, as glTF says) and weights that do
+# not sum to 1 (normalised, as three.js's loader does).
+check "$SRC/tests/data/three_joint.gltf" --clip Bend
 
 [[ -f "$ASSETS/robot.glb" ]] || { echo "shared test assets not found in $ASSETS"; exit 77; }
 check "$ASSETS/robot.glb" --clip Robot_Walking

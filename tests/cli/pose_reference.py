@@ -188,10 +188,15 @@ def main():
                     joints = weights = None
                 for v, p in enumerate(positions):
                     if joints:
+                        # Weights that do not sum to 1 are scaled to, as three.js's loader does
+                        # (normalizeSkinWeights); the pipeline normalises them too.
+                        total = sum(weights[v][:4])
+                        scale = 1.0 / total if total > 0 else 1.0
                         m = [0.0] * 16
                         for k in range(4):
                             if weights[v][k]:
-                                m = [a + weights[v][k] * b for a, b in zip(m, palette[joints[v][k]])]
+                                w = weights[v][k] * scale
+                                m = [a + w * b for a, b in zip(m, palette[joints[v][k]])]
                     else:
                         m = world[i]
                     expected.append([sum(m[c * 4 + r] * (p + [1])[c] for c in range(4)) for r in range(3)])
