@@ -47,6 +47,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(assimp REQUIRED)
 find_package(meshoptimizer REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

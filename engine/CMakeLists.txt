@@ -24,8 +24,8 @@ endfunction()
 # The loop's parts that need nothing: time, fixed steps, components, services, frame statistics.
 walker_module(core)
 # The content types, their binary format and readers, images (PNG): shared with the pipeline.
-walker_module(content PUBLIC glm::glm PRIVATE walker_core PkgConfig::STB ZLIB::ZLIB
-              meshoptimizer::meshoptimizer)
+walker_module(content PUBLIC glm::glm PRIVATE walker_core PkgConfig::STB PkgConfig::DEFLATE
+              ZLIB::ZLIB meshoptimizer::meshoptimizer)
 target_compile_definitions(walker_content PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 # Posing on the CPU: samplers, pose jobs, blending, AnimatedModel (a component), crowds.
 walker_module(animation PUBLIC walker_core walker_content PRIVATE Threads::Threads)

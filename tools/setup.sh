@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libglfw3-dev libglm-dev libtinygltf-dev
   libegl-dev libgl-dev libopengl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
-  libstb-dev nlohmann-json3-dev zlib1g-dev
+  libstb-dev libdeflate-dev nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glslang-tools xvfb xauth xdotool clang-format
   clang-14 libclang-rt-14-dev

@@ -6,6 +6,7 @@
 #include <stb/stb_image.h>
 
 #include "engine/content/content_format.h"
+#include "engine/content/png_fast_path.h"
 
 namespace engine {
 
@@ -34,6 +35,18 @@ std::string DecodeImageRgba(const uint8_t* bytes, size_t size, uint32_t width, u
   if (uint32_t(w) != width || uint32_t(h) != height) {
     return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", the section says " +
            std::to_string(width) + "x" + std::to_string(height);
+  }
+  if (ImageEncodingOf(bytes, size) == cf::kPngEncoding) {
+    std::string problem;
+    switch (DecodePngFastPath(bytes, size, width, height, rgba, problem)) {
+      case PngFastPathResult::kDecoded:
+        return std::string();
+      case PngFastPathResult::kDamaged:
+        rgba.clear();
+        return problem;
+      case PngFastPathResult::kNotHandled:
+        break;
+    }
   }
   stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
   if (!pixels) {
