@@ -50,67 +50,87 @@ struct DecompressorDeleter {
   void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
 };
 
+// What the chunk walk found: the channels per pixel and the image data's zlib stream (pointing into
+// the file when there is one IDAT chunk, as is usual, else into `joined`).
+struct PngLayout {
+  size_t channels = 0;
+  const uint8_t* stream = nullptr;
+  size_t streamSize = 0;
+  std::vector<uint8_t> joined;
+};
+
+PngFastPathResult Damaged(std::string& problem, const std::string& what) {
+  problem = "PNG data is damaged (" + what + ")";
+  return PngFastPathResult::kDamaged;
+}
+
+// Walks the chunks from IHDR to IEND, checking the header against the expected size and keeping
+// the image data.
+PngFastPathResult ReadChunks(const uint8_t* bytes, size_t size, uint32_t width, uint32_t height,
+                             PngLayout& layout, std::string& problem) {
+  size_t idatChunks = 0;
+  bool sawHeader = false, sawEnd = false;
+  for (size_t at = 8; !sawEnd;) {
+    if (size - at < 12) return Damaged(problem, "a chunk runs past the end of the file");
+    const uint32_t length = LoadBigEndian32(bytes + at);
+    if (length > size - at - 12) return Damaged(problem, "a chunk runs past the end of the file");
+    const uint8_t* type = bytes + at + 4;
+    const uint8_t* data = bytes + at + 8;
+    if (!sawHeader) {
+      if (std::memcmp(type, "IHDR", 4) != 0 || length != 13)
+        return Damaged(problem, "no IHDR chunk first");
+      sawHeader = true;
+      if (LoadBigEndian32(data) != width || LoadBigEndian32(data + 4) != height)
+        return Damaged(problem, "the IHDR size is not the texture's");
+      const uint8_t depth = data[8], colour = data[9];
+      const uint8_t compression = data[10], filterMethod = data[11], interlace = data[12];
+      if (compression != 0 || filterMethod != 0)
+        return Damaged(problem, "unknown compression or filter");
+      if (depth != 8 || (colour != 2 && colour != 6) || interlace != 0)
+        return PngFastPathResult::kNotHandled;
+      layout.channels = colour == 2 ? 3 : 4;
+    } else if (std::memcmp(type, "IDAT", 4) == 0) {
+      if (++idatChunks == 1) {
+        layout.stream = data;
+        layout.streamSize = length;
+      } else {
+        if (idatChunks == 2) layout.joined.assign(layout.stream, layout.stream + layout.streamSize);
+        layout.joined.insert(layout.joined.end(), data, data + length);
+      }
+    } else if (std::memcmp(type, "IEND", 4) == 0) {
+      sawEnd = true;
+    } else if ((type[0] & 0x20) == 0 && std::memcmp(type, "PLTE", 4) != 0) {
+      // A critical chunk that this path does not know (a PLTE beside RGB or RGBA is only a
+      // suggestion): leave the file to the general decoder.
+      return PngFastPathResult::kNotHandled;
+    }
+    at += 12 + size_t(length);
+  }
+  if (idatChunks == 0) return Damaged(problem, "no image data");
+  if (idatChunks > 1) {
+    layout.stream = layout.joined.data();
+    layout.streamSize = layout.joined.size();
+  }
+  return PngFastPathResult::kDecoded;
+}
+
 }  // namespace
 
 PngFastPathResult DecodePngFastPath(const uint8_t* bytes, size_t size, uint32_t width,
                                     uint32_t height, std::vector<uint8_t>& rgba,
                                     std::string& problem) {
   rgba.clear();
-  auto damaged = [&problem](const std::string& what) {
-    problem = "PNG data is damaged (" + what + ")";
-    return PngFastPathResult::kDamaged;
-  };
-  // Chunks: IHDR first, IDATs joined (without a copy when there is one, as is usual).
-  size_t channels = 0;
-  const uint8_t* stream = nullptr;
-  size_t streamSize = 0, idatChunks = 0;
-  std::vector<uint8_t> joined;
-  bool sawHeader = false, sawEnd = false;
-  for (size_t at = 8; !sawEnd;) {
-    if (size - at < 12) return damaged("a chunk runs past the end of the file");
-    const uint32_t length = LoadBigEndian32(bytes + at);
-    if (length > size - at - 12) return damaged("a chunk runs past the end of the file");
-    const uint8_t* type = bytes + at + 4;
-    const uint8_t* data = bytes + at + 8;
-    if (!sawHeader) {
-      if (std::memcmp(type, "IHDR", 4) != 0 || length != 13) return damaged("no IHDR chunk first");
-      sawHeader = true;
-      if (LoadBigEndian32(data) != width || LoadBigEndian32(data + 4) != height)
-        return damaged("the IHDR size is not the texture's");
-      const uint8_t depth = data[8], colour = data[9];
-      const uint8_t compression = data[10], filterMethod = data[11], interlace = data[12];
-      if (compression != 0 || filterMethod != 0) return damaged("unknown compression or filter");
-      if (depth != 8 || (colour != 2 && colour != 6) || interlace != 0)
-        return PngFastPathResult::kNotHandled;
-      channels = colour == 2 ? 3 : 4;
-    } else if (std::memcmp(type, "IDAT", 4) == 0) {
-      if (++idatChunks == 1) {
-        stream = data;
-        streamSize = length;
-      } else {
-        if (idatChunks == 2) joined.assign(stream, stream + streamSize);
-        joined.insert(joined.end(), data, data + length);
-      }
-    } else if (std::memcmp(type, "IEND", 4) == 0) {
-      sawEnd = true;
-    } else if ((type[0] & 0x20) == 0) {
-      // A critical chunk that this path does not know (PLTE cannot come with RGB or RGBA that
-      // needs it): leave the file to the general decoder.
-      if (std::memcmp(type, "PLTE", 4) != 0) return PngFastPathResult::kNotHandled;
-    }
-    at += 12 + size_t(length);
-  }
-  if (idatChunks == 0) return damaged("no image data");
-  if (idatChunks > 1) {
-    stream = joined.data();
-    streamSize = joined.size();
-  }
+  PngLayout layout;
+  const PngFastPathResult chunks = ReadChunks(bytes, size, width, height, layout, problem);
+  if (chunks != PngFastPathResult::kDecoded) return chunks;
 
   // One zlib stream of exactly `height` filtered rows. Deflate expands at most about 1032 times, so
   // a stream too short for the rows is refused before their memory is taken.
+  const size_t channels = layout.channels;
   const size_t rowBytes = size_t(width) * channels;
   const size_t rowsSize = size_t(height) * (rowBytes + 1);
-  if (rowsSize / 1032 > streamSize + 64) return damaged("too little image data for its size");
+  if (rowsSize / 1032 > layout.streamSize + 64)
+    return Damaged(problem, "too little image data for its size");
   std::vector<uint8_t> rows(rowsSize);
   std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> decompressor(
       libdeflate_alloc_decompressor());
@@ -118,9 +138,10 @@ PngFastPathResult DecodePngFastPath(const uint8_t* bytes, size_t size, uint32_t 
     problem = "no memory to decode a PNG";
     return PngFastPathResult::kDamaged;
   }
-  if (libdeflate_zlib_decompress(decompressor.get(), stream, streamSize, rows.data(), rows.size(),
-                                 nullptr) != LIBDEFLATE_SUCCESS)
-    return damaged("its image data does not inflate to " + std::to_string(height) + " rows");
+  if (libdeflate_zlib_decompress(decompressor.get(), layout.stream, layout.streamSize, rows.data(),
+                                 rows.size(), nullptr) != LIBDEFLATE_SUCCESS)
+    return Damaged(problem,
+                   "its image data does not inflate to " + std::to_string(height) + " rows");
 
   rgba.resize(size_t(width) * height * 4);
   const std::vector<uint8_t> zeros(rowBytes, 0);
@@ -130,7 +151,7 @@ PngFastPathResult DecodePngFastPath(const uint8_t* bytes, size_t size, uint32_t 
     const uint8_t filter = stored[0];
     if (filter > 4) {
       rgba.clear();
-      return damaged("row " + std::to_string(y) + " has filter " + std::to_string(filter));
+      return Damaged(problem, "row " + std::to_string(y) + " has filter " + std::to_string(filter));
     }
     uint8_t* row = stored + 1;
     Unfilter(filter, row, above, rowBytes, channels);
