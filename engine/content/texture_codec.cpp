@@ -36,18 +36,14 @@ std::string DecodeImageRgba(const uint8_t* bytes, size_t size, uint32_t width, u
     return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", the section says " +
            std::to_string(width) + "x" + std::to_string(height);
   }
-  if (ImageEncodingOf(bytes, size) == cf::kPngEncoding) {
-    std::string problem;
-    switch (DecodePngFastPath(bytes, size, width, height, rgba, problem)) {
-      case PngFastPathResult::kDecoded:
-        return std::string();
-      case PngFastPathResult::kDamaged:
-        rgba.clear();
-        return problem;
-      case PngFastPathResult::kNotHandled:
-        break;
-    }
-  }
+  // A PNG the fast path refuses goes to stb_image as well, which decides as it did before the fast
+  // path: a file that it can read (one with stray bytes after the image data, say) still loads.
+  std::string fastPathProblem;
+  if (ImageEncodingOf(bytes, size) == cf::kPngEncoding &&
+      DecodePngFastPath(bytes, size, width, height, rgba, fastPathProblem) ==
+          PngFastPathResult::kDecoded)
+    return std::string();
+  rgba.clear();
   stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
   if (!pixels) {
     const bool png = ImageEncodingOf(bytes, size) == cf::kPngEncoding;

@@ -1,7 +1,7 @@
 #pragma once
 // TextureCodec: the image files a texture section may hold (PNG and JPEG, content_format.h),
 // recognised by their signature bytes, and their checked decoding to RGBA8: 8-bit RGB and RGBA PNGs
-// through png_fast_path.h, everything else with stb_image.
+// through png_fast_path.h, everything else, and whatever the fast path refuses, with stb_image.
 //
 // Decoding checks the size the image declares against the size the section declares, and both
 // against the texture limits, before any pixel memory is allocated; a hostile or corrupt image is

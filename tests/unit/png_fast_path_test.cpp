@@ -176,6 +176,22 @@ TEST(PngFastPath, DamagedFilesAreRefusedWithAReason) {
   expectDamaged(tiny, huge.width, huge.height, "too little image data");
 }
 
+// A PNG that only the fast path refuses still loads: a wrong Adler-32 at the end of the image
+// data, which libdeflate checks and stb_image does not.
+TEST(PngFastPath, WhatItRefusesStbImageStillDecides) {
+  PngSpec spec;
+  std::vector<uint8_t> png = MakePng(spec);
+  const size_t adler = png.size() - 12 - 4 - 4;  // IEND's 12 bytes, IDAT's CRC, then the Adler-32
+  png[adler] ^= 0x5A;
+  std::vector<uint8_t> rgba;
+  std::string problem;
+  EXPECT_EQ(Fast(png, spec.width, spec.height, rgba, problem), PngFastPathResult::kDamaged);
+  const std::vector<uint8_t> expected = StbPixels(png);
+  ASSERT_FALSE(expected.empty()) << stbi_failure_reason();
+  EXPECT_EQ(engine::DecodeImageRgba(png.data(), png.size(), spec.width, spec.height, rgba), "");
+  EXPECT_EQ(rgba, expected);
+}
+
 // Every texture of the shared assets and of the hero decodes to stb_image's pixels.
 TEST(PngFastPath, SharedTexturesMatchStbImage) {
   std::vector<engine::ModelData> models;
