@@ -1,7 +1,7 @@
 #pragma once
 // AnimatedModelData: a model's skeleton and clips as the runtime reads them, named after the
 // chapter's class. It is read-only: only Build() makes one, from a RawAnimatedModel that it
-// validates (ValidateSkeleton), so the skeleton reader and the processor are where a model is
+// validates (ValidateSkeleton), so the model reader and the processor are where a model is
 // checked, once, and whatever holds an AnimatedModelData may index it without checking again.
 //
 // Bones are flat arrays in depth-first order: a parent always comes before its children and the
