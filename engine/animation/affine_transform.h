@@ -94,17 +94,36 @@ inline __m128 Row(__m128 a, __m128 b0, __m128 b1, __m128 b2) {
 }  // namespace affine_detail
 #endif
 
+#ifdef WALKER_AFFINE_SSE2
+// A transform's rows in registers, for passes that keep a result for the next product (a parent's
+// model-space matrix for its first child) instead of reading it back from memory.
+struct AffineRegisters {
+  __m128 row[3];
+};
+
+inline AffineRegisters LoadRegisters(const AffineTransform& a) {
+  return {{affine_detail::Load(a.rows[0]), affine_detail::Load(a.rows[1]),
+           affine_detail::Load(a.rows[2])}};
+}
+
+inline void Store(const AffineRegisters& a, AffineTransform* out) {
+  _mm_store_ps(&out->rows[0].x, a.row[0]);
+  _mm_store_ps(&out->rows[1].x, a.row[1]);
+  _mm_store_ps(&out->rows[2].x, a.row[2]);
+}
+
+// a * b, the same operations as Multiply.
+inline AffineRegisters Multiply(const AffineRegisters& a, const AffineRegisters& b) {
+  using affine_detail::Row;
+  return {{Row(a.row[0], b.row[0], b.row[1], b.row[2]), Row(a.row[1], b.row[0], b.row[1], b.row[2]),
+           Row(a.row[2], b.row[0], b.row[1], b.row[2])}};
+}
+#endif
+
 // a * b in column-vector order: b applies first. `out` may alias a or b.
 inline void Multiply(const AffineTransform& a, const AffineTransform& b, AffineTransform* out) {
 #ifdef WALKER_AFFINE_SSE2
-  using namespace affine_detail;
-  const __m128 b0 = Load(b.rows[0]), b1 = Load(b.rows[1]), b2 = Load(b.rows[2]);
-  const __m128 r0 = Row(Load(a.rows[0]), b0, b1, b2);
-  const __m128 r1 = Row(Load(a.rows[1]), b0, b1, b2);
-  const __m128 r2 = Row(Load(a.rows[2]), b0, b1, b2);
-  _mm_store_ps(&out->rows[0].x, r0);
-  _mm_store_ps(&out->rows[1].x, r1);
-  _mm_store_ps(&out->rows[2].x, r2);
+  Store(Multiply(LoadRegisters(a), LoadRegisters(b)), out);
 #else
   AffineTransform result;
   for (int r = 0; r < 3; ++r) {

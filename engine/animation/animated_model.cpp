@@ -88,7 +88,7 @@ bool AnimatedModel::Play(int clip, bool loop) {
   active_.clip = clip;
   active_.duration = data->duration;
   active_.loop = loop;
-  activeSampler_.Bind(data);
+  rig_.BindSampler(activeSampler_, clip);
   fadeFrom_.clip = -1;
   fading_ = fadeFromSnapshot_ = false;
   return true;
@@ -121,7 +121,7 @@ bool AnimatedModel::CrossFade(int clip, float seconds, bool loop) {
   active_.clip = clip;
   active_.duration = ClipData(clip)->duration;
   active_.loop = loop;
-  activeSampler_.Bind(ClipData(clip));
+  rig_.BindSampler(activeSampler_, clip);
   return true;
 }
 
@@ -142,7 +142,7 @@ bool AnimatedModel::SetLayer(int clip, const std::vector<float>& mask, float wei
   layer_.duration = data->duration;
   layer_.loop = loop;
   layerWeight_ = weight;
-  layerSampler_.Bind(data);
+  rig_.BindSampler(layerSampler_, clip);
   return true;
 }
 
@@ -228,8 +228,11 @@ void AnimatedModel::UpdateAnimation() {
     bonesFresh_ = true;
   } else {
     SampleInterpolated();
+    // Only the active clip's own pose matches its rest pose bone for bone.
+    const bool clipPoseOnly = active_.Active() && !fading_ && !layer_.Active();
     PoseToPalette(pose_.data(), anyCustomTransform_ ? custom_.data() : nullptr, rig_.Parents(),
-                  parentAffine_, rig_.InverseBind(), count, absolute_.data(), palette_.data());
+                  parentAffine_, rig_.InverseBind(), count, absolute_.data(), palette_.data(),
+                  clipPoseOnly ? &rig_.Rest(active_.clip) : nullptr);
     bonesFresh_ = false;
   }
   bonesAbsoluteFresh_ = bonesAnimationFresh_ = false;

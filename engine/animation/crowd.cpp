@@ -53,7 +53,7 @@ bool Crowd::Play(size_t instance, int clip, float time, bool loop) {
   target.clip.duration = data.duration;
   target.clip.loop = loop;
   target.clip.Seek(time);
-  target.sampler.Bind(&data);
+  rig_.BindSampler(target.sampler, clip);
   return true;
 }
 
@@ -61,7 +61,8 @@ void Crowd::PoseInstance(size_t instance, Scratch& scratch) {
   CrowdInstance& target = instances_[instance];
   SampleClipPose(rig_, target.clip, target.sampler, scratch.pose.data());
   PoseToPalette(scratch.pose.data(), nullptr, rig_.Parents(), AffineIdentity(), rig_.InverseBind(),
-                boneCount_, scratch.absolute.data(), palettes_.data() + instance * boneCount_);
+                boneCount_, scratch.absolute.data(), palettes_.data() + instance * boneCount_,
+                target.clip.Active() ? &rig_.Rest(target.clip.clip) : nullptr);
 }
 
 void Crowd::UpdateChunk(void* self, size_t begin, size_t end, int thread) {

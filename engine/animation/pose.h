@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/animation/affine_transform.h"
+#include "engine/animation/clip_rest_pose.h"
 #include "engine/content/bone_transform.h"
 
 namespace engine {
@@ -39,10 +40,13 @@ void PoseToMatrices(const BoneTransform* pose, const glm::mat4* custom, size_t c
 
 // The one pass: for each bone, local = ToAffine(pose[i]) * custom[i] (custom may be null for none),
 // absolute[i] = (parents[i] < 0 ? parentMatrix : absolute[parents[i]]) * local and
-// palette[i] = absolute[i] * inverseBind[i].
+// palette[i] = absolute[i] * inverseBind[i]. When `pose` is a clip's pose as SampleClipPose gives
+// it (no fade or layer blended in), pass that clip's rest pose as `rest`: the bones no sampled
+// track writes then take their local matrix from it instead of building it again.
 void PoseToPalette(const BoneTransform* pose, const AffineTransform* custom, const int32_t* parents,
                    const AffineTransform& parentMatrix, const AffineTransform* inverseBind,
-                   size_t count, AffineTransform* absolute, AffineTransform* palette);
+                   size_t count, AffineTransform* absolute, AffineTransform* palette,
+                   const ClipRestPose* rest = nullptr);
 
 // The same pass from local matrices that are already built (the reference sampler's).
 void LocalToPalette(const AffineTransform* local, const int32_t* parents,

@@ -22,18 +22,33 @@ PoseRig PoseRig::Build(const AnimatedModelData& skeleton) {
     if (parent >= 0)
       rig.subtreeEnd_[parent] = std::max(rig.subtreeEnd_[parent], rig.subtreeEnd_[i]);
   }
+  rig.rests_.reserve(skeleton.Animations().size());
   for (const AnimationData& clip : skeleton.Animations()) {
+    rig.rests_.push_back(ClipRestPose::Build(clip, skeleton.BonesBindPose().data(), count));
     rig.maxTracks_ = std::max(rig.maxTracks_, clip.tracks.size());
     rig.maxDecodedSlots_ = std::max(rig.maxDecodedSlots_, TrackSampler::DecodedSlots(clip));
   }
   return rig;
 }
 
+void PoseRig::BindSampler(TrackSampler& sampler, int clip) const {
+  if (clip < 0 || size_t(clip) >= rests_.size()) {
+    sampler.Bind(nullptr);
+    return;
+  }
+  sampler.Bind(&skeleton_->Animations()[size_t(clip)], rests_[size_t(clip)].SampledTracks());
+}
+
 void SampleClipPose(const PoseRig& rig, const ClipState& state, TrackSampler& sampler,
                     BoneTransform* pose) {
   const size_t count = rig.BoneCount();
-  std::copy(rig.BindPose(), rig.BindPose() + count, pose);
-  if (state.Active()) sampler.Sample(state.time, pose, count);
+  if (!state.Active()) {
+    std::copy(rig.BindPose(), rig.BindPose() + count, pose);
+    return;
+  }
+  const BoneTransform* rest = rig.Rest(state.clip).pose.data();
+  std::copy(rest, rest + count, pose);
+  sampler.Sample(state.time, pose, count);
 }
 
 }  // namespace engine

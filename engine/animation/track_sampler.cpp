@@ -95,7 +95,14 @@ uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) 
 }
 
 void TrackSampler::Bind(const AnimationData* clip) {
+  Bind(clip, Span<const uint32_t>());
+  everyTrack_ = true;
+}
+
+void TrackSampler::Bind(const AnimationData* clip, Span<const uint32_t> tracks) {
   clip_ = clip;
+  order_ = tracks;
+  everyTrack_ = false;
   cursors_.assign(clip ? clip->tracks.size() : 0, 0u);
   decoded_.assign(clip ? DecodedSlots(*clip) : 0, DecodedKeys{});
 }
@@ -143,7 +150,11 @@ void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
   PendingBlend rotations[4], vectors[4];
   int rotationCount = 0, vectorCount = 0;
   RotationQueue decodes;
-  for (size_t i = 0; i < tracks.size(); ++i) {
+  const bool everyTrack = everyTrack_;
+  const uint32_t* order = order_.data();
+  const size_t evaluated = everyTrack ? tracks.size() : order_.size();
+  for (size_t n = 0; n < evaluated; ++n) {
+    const size_t i = everyTrack ? n : order[n];
     const AnimationTrack& track = tracks[i];
     const uint32_t count = track.keyCount;
     if (count == 0 || track.bone >= boneCount) continue;

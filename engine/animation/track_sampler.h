@@ -28,6 +28,7 @@
 
 #include "engine/content/animation_data.h"
 #include "engine/content/bone_transform.h"
+#include "engine/content/span.h"
 #include "engine/content/track_evaluator.h"
 
 namespace engine {
@@ -35,8 +36,11 @@ namespace engine {
 class TrackSampler {
  public:
   // Prepares cursors for `clip`. Call when the clip changes; cheap when the track count is
-  // unchanged.
+  // unchanged. Sample() then evaluates every track of the clip, or only `tracks` (indices into the
+  // clip's tracks, in the order to evaluate them; the caller keeps them alive while bound), as
+  // ClipRestPose::sampledTracks names the tracks that are not held at one value.
   void Bind(const AnimationData* clip);
+  void Bind(const AnimationData* clip, Span<const uint32_t> tracks);
   const AnimationData* Clip() const { return clip_; }
   // Sizes the cursor storage for clips of up to `tracks` tracks and `decodedSlots` decoded-key
   // slots (DecodedSlots), so later Bind() calls do not allocate.
@@ -82,6 +86,8 @@ class TrackSampler {
   void DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
   const AnimationData* clip_ = nullptr;
+  Span<const uint32_t> order_;  // the tracks to evaluate, unless everyTrack_
+  bool everyTrack_ = true;
   bool simd_ = SimdAvailable();
   std::vector<uint32_t> cursors_;
   std::vector<DecodedKeys> decoded_;

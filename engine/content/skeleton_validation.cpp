@@ -1,6 +1,8 @@
 #include "engine/content/skeleton_validation.h"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace engine {
 
@@ -11,6 +13,10 @@ std::string ValidateClip(const AnimationData& clip, size_t clipIndex, size_t bon
   if (!std::isfinite(clip.duration) || clip.duration < 0.0f) {
     return where + " has an invalid duration";
   }
+  // One track per channel, as glTF requires of a target: the sampler writes some channels as it
+  // meets them and blends others in groups, so two tracks of one channel would have no order.
+  constexpr size_t kTargets = 3;
+  std::vector<int64_t> channelTrack(boneCount * kTargets, -1);
   for (size_t t = 0; t < clip.tracks.size(); ++t) {
     const AnimationTrack& track = clip.tracks[t];
     const std::string trackWhere = where + " track " + std::to_string(t);
@@ -18,6 +24,14 @@ std::string ValidateClip(const AnimationData& clip, size_t clipIndex, size_t bon
       return trackWhere + " names bone " + std::to_string(track.bone) + " of " +
              std::to_string(boneCount);
     if (static_cast<uint8_t>(track.target) > 2) return trackWhere + " has an unknown target";
+    int64_t& first = channelTrack[track.bone * kTargets + static_cast<size_t>(track.target)];
+    if (first >= 0) {
+      static const char* const kNames[kTargets] = {"translation", "rotation", "scale"};
+      return trackWhere + " animates bone " + std::to_string(track.bone) + "'s " +
+             kNames[static_cast<size_t>(track.target)] + ", as track " + std::to_string(first) +
+             " does";
+    }
+    first = static_cast<int64_t>(t);
     if (static_cast<uint8_t>(track.interpolation) > 2) {
       return trackWhere + " has an unknown interpolation";
     }
