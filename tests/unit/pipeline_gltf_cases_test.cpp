@@ -9,6 +9,7 @@
 
 #include "content_test_model.h"
 #include "engine/content/content_error.h"
+#include "engine/content/track_evaluator.h"
 #include "pipeline_test_gltf.h"
 #include "tools/pipeline/pipeline.h"
 
@@ -329,6 +330,31 @@ TEST(PipelineGltf, NaNKeysAreErrors) {
                        which == 0 ? "key times holds a value that is not finite"
                                   : "key values holds a value that is not finite");
   }
+}
+
+TEST(PipelineGltf, TwoChannelsOfOneTargetKeepTheFirstWithAWarning) {
+  // glTF allows one channel per node and path in an animation; the runtime model refuses two
+  // tracks of one channel (AnimatedModelData::Build), so the pipeline keeps the first.
+  content_test::TempDir dir;
+  GltfBuilder b;
+  int pos = b.Floats(kTriangle, "VEC3");
+  b.doc["nodes"] = {{{"name", "Box"}, {"mesh", 0}}};
+  b.doc["meshes"] = json::array({MeshOf(Primitive(pos))});
+  int t = b.Floats({0, 1}, "SCALAR");
+  int first = b.Floats({0, 0, 0, 1, 0, 0}, "VEC3");
+  int second = b.Floats({0, 0, 0, 0, 3, 0}, "VEC3");
+  json clip = Clip(t, first, "LINEAR", 0, "translation");
+  clip["samplers"].push_back({{"input", t}, {"output", second}, {"interpolation", "LINEAR"}});
+  json channel = clip["channels"][0];
+  channel["sampler"] = 1;
+  clip["channels"].push_back(channel);
+  b.doc["animations"] = json::array({clip});
+  Compiled c = Compile(b, dir);
+  EXPECT_TRUE(HasWarning(c, "animates a channel twice; the first one is kept"));
+  ASSERT_EQ(c.model.skeleton.Animations().size(), 1u);
+  const engine::AnimationData& compiled = c.model.skeleton.Animations()[0];
+  ASSERT_EQ(compiled.tracks.size(), 1u);
+  EXPECT_EQ(engine::SampleTrack(compiled, compiled.tracks[0], 1.0f), glm::vec4(1, 0, 0, 0));
 }
 
 TEST(PipelineGltf, MalformedDocumentsGiveErrors) {
