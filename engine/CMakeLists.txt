@@ -29,6 +29,11 @@ walker_module(content PUBLIC glm::glm PRIVATE walker_core PkgConfig::STB PkgConf
 target_compile_definitions(walker_content PUBLIC GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 # Posing on the CPU: samplers, pose jobs, blending, AnimatedModel (a component), crowds.
 walker_module(animation PUBLIC walker_core walker_content PRIVATE Threads::Threads)
+# The sampler's eight-lane blends: one file built for AVX2, used when the CPU has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(animation/track_lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_compile_definitions(walker_animation PRIVATE WALKER_HAVE_AVX2_LANES)
+endif()
 walker_module(input PUBLIC glm::glm walker_core PRIVATE glfw)
 walker_module(graphics SOURCES ${CMAKE_BINARY_DIR}/generated/embedded_shaders.cpp
               PUBLIC walker_content

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Fits the corrected nlerp of engine/content/track_evaluator.h and prints its coefficients and
+"""Fits the corrected nlerp of engine/content/track_evaluator.h (its coefficients live in
+engine/content/rotation_lanes.h) and prints its coefficients and
 its largest error against slerp. Plain Python (no numpy), so it runs wherever the tests do.
 
 Between unit keys a and b (shorter arc, d = a.b >= 0, half-angle h = acos d), slerp at fraction t

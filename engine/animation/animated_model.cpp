@@ -40,7 +40,7 @@ void AnimatedModel::Load(std::shared_ptr<const ModelData> model) {
   // Every sampler's cursors get the capacity of the largest clip, so switching clips later does
   // not allocate either.
   for (TrackSampler* sampler : {&activeSampler_, &fadeSampler_, &layerSampler_}) {
-    sampler->Reserve(rig_.MaxTracks(), rig_.MaxDecodedSlots());
+    rig_.Reserve(*sampler);
     sampler->Bind(nullptr);
   }
   active_ = ClipState{};

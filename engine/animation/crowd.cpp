@@ -31,7 +31,7 @@ Crowd::Crowd(std::shared_ptr<const ModelData> model, size_t capacity) {
 size_t Crowd::Add(int clip, float time, float speed, const glm::mat4& world, bool loop) {
   const size_t index = instances_.size();
   instances_.emplace_back();
-  instances_.back().sampler.Reserve(rig_.MaxTracks(), rig_.MaxDecodedSlots());
+  rig_.Reserve(instances_.back().sampler);
   palettes_.resize(palettes_.size() + boneCount_, AffineIdentity());
   worlds_.push_back(world);
   Play(index, clip, time, loop);
@@ -92,7 +92,9 @@ void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
 }
 
 size_t Crowd::BytesPerInstance() const {
-  return sizeof(CrowdInstance) + rig_.MaxTracks() * sizeof(uint32_t) +
+  return sizeof(CrowdInstance) +
+         TrackSampler::ReservedBytes(rig_.MaxTracks(), rig_.MaxDecodedSlots(),
+                                     rig_.MaxLaneGroups()) +
          boneCount_ * sizeof(AffineTransform) + sizeof(glm::mat4);
 }
 

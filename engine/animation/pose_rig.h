@@ -46,6 +46,12 @@ class PoseRig {
   size_t MaxTracks() const { return maxTracks_; }
   // The most decoded-key slots any clip's sampler needs (TrackSampler::DecodedSlots).
   size_t MaxDecodedSlots() const { return maxDecodedSlots_; }
+  // The most lane groups a sampler bound by BindSampler keeps (TrackSampler::LaneGroups).
+  size_t MaxLaneGroups() const { return maxLaneGroups_; }
+  // Reserves what `sampler` needs for any clip BindSampler binds it to.
+  void Reserve(TrackSampler& sampler) const {
+    sampler.Reserve(maxTracks_, maxDecodedSlots_, maxLaneGroups_);
+  }
 
  private:
   const AnimatedModelData* skeleton_ = nullptr;
@@ -54,6 +60,7 @@ class PoseRig {
   std::vector<ClipRestPose> rests_;
   size_t maxTracks_ = 0;
   size_t maxDecodedSlots_ = 0;
+  size_t maxLaneGroups_ = 0;
 };
 
 // The pose job: pose = the rig's bind pose with every channel that clip `state.clip` animates

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "engine/content/key_quantisation.h"
 #include "engine/content/track_channel.h"
@@ -10,73 +11,61 @@ namespace engine {
 
 namespace {
 
-// A linear blend waiting for three more of its kind to go through BlendRotations4 or LerpVectors4:
-// the two keys, the time since the first and the interval (divided four at a time), and where the
-// result goes (four floats for a rotation, three for a translation or scale).
-struct PendingBlend {
-  const glm::vec4* a;
-  const glm::vec4* b;
-  float offset;
-  float interval;
-  float* out;
-
-  float T() const { return interval > 0.0f ? offset / interval : 0.0f; }
-};
-
 // How far a cursor walks forward before a binary search is cheaper.
 constexpr uint32_t kMaxForwardSteps = 4;
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
-// The blend fractions, offset / interval, divided four at a time (the same division as the scalar
-// path's, so the same bits).
-__m128 BlendFractions(const PendingBlend* pending) {
-  const __m128 offset =
-      _mm_setr_ps(pending[0].offset, pending[1].offset, pending[2].offset, pending[3].offset);
-  const __m128 interval = _mm_setr_ps(pending[0].interval, pending[1].interval, pending[2].interval,
-                                      pending[3].interval);
-  return _mm_and_ps(_mm_cmpgt_ps(interval, _mm_setzero_ps()), _mm_div_ps(offset, interval));
+bool InLanes(const AnimationTrack& track) {
+  return track.keyCount > 0 && track.interpolation == Interpolation::kLinear;
 }
 
-// BlendKeys for four translations or scales: a + (b - a) * t, three lanes stored.
-void LerpVectors4(const PendingBlend* pending) {
-  const __m128 t = BlendFractions(pending);
-  const __m128 lanes[4] = {
-      _mm_shuffle_ps(t, t, _MM_SHUFFLE(0, 0, 0, 0)), _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 1, 1, 1)),
-      _mm_shuffle_ps(t, t, _MM_SHUFFLE(2, 2, 2, 2)), _mm_shuffle_ps(t, t, _MM_SHUFFLE(3, 3, 3, 3))};
-  for (int i = 0; i < 4; ++i) {
-    const __m128 a = _mm_loadu_ps(&pending[i].a->x), b = _mm_loadu_ps(&pending[i].b->x);
-    const __m128 v = _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), lanes[i]));
-    _mm_storel_pi(reinterpret_cast<__m64*>(pending[i].out), v);
-    _mm_store_ss(pending[i].out + 2, _mm_movehl_ps(v, v));
+// Visits the bound tracks: every track of `clip`, or the listed ones.
+template <typename Visit>
+void ForBoundTracks(const AnimationData& clip, Span<const uint32_t> tracks, bool everyTrack,
+                    Visit visit) {
+  const size_t count = everyTrack ? clip.tracks.size() : tracks.size();
+  for (size_t n = 0; n < count; ++n) visit(everyTrack ? uint32_t(n) : tracks[n]);
+}
+
+// Key `key` of a Linear track into column `lane` of rows (4 floats, or 3 for a vector).
+void LoadKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key,
+             float (*rows)[TrackLaneGroup::kLanes], int lane) {
+  glm::vec4 v;
+  if (track.Quantised()) {
+    const uint16_t* at = clip.Words(track) + size_t(key) * kValueWords;
+    v = track.target == TrackTarget::kRotation ? DecodeRotation(at, clip.Ranges(track))
+                                               : DecodeWords(at, clip.Ranges(track), 3);
+  } else {
+    v = clip.Values(track)[key];
   }
+  rows[0][lane] = v.x;
+  rows[1][lane] = v.y;
+  rows[2][lane] = v.z;
+  rows[3][lane] = v.w;
 }
-
-// BlendKeys for four rotations: the quaternions are transposed into x, y, z and w lanes, blended
-// by BlendRotationLanes, and transposed back.
-void BlendRotations4(const PendingBlend* pending) {
-  QuatLanes a = {_mm_loadu_ps(&pending[0].a->x), _mm_loadu_ps(&pending[1].a->x),
-                 _mm_loadu_ps(&pending[2].a->x), _mm_loadu_ps(&pending[3].a->x)};
-  QuatLanes b = {_mm_loadu_ps(&pending[0].b->x), _mm_loadu_ps(&pending[1].b->x),
-                 _mm_loadu_ps(&pending[2].b->x), _mm_loadu_ps(&pending[3].b->x)};
-  _MM_TRANSPOSE4_PS(a.x, a.y, a.z, a.w);
-  _MM_TRANSPOSE4_PS(b.x, b.y, b.z, b.w);
-  QuatLanes q = BlendRotationLanes(a, b, BlendFractions(pending));
-  _MM_TRANSPOSE4_PS(q.x, q.y, q.z, q.w);
-  _mm_storeu_ps(pending[0].out, q.x);
-  _mm_storeu_ps(pending[1].out, q.y);
-  _mm_storeu_ps(pending[2].out, q.z);
-  _mm_storeu_ps(pending[3].out, q.w);
-}
-#endif
 
 }  // namespace
 
-bool TrackSampler::SimdAvailable() {
+TrackSampler::Path TrackSampler::BestPath() {
+  if (PathAvailable(Path::kAvx2)) return Path::kAvx2;
+  if (PathAvailable(Path::kSse2)) return Path::kSse2;
+  return Path::kScalar;
+}
+
+bool TrackSampler::PathAvailable(Path path) {
+  switch (path) {
+    case Path::kScalar:
+      return true;
+    case Path::kSse2:
 #ifdef WALKER_TRACK_EVALUATOR_SSE2
-  return true;
+      return true;
 #else
-  return false;
+      return false;
 #endif
+    case Path::kAvx2:
+      return Avx2Available();
+  }
+  return false;
 }
 
 uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) {
@@ -94,36 +83,96 @@ uint32_t FindKey(const float* times, uint32_t count, float time, uint32_t hint) 
   return static_cast<uint32_t>(upper - times) - 1;
 }
 
+// The cursor's move, shared by the scalar path and the lanes so that both reach the same key:
+// the common case is inline (still inside the interval, or one key forward).
+static uint32_t MoveCursor(const float* times, uint32_t count, float time, uint32_t key) {
+  if (key + 1 < count && time >= times[key + 1]) {
+    return key + 2 >= count || time < times[key + 2] ? key + 1 : FindKey(times, count, time, key);
+  }
+  if (key >= count || time < times[key]) return FindKey(times, count, time, key);
+  return key;
+}
+
+size_t TrackSampler::LaneGroups(const AnimationData& clip, Span<const uint32_t> tracks,
+                                bool everyTrack) {
+  size_t rotations = 0, vectors = 0;
+  ForBoundTracks(clip, tracks, everyTrack, [&](uint32_t i) {
+    const AnimationTrack& track = clip.tracks[i];
+    if (!InLanes(track)) return;
+    ++(track.target == TrackTarget::kRotation ? rotations : vectors);
+  });
+  constexpr size_t kLanes = TrackLaneGroup::kLanes;
+  return (rotations + kLanes - 1) / kLanes + (vectors + kLanes - 1) / kLanes;
+}
+
+void TrackSampler::Reserve(size_t tracks, size_t decodedSlots, size_t laneGroups) {
+  cursors_.reserve(tracks);
+  laneless_.reserve(tracks);
+  decoded_.reserve(decodedSlots);
+  lanes_.reserve(laneGroups);
+  blended_.reserve(laneGroups);
+}
+
 void TrackSampler::Bind(const AnimationData* clip) {
-  Bind(clip, Span<const uint32_t>());
-  everyTrack_ = true;
+  Bind(clip, Span<const uint32_t>(), true);
 }
 
 void TrackSampler::Bind(const AnimationData* clip, Span<const uint32_t> tracks) {
+  Bind(clip, tracks, false);
+}
+
+void TrackSampler::Bind(const AnimationData* clip, Span<const uint32_t> tracks, bool everyTrack) {
   clip_ = clip;
   order_ = tracks;
-  everyTrack_ = false;
+  everyTrack_ = everyTrack;
   cursors_.assign(clip ? clip->tracks.size() : 0, 0u);
   decoded_.assign(clip ? DecodedSlots(*clip) : 0, DecodedKeys{});
-}
-
-void TrackSampler::RotationQueue::Push(const uint16_t* w, const glm::vec4* r, glm::vec4* o) {
-  words[count] = w;
-  ranges[count] = r;
-  out[count] = o;
-  if (++count == 4) Flush();
-}
-
-void TrackSampler::RotationQueue::Flush() {
-  if (count == 0) return;
-  // A short batch repeats its first key: the same value lands twice in the same place.
-  for (int i = count; i < 4; ++i) {
-    words[i] = words[0];
-    ranges[i] = ranges[0];
-    out[i] = out[0];
+  lanes_.clear();
+  laneless_.clear();
+  rotationGroups_ = 0;
+  if (clip == nullptr) {
+    blended_.clear();
+    return;
   }
-  DecodeRotations4(words, ranges, out);
-  count = 0;
+  // Rotation lanes first, then translations and scales; a group's unused lanes keep benign keys
+  // (an identity held forever) and are never stored.
+  TrackLaneGroup empty;
+  for (int c = 0; c < 4; ++c) {
+    for (int l = 0; l < TrackLaneGroup::kLanes; ++l)
+      empty.a[c][l] = empty.b[c][l] = c == 3 ? 1.0f : 0.0f;
+  }
+  for (int l = 0; l < TrackLaneGroup::kLanes; ++l) {
+    empty.keyTime[l] = 0.0f;
+    empty.interval[l] = 0.0f;
+    empty.validFrom[l] = -kInfinity;
+    empty.validTo[l] = kInfinity;
+    empty.track[l] = 0;
+    empty.key[l] = 0;
+    empty.bone[l] = 0;
+  }
+  for (bool rotations : {true, false}) {
+    const size_t first = lanes_.size();
+    ForBoundTracks(*clip, tracks, everyTrack, [&](uint32_t i) {
+      const AnimationTrack& track = clip->tracks[i];
+      if (!InLanes(track)) {
+        if (rotations && track.keyCount > 0) laneless_.push_back(i);
+        return;
+      }
+      if ((track.target == TrackTarget::kRotation) != rotations) return;
+      if (lanes_.size() == first || lanes_.back().count == TrackLaneGroup::kLanes) {
+        lanes_.push_back(empty);
+      }
+      TrackLaneGroup& group = lanes_.back();
+      const uint32_t lane = group.count++;
+      group.track[lane] = i;
+      group.bone[lane] = track.bone;
+      group.key[lane] = 0;                // where the scalar path's cursor starts
+      group.validFrom[lane] = kInfinity;  // not loaded: every time is outside
+      group.validTo[lane] = -kInfinity;
+    });
+    if (rotations) rotationGroups_ = lanes_.size();
+  }
+  blended_.resize(lanes_.size());
 }
 
 void TrackSampler::DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d,
@@ -138,124 +187,151 @@ void TrackSampler::DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d
   }
 }
 
+void TrackSampler::LoadLane(TrackLaneGroup& group, int lane, float time) const {
+  const AnimationTrack& track = clip_->tracks[group.track[lane]];
+  const float* times = clip_->Times(track);
+  const uint32_t count = track.keyCount;
+  const uint32_t previous = group.key[lane];
+  const uint32_t key = MoveCursor(times, count, time, previous);
+  const uint32_t bit = 1u << lane;
+  const uint32_t last = count - 1;
+  if (key != previous || !(group.loaded & bit)) {
+    if ((group.loaded & bit) && key == previous + 1) {
+      // Playing forward: key a is the old key b.
+      for (int c = 0; c < 4; ++c) group.a[c][lane] = group.b[c][lane];
+    } else {
+      LoadKey(*clip_, track, key, group.a, lane);
+    }
+    LoadKey(*clip_, track, std::min(key + 1, last), group.b, lane);
+    group.loaded |= bit;
+  }
+  group.key[lane] = key;
+  group.keyTime[lane] = times[key];
+  group.validFrom[lane] = times[key];
+  if (key + 1 < count) {
+    group.validTo[lane] = times[key + 1];
+    group.interval[lane] = times[key + 1] - times[key];
+  } else {
+    group.validTo[lane] = kInfinity;
+    group.interval[lane] = 0.0f;
+  }
+}
+
+void TrackSampler::SampleLanes(float time, BoneTransform* pose, size_t boneCount) {
+#ifdef WALKER_TRACK_EVALUATOR_SSE2
+  // Lanes whose time left their interval move their cursors and load their keys; a group whose
+  // lanes all stay costs one comparison.
+  const __m128 now = _mm_set1_ps(time);
+  for (TrackLaneGroup& group : lanes_) {
+    const __m128 outside = _mm_or_ps(_mm_cmplt_ps(now, _mm_load_ps(group.validFrom)),
+                                     _mm_cmpge_ps(now, _mm_load_ps(group.validTo)));
+    uint32_t moved = uint32_t(_mm_movemask_ps(outside)) & ((1u << group.count) - 1u);
+    while (moved != 0) {
+      const int lane = __builtin_ctz(moved);
+      LoadLane(group, lane, time);
+      moved &= moved - 1;
+    }
+  }
+  const int rotations = int(rotationGroups_);
+  const int vectors = int(lanes_.size() - rotationGroups_);
+  auto blend = path_ == Path::kAvx2 ? BlendGroups8 : BlendGroups4;
+  blend(lanes_.data(), rotations, true, time, blended_.data());
+  blend(lanes_.data() + rotations, vectors, false, time, blended_.data() + rotations);
+
+  for (size_t g = 0; g < lanes_.size(); ++g) {
+    const TrackLaneGroup& group = lanes_[g];
+    const TrackLaneValues& values = blended_[g];
+    __m128 x = _mm_load_ps(values.v[0]), y = _mm_load_ps(values.v[1]);
+    __m128 z = _mm_load_ps(values.v[2]), w = _mm_load_ps(values.v[3]);
+    _MM_TRANSPOSE4_PS(x, y, z, w);
+    const __m128 lane[4] = {x, y, z, w};
+    const bool rotation = g < rotationGroups_;
+    for (uint32_t l = 0; l < group.count; ++l) {
+      const uint32_t bone = group.bone[l];
+      if (bone >= boneCount) continue;
+      BoneTransform& target = pose[bone];
+      if (rotation) {
+        _mm_storeu_ps(&target.rotation.x, lane[l]);
+      } else {
+        const TrackTarget kind = clip_->tracks[group.track[l]].target;
+        float* out = kind == TrackTarget::kTranslation ? &target.translation.x : &target.scale.x;
+        _mm_storel_pi(reinterpret_cast<__m64*>(out), lane[l]);
+        _mm_store_ss(out + 2, _mm_movehl_ps(lane[l], lane[l]));
+      }
+    }
+  }
+#else
+  static_cast<void>(time);
+  static_cast<void>(pose);
+  static_cast<void>(boneCount);
+#endif
+}
+
+void TrackSampler::SampleOne(size_t i, float time, BoneTransform* pose, size_t boneCount) {
+  const AnimationTrack& track = clip_->tracks[i];
+  const uint32_t count = track.keyCount;
+  if (count == 0 || track.bone >= boneCount) return;
+  const float* times = clip_->Times(track);
+  const uint32_t key = MoveCursor(times, count, time, cursors_[i]);
+  cursors_[i] = key;
+
+  const bool cubic = track.interpolation == Interpolation::kCubicSpline;
+  const uint32_t stride = cubic ? 3 : 1;
+  const uint32_t valueOffset = cubic ? 1 : 0;  // skip the in-tangent
+  // The values from key `key` on: a float track's own, or a quantised Step or Linear track's two
+  // current keys, decoded when its cursor moved (then `at` is 0). A quantised cubic track (no
+  // shared asset has one) decodes its segment from the clip each time.
+  const glm::vec4* values;
+  uint32_t at = key;
+  if (!track.Quantised()) {
+    values = clip_->Values(track);
+  } else if (!cubic) {
+    DecodedKeys& decoded = decoded_[track.firstRange / 2];
+    if (decoded.key != key) {
+      if (decoded.key != kNoKey && decoded.key + 1 == key) {
+        // Playing forward: the two keys needed now were decoded a move ago.
+        decoded.value[0] = decoded.value[1];
+        decoded.value[1] = decoded.value[2];
+      } else {
+        DecodeCurrentKeys(track, decoded, key);
+      }
+      // The key after them, for the next move.
+      const uint16_t* next =
+          clip_->Words(track) + size_t(std::min(key + 2, count - 1)) * kValueWords;
+      const glm::vec4* ranges = clip_->Ranges(track);
+      decoded.value[2] = track.target == TrackTarget::kRotation ? DecodeRotation(next, ranges)
+                                                                : DecodeWords(next, ranges, 3);
+      decoded.key = key;
+    }
+    values = decoded.value;
+    at = 0;
+  } else {
+    SetChannel(pose[track.bone], track.target,
+               key + 1 >= count || time <= times[key] ? HeldKey(*clip_, track, key)
+                                                      : SampleSegment(*clip_, track, key, time));
+    return;
+  }
+  glm::vec4 value;
+  if (key + 1 >= count || time <= times[key] || track.interpolation == Interpolation::kStep) {
+    value = values[at * stride + valueOffset];
+  } else {
+    const float interval = times[key + 1] - times[key];
+    const float offset = time - times[key];
+    const float t = interval > 0.0f ? offset / interval : 0.0f;
+    value = EvaluateSegment(track, values, at, interval, t);
+  }
+  SetChannel(pose[track.bone], track.target, value);
+}
+
 void TrackSampler::Sample(float time, BoneTransform* pose, size_t boneCount) {
   if (clip_ == nullptr) return;
-  const std::vector<AnimationTrack>& tracks = clip_->tracks;
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
-  const bool batch = simd_;
-#else
-  const bool batch = false;
-  static_cast<void>(batch);
-#endif
-  PendingBlend rotations[4], vectors[4];
-  int rotationCount = 0, vectorCount = 0;
-  RotationQueue decodes;
-  const bool everyTrack = everyTrack_;
-  const uint32_t* order = order_.data();
-  const size_t evaluated = everyTrack ? tracks.size() : order_.size();
-  for (size_t n = 0; n < evaluated; ++n) {
-    const size_t i = everyTrack ? n : order[n];
-    const AnimationTrack& track = tracks[i];
-    const uint32_t count = track.keyCount;
-    if (count == 0 || track.bone >= boneCount) continue;
-    const float* times = clip_->Times(track);
-
-    // The common case, inline: time is still inside the cursor's key interval.
-    uint32_t key = cursors_[i];
-    if (key + 1 < count && time >= times[key + 1]) {
-      // Past the interval: one key forward, the usual move playing forward, is taken here.
-      key = key + 2 >= count || time < times[key + 2] ? key + 1 : FindKey(times, count, time, key);
-      cursors_[i] = key;
-    } else if (key >= count || time < times[key]) {
-      key = FindKey(times, count, time, key);
-      cursors_[i] = key;
-    }
-
-    glm::vec4 value;
-    const bool cubic = track.interpolation == Interpolation::kCubicSpline;
-    const uint32_t stride = cubic ? 3 : 1;
-    const uint32_t valueOffset = cubic ? 1 : 0;  // skip the in-tangent
-    // The values from key `key` on: a float track's own, or a quantised Step or Linear track's
-    // two current keys, decoded when its cursor moved (then `at` is 0). A quantised cubic track
-    // (no shared asset has one) decodes its segment from the clip each time.
-    const glm::vec4* values;
-    uint32_t at = key;
-    if (!track.Quantised()) {
-      values = clip_->Values(track);
-    } else if (!cubic) {
-      DecodedKeys& decoded = decoded_[track.firstRange / 2];
-      if (decoded.key != key) {
-        if (decoded.key != kNoKey && decoded.key + 1 == key) {
-          // Playing forward: the two keys needed now were decoded a move ago.
-          decoded.value[0] = decoded.value[1];
-          decoded.value[1] = decoded.value[2];
-        } else {
-          DecodeCurrentKeys(track, decoded, key);
-        }
-        // The key after them is only needed at the next move, so a rotation waits for three
-        // more of its kind.
-        const uint16_t* next =
-            clip_->Words(track) + size_t(std::min(key + 2, count - 1)) * kValueWords;
-        const glm::vec4* ranges = clip_->Ranges(track);
-        if (track.target == TrackTarget::kRotation) {
-          decodes.Push(next, ranges, &decoded.value[2]);
-        } else {
-          decoded.value[2] = DecodeWords(next, ranges, 3);
-        }
-        decoded.key = key;
-      }
-      values = decoded.value;
-      at = 0;
-    } else {
-      SetChannel(pose[track.bone], track.target,
-                 key + 1 >= count || time <= times[key] ? HeldKey(*clip_, track, key)
-                                                        : SampleSegment(*clip_, track, key, time));
-      continue;
-    }
-    if (key + 1 >= count || time <= times[key] || track.interpolation == Interpolation::kStep) {
-      value = values[at * stride + valueOffset];
-    } else {
-      const float interval = times[key + 1] - times[key];
-      const float offset = time - times[key];
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
-      if (batch && !cubic) {
-        BoneTransform& bone = pose[track.bone];
-        if (track.target == TrackTarget::kRotation) {
-          rotations[rotationCount++] = {&values[at], &values[at + 1], offset, interval,
-                                        &bone.rotation.x};
-          if (rotationCount == 4) {
-            BlendRotations4(rotations);
-            rotationCount = 0;
-          }
-        } else {
-          float* out =
-              track.target == TrackTarget::kTranslation ? &bone.translation.x : &bone.scale.x;
-          vectors[vectorCount++] = {&values[at], &values[at + 1], offset, interval, out};
-          if (vectorCount == 4) {
-            LerpVectors4(vectors);
-            vectorCount = 0;
-          }
-        }
-        continue;
-      }
-#endif
-      const float t = interval > 0.0f ? offset / interval : 0.0f;
-      value = EvaluateSegment(track, values, at, interval, t);
-    }
-
-    SetChannel(pose[track.bone], track.target, value);
+  if (path_ == Path::kScalar) {
+    ForBoundTracks(*clip_, order_, everyTrack_,
+                   [&](uint32_t i) { SampleOne(i, time, pose, boneCount); });
+    return;
   }
-  decodes.Flush();
-  // What is left over from the groups of four, one at a time.
-  for (int i = 0; i < rotationCount; ++i) {
-    const glm::vec4 q = BlendRotation(*rotations[i].a, *rotations[i].b, rotations[i].T());
-    std::memcpy(rotations[i].out, &q, sizeof(q));
-  }
-  for (int i = 0; i < vectorCount; ++i) {
-    const glm::vec4 v =
-        BlendKeys(TrackTarget::kTranslation, *vectors[i].a, *vectors[i].b, vectors[i].T());
-    std::memcpy(vectors[i].out, &v, 3 * sizeof(float));
-  }
+  SampleLanes(time, pose, boneCount);
+  for (uint32_t i : laneless_) SampleOne(i, time, pose, boneCount);
 }
 
 }  // namespace engine

@@ -12,20 +12,23 @@
 // forward, off the path of the samples that need it), kept per track until it moves again. The
 // keys decoded ahead are rotations mostly, and those are decoded four at a time.
 //
-// Linear blends are queued as they are met and done four at a time with SSE2 (see SetSimd), one
-// queue for rotations and one for translations and scales; everything else is evaluated as it is
-// met.
+// With SIMD (see SetPath) the Linear tracks are sampled in lane groups (track_lanes.h): four
+// tracks of one kind per group, their current keys kept in structure-of-arrays form, blended four
+// lanes at a time with SSE2 or eight with AVX2; Step and CubicSpline tracks are evaluated one by
+// one. Every path gives the bits of the scalar one.
 //
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
 // O(1) per track; seeking, playing backwards or wrapping round a loop falls back to a binary
 // search, O(log keys). Per quantised track, in the slot its ranges' index names, the decoded keys
-// at its cursor. Bind() sizes both (it may allocate); Sample() never allocates.
+// at its cursor (the scalar path's). The lane groups of the bound tracks, rotations first, and
+// their blended values. Bind() sizes all of them (it may allocate); Sample() never allocates.
 // One TrackSampler belongs to one playing clip of one character.
 
 #include <cstdint>
 #include <vector>
 
+#include "engine/animation/track_lanes.h"
 #include "engine/content/animation_data.h"
 #include "engine/content/bone_transform.h"
 #include "engine/content/span.h"
@@ -42,12 +45,18 @@ class TrackSampler {
   void Bind(const AnimationData* clip);
   void Bind(const AnimationData* clip, Span<const uint32_t> tracks);
   const AnimationData* Clip() const { return clip_; }
-  // Sizes the cursor storage for clips of up to `tracks` tracks and `decodedSlots` decoded-key
-  // slots (DecodedSlots), so later Bind() calls do not allocate.
-  void Reserve(size_t tracks, size_t decodedSlots) {
-    cursors_.reserve(tracks);
-    decoded_.reserve(decodedSlots);
+  // Sizes the cursor storage for clips of up to `tracks` tracks, `decodedSlots` decoded-key slots
+  // (DecodedSlots) and `laneGroups` lane groups (LaneGroups), so later Bind() calls do not
+  // allocate.
+  void Reserve(size_t tracks, size_t decodedSlots, size_t laneGroups);
+  // The bytes Reserve(tracks, decodedSlots, laneGroups) takes beyond the sampler itself.
+  static size_t ReservedBytes(size_t tracks, size_t decodedSlots, size_t laneGroups) {
+    return tracks * 2 * sizeof(uint32_t) + decodedSlots * sizeof(DecodedKeys) +
+           laneGroups * (sizeof(TrackLaneGroup) + sizeof(TrackLaneValues));
   }
+  // How many lane groups a sampler bound to `tracks` of `clip` (every track when empty and
+  // `everyTrack`) keeps.
+  static size_t LaneGroups(const AnimationData& clip, Span<const uint32_t> tracks, bool everyTrack);
   // How many decoded-key slots a sampler bound to `clip` keeps: one per pair of the quantised
   // tracks' ranges (a Step or Linear track has one pair), so a clip of float tracks needs none.
   static size_t DecodedSlots(const AnimationData& clip) { return clip.keyRanges.size() / 2; }
@@ -57,12 +66,18 @@ class TrackSampler {
   // callers start from the bind pose. Tracks naming a bone >= boneCount are skipped.
   void Sample(float time, BoneTransform* pose, size_t boneCount);
 
-  // Linear tracks are blended four at a time in SSE2 registers where the CPU has them (every
-  // x86-64 CPU), with the same operations as BlendKeys, so the same bits. SetSimd(false) forces the
-  // scalar path, for tests and benchmarks.
-  static bool SimdAvailable();
-  void SetSimd(bool enabled) { simd_ = enabled && SimdAvailable(); }
-  bool Simd() const { return simd_; }
+  // The paths, fastest first where the CPU has it: AVX2 (eight lanes, chosen at run time), SSE2
+  // (four lanes, every x86-64 CPU), and the scalar one, for tests and benchmarks. All give the
+  // same bits. SetPath falls back to the best path the CPU has when it lacks the one asked for.
+  enum class Path : uint8_t { kScalar, kSse2, kAvx2 };
+  static Path BestPath();
+  static bool PathAvailable(Path path);
+  void SetPath(Path path) { path_ = PathAvailable(path) ? path : BestPath(); }
+  Path CurrentPath() const { return path_; }
+  // SetSimd(false) is SetPath(kScalar); SetSimd(true) the best path.
+  static bool SimdAvailable() { return PathAvailable(Path::kSse2); }
+  void SetSimd(bool enabled) { SetPath(enabled ? BestPath() : Path::kScalar); }
+  bool Simd() const { return path_ != Path::kScalar; }
 
  private:
   static constexpr uint32_t kNoKey = UINT32_MAX;
@@ -71,26 +86,27 @@ class TrackSampler {
     uint32_t key = kNoKey;
     glm::vec4 value[3];
   };
-  // Rotation keys waiting to be decoded four at a time (DecodeRotations4): only keys a sample
-  // does not read yet wait, and the queue is emptied before Sample() returns.
-  struct RotationQueue {
-    const uint16_t* words[4];
-    const glm::vec4* ranges[4];
-    glm::vec4* out[4];
-    int count = 0;
-    void Push(const uint16_t* w, const glm::vec4* r, glm::vec4* o);
-    void Flush();
-  };
   // Decodes keys `key` and key + 1 of the quantised `track` into d.value[0] and [1], after a seek
   // (Sample decodes key + 2, and shifts the keys along when playing forward).
   void DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
+  // The scalar path for track `i`: cursor, decode, blend or hold, written into the pose.
+  void SampleOne(size_t i, float time, BoneTransform* pose, size_t boneCount);
+  void Bind(const AnimationData* clip, Span<const uint32_t> tracks, bool everyTrack);
+  // Moves lane `lane` of `group` to the key at `time` and loads its keys.
+  void LoadLane(TrackLaneGroup& group, int lane, float time) const;
+  void SampleLanes(float time, BoneTransform* pose, size_t boneCount);
+
   const AnimationData* clip_ = nullptr;
   Span<const uint32_t> order_;  // the tracks to evaluate, unless everyTrack_
   bool everyTrack_ = true;
-  bool simd_ = SimdAvailable();
+  Path path_ = BestPath();
   std::vector<uint32_t> cursors_;
   std::vector<DecodedKeys> decoded_;
+  std::vector<TrackLaneGroup> lanes_;  // rotation groups, then translation and scale groups
+  size_t rotationGroups_ = 0;
+  std::vector<uint32_t> laneless_;        // the bound tracks no lane holds (Step, CubicSpline)
+  std::vector<TrackLaneValues> blended_;  // per group, what the last blend gave
 };
 
 // The key index k with times[k] <= time < times[k + 1], starting from `hint`; 0 before the first

@@ -26,6 +26,7 @@
 
 #include "engine/content/animation_data.h"
 #include "engine/content/animation_track.h"
+#include "engine/content/rotation_lanes.h"
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -33,21 +34,6 @@
 #endif
 
 namespace engine {
-
-// The coefficients of K in SlerpFraction, by powers of x and u; fitted (and the error figure
-// re-derived) by tools/fit_nlerp_correction.py.
-namespace slerp_fit {
-constexpr float kX1U0 = 0.6641753315925598f;
-constexpr float kX2U0 = 0.1465918868780136f;
-constexpr float kX2U1 = 0.6008825302124023f;
-constexpr float kX3U0 = 0.009318942204117775f;
-constexpr float kX3U1 = 0.017267419025301933f;
-constexpr float kX3U2 = 0.005275770556181669f;
-constexpr float kX4U0 = 0.03800806403160095f;
-constexpr float kX4U1 = 0.23434388637542725f;
-constexpr float kX4U2 = 0.7752275466918945f;
-constexpr float kX4U3 = 1.2044886350631714f;
-}  // namespace slerp_fit
 
 // The fraction at which the normalised lerp of two unit keys lies where slerp lies at t, for keys
 // whose dot product on the shorter arc is `dot` (>= 0): t + v (u - 1/4) K(x, u) with v = t - 1/2,
@@ -155,51 +141,11 @@ glm::vec4 SampleTrack(const AnimationData& clip, const AnimationTrack& track, fl
 
 #ifdef WALKER_TRACK_EVALUATOR_SSE2
 // Four quaternions, one register per component.
-struct QuatLanes {
-  __m128 x, y, z, w;
-};
+using QuatLanes = QuatLanesT<Sse2Ops>;
 
 // BlendRotation for four pairs of keys at the fractions in t, lane by lane.
-inline QuatLanes BlendRotationLanes(const QuatLanes& a, QuatLanes b, __m128 t) {
-  using namespace slerp_fit;
-  const __m128 zero = _mm_setzero_ps();
-  const __m128 sign = _mm_set1_ps(-0.0f);
-  __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(a.x, b.x), _mm_mul_ps(a.y, b.y)),
-                          _mm_add_ps(_mm_mul_ps(a.z, b.z), _mm_mul_ps(a.w, b.w)));
-  const __m128 flip = _mm_and_ps(_mm_cmplt_ps(dot, zero), sign);  // the shorter arc
-  b.x = _mm_xor_ps(b.x, flip);
-  b.y = _mm_xor_ps(b.y, flip);
-  b.z = _mm_xor_ps(b.z, flip);
-  b.w = _mm_xor_ps(b.w, flip);
-  dot = _mm_xor_ps(dot, flip);
-
-  // SlerpFraction, lane by lane.
-  const __m128 x = _mm_max_ps(_mm_sub_ps(_mm_set1_ps(1.0f), dot), zero);
-  const __m128 v = _mm_sub_ps(t, _mm_set1_ps(0.5f));
-  const __m128 u = _mm_mul_ps(v, v);
-  auto mad = [](__m128 c, __m128 m, __m128 r) { return _mm_add_ps(c, _mm_mul_ps(m, r)); };
-  const __m128 k4 = mad(_mm_set1_ps(kX4U0), u,
-                        mad(_mm_set1_ps(kX4U1), u, mad(_mm_set1_ps(kX4U2), u, _mm_set1_ps(kX4U3))));
-  const __m128 k3 = mad(_mm_set1_ps(kX3U0), u, mad(_mm_set1_ps(kX3U1), u, _mm_set1_ps(kX3U2)));
-  const __m128 k2 = mad(_mm_set1_ps(kX2U0), u, _mm_set1_ps(kX2U1));
-  const __m128 k = _mm_mul_ps(x, mad(_mm_set1_ps(kX1U0), x, mad(k2, x, mad(k3, x, k4))));
-  const __m128 s = _mm_add_ps(t, _mm_mul_ps(_mm_mul_ps(v, _mm_sub_ps(u, _mm_set1_ps(0.25f))), k));
-
-  // NormalizedLerpQuat, lane by lane.
-  QuatLanes q = {mad(a.x, _mm_sub_ps(b.x, a.x), s), mad(a.y, _mm_sub_ps(b.y, a.y), s),
-                 mad(a.z, _mm_sub_ps(b.z, a.z), s), mad(a.w, _mm_sub_ps(b.w, a.w), s)};
-  const __m128 length2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(q.x, q.x), _mm_mul_ps(q.y, q.y)),
-                                    _mm_add_ps(_mm_mul_ps(q.z, q.z), _mm_mul_ps(q.w, q.w)));
-  const __m128 inverse = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(length2));
-  const __m128 usable = _mm_cmpgt_ps(length2, zero);  // else the first key
-  auto pick = [&](__m128 c, __m128 first) {
-    return _mm_or_ps(_mm_and_ps(usable, _mm_mul_ps(c, inverse)), _mm_andnot_ps(usable, first));
-  };
-  q.x = pick(q.x, a.x);
-  q.y = pick(q.y, a.y);
-  q.z = pick(q.z, a.z);
-  q.w = pick(q.w, a.w);
-  return q;
+inline QuatLanes BlendRotationLanes(const QuatLanes& a, const QuatLanes& b, __m128 t) {
+  return BlendRotationLanesT<Sse2Ops>(a, b, t);
 }
 #endif
 

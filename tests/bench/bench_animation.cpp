@@ -194,10 +194,52 @@ void BM_RobotWalkingEveryKey(benchmark::State& state) {
 void BM_RobotWalkingWith4x4(benchmark::State& state) {
   RunRobot(state, engine::SamplerKind::kInterpolating, true, true);
 }
+// The sampler alone (the rest pose copied, the sampled tracks evaluated) on one path, forced:
+// 0 scalar, 1 SSE2 (four lanes), 2 AVX2 (eight lanes); reduced keys or every key.
+void BM_RobotWalkingSamplerPath(benchmark::State& state) {
+  using Path = engine::TrackSampler::Path;
+  const bool reduced = state.range(0) != 0;
+  const Path path = static_cast<Path>(state.range(1));
+  if (!Robot(reduced)) {
+    state.SkipWithError("robot.glb not found in the shared test assets");
+    return;
+  }
+  if (!engine::TrackSampler::PathAvailable(path)) {
+    state.SkipWithError("this CPU lacks the path");
+    return;
+  }
+  const engine::ModelData& data = *Robot(reduced);
+  const engine::PoseRig rig = engine::PoseRig::Build(data.skeleton);
+  engine::ClipState clip;
+  for (size_t c = 0; c < data.skeleton.Animations().size(); ++c) {
+    if (data.skeleton.Animations()[c].name == "Robot_Walking") clip.clip = int(c);
+  }
+  clip.duration = data.skeleton.Animations()[size_t(clip.clip)].duration;
+  clip.loop = true;
+  engine::TrackSampler sampler;
+  rig.Reserve(sampler);
+  rig.BindSampler(sampler, clip.clip);
+  sampler.SetPath(path);
+  std::vector<engine::BoneTransform> pose(rig.BoneCount());
+  for (auto _ : state) {
+    clip.Advance(1.0f / 60.0f);
+    engine::SampleClipPose(rig, clip, sampler, pose.data());
+    benchmark::DoNotOptimize(pose.data());
+    benchmark::ClobberMemory();
+  }
+  const double joints = static_cast<double>(rig.BoneCount());
+  state.counters["per_joint"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * joints,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 BENCHMARK(BM_RobotWalkingReference);
 BENCHMARK(BM_RobotWalkingDefault);
 BENCHMARK(BM_RobotWalkingEveryKey);
 BENCHMARK(BM_RobotWalkingWith4x4);
+BENCHMARK(BM_RobotWalkingSamplerPath)
+    ->ArgsProduct({{1, 0}, {0, 1, 2}})
+    ->ArgNames({"reduced", "path"});
 #endif
 
 BENCHMARK(BM_ReferenceSampler);

@@ -1,10 +1,12 @@
-// The sampler's SSE2 path (four linear blends at once) against its scalar path, forced in turn:
+// The sampler's lane paths (SSE2, four linear blends at once, and AVX2, eight) against its scalar
+// path, each forced in turn:
 // the same pose bits, on random rotation tracks that include opposite hemispheres, a blend through
 // zero-length quaternions, step and cubic tracks mixed in, and a track count that leaves a
 // remainder.
 
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -49,16 +51,23 @@ engine::AnimationData RandomClip(size_t bones, std::mt19937& random) {
   return clip;
 }
 
-TEST(TrackSamplerSimd, ForcedPathsGiveTheSameBits) {
-  if (!engine::TrackSampler::SimdAvailable()) GTEST_SKIP() << "no SSE2 on this target";
+using Path = engine::TrackSampler::Path;
+
+class TrackSamplerPaths : public testing::TestWithParam<Path> {};
+
+TEST_P(TrackSamplerPaths, ForcedPathsGiveTheSameBits) {
+  if (!engine::TrackSampler::PathAvailable(GetParam())) {
+    GTEST_SKIP() << "this CPU lacks the path";
+  }
   std::mt19937 random(5);
-  const size_t bones = 39;  // 28 linear rotations: seven groups of four and none left over
+  const size_t bones = 39;  // 28 linear rotations: seven groups of four, an odd count for AVX2
   const engine::AnimationData clip = RandomClip(bones, random);
   engine::TrackSampler simd, scalar;
   simd.Bind(&clip);
   scalar.Bind(&clip);
+  simd.SetPath(GetParam());
   scalar.SetSimd(false);
-  ASSERT_TRUE(simd.Simd());
+  ASSERT_EQ(simd.CurrentPath(), GetParam());
   ASSERT_FALSE(scalar.Simd());
   size_t differing = 0, samples = 0;
   for (int frame = 0; frame <= 150; ++frame) {
@@ -77,6 +86,15 @@ TEST(TrackSamplerSimd, ForcedPathsGiveTheSameBits) {
   }
   EXPECT_EQ(differing, 0u) << "of " << samples;
 
+  // Jumps forward past several keys, back, to the start and past the end: the cursors search.
+  for (float time : {0.0f, 1.3f, 0.2f, 1.9f, 2.5f, 0.4f, 0.45f, 1.0f, -0.5f, 0.6f}) {
+    std::vector<engine::BoneTransform> a(bones), b(bones);
+    simd.Sample(time, a.data(), bones);
+    scalar.Sample(time, b.data(), bones);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(engine::BoneTransform) * bones), 0)
+        << "at " << time;
+  }
+
   // The zero keys give their first key on both paths.
   std::vector<engine::BoneTransform> a(bones), b(bones);
   simd.Sample(0.25f, a.data(), bones);
@@ -92,6 +110,28 @@ TEST(TrackSamplerSimd, ForcedPathsGiveTheSameBits) {
     EXPECT_EQ(a[bone].translation, b[bone].translation);
     EXPECT_EQ(a[bone].scale, b[bone].scale);
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Lanes, TrackSamplerPaths, testing::Values(Path::kSse2, Path::kAvx2),
+                         [](const testing::TestParamInfo<Path>& info) {
+                           return info.param == Path::kSse2 ? std::string("Sse2")
+                                                            : std::string("Avx2");
+                         });
+
+TEST(TrackSamplerPaths, TheBestPathIsTheWidestTheCpuHas) {
+  // This project's x86-64 machines all have SSE2; AVX2 is asked of the CPU at run time.
+  const Path best = engine::TrackSampler::BestPath();
+  if (engine::TrackSampler::PathAvailable(Path::kAvx2)) {
+    EXPECT_EQ(best, Path::kAvx2);
+  } else if (engine::TrackSampler::PathAvailable(Path::kSse2)) {
+    EXPECT_EQ(best, Path::kSse2);
+  }
+  engine::TrackSampler sampler;
+  EXPECT_EQ(sampler.CurrentPath(), best);
+  sampler.SetPath(Path::kScalar);
+  EXPECT_FALSE(sampler.Simd());
+  sampler.SetSimd(true);
+  EXPECT_EQ(sampler.CurrentPath(), best);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Clip rest poses (clip_rest_pose.h): applying a clip's held tracks once and skipping them every
-// frame gives the bits of sampling every track, for every clip of the shared assets and the hero as
+// frame, on the sampler's scalar, SSE2 and AVX2 paths (as the CPU has them), gives the bits of
+// sampling every track on the scalar path, for every clip of the shared assets and the hero as
 // the runtime loads them (compiled with the default key reduction, written and read back), played
 // forward at 60 Hz across loop wraps and sought backwards; and the pass that keeps a parent's
 // model-space matrix in registers gives the bits of the products made one by one.
@@ -48,8 +49,13 @@ struct Counts {
   size_t tracks = 0, sampled = 0, samples = 0;
 };
 
-// Plays every clip of `model` with a sampler bound by the rig (the held tracks skipped) and one
-// bound to every track, and expects the same pose and palette bits at every sample.
+constexpr engine::TrackSampler::Path kLanePaths[] = {engine::TrackSampler::Path::kScalar,
+                                                     engine::TrackSampler::Path::kSse2,
+                                                     engine::TrackSampler::Path::kAvx2};
+
+// Plays every clip of `model` with a sampler bound by the rig (the held tracks skipped) on each
+// path the CPU has, and with one bound to every track on the scalar path, and expects the same
+// pose and palette bits at every sample.
 Counts ExpectRestPoseKeepsTheBits(const engine::ModelData& model, const std::string& label) {
   const engine::PoseRig rig = engine::PoseRig::Build(model.skeleton);
   const size_t bones = rig.BoneCount();
@@ -62,38 +68,43 @@ Counts ExpectRestPoseKeepsTheBits(const engine::ModelData& model, const std::str
     const engine::ClipRestPose& rest = rig.Rest(int(c));
     counts.tracks += clip.tracks.size();
     counts.sampled += rest.sampledTracks.size();
-    engine::TrackSampler fast, full;
-    rig.BindSampler(fast, int(c));
-    full.Bind(&clip);
-    engine::ClipState state;
-    state.clip = int(c);
-    state.duration = clip.duration;
-    state.loop = true;
-    const int frames = int(clip.duration * 60.0f * 2.2f) + 2;
-    for (int f = 0; f < frames; ++f) {
-      if (f == frames / 2) state.Seek(clip.duration * 0.3f);  // backwards: the cursors search
-      engine::SampleClipPose(rig, state, fast, skipping.data());
-      everyTrack.assign(rig.BindPose(), rig.BindPose() + bones);
-      full.Sample(state.time, everyTrack.data(), bones);
-      if (!SameBits(skipping, everyTrack)) {
-        ADD_FAILURE() << "poses differ: " << label << " " << clip.name << " t=" << state.time;
-        return counts;
-      }
+    for (engine::TrackSampler::Path path : kLanePaths) {
+      if (!engine::TrackSampler::PathAvailable(path)) continue;
+      engine::TrackSampler fast, full;
+      rig.BindSampler(fast, int(c));
+      fast.SetPath(path);
+      full.Bind(&clip);
+      full.SetPath(engine::TrackSampler::Path::kScalar);
+      engine::ClipState state;
+      state.clip = int(c);
+      state.duration = clip.duration;
+      state.loop = true;
+      const int frames = int(clip.duration * 60.0f * 2.2f) + 2;
+      for (int f = 0; f < frames; ++f) {
+        if (f == frames / 2) state.Seek(clip.duration * 0.3f);  // backwards: the cursors search
+        engine::SampleClipPose(rig, state, fast, skipping.data());
+        everyTrack.assign(rig.BindPose(), rig.BindPose() + bones);
+        full.Sample(state.time, everyTrack.data(), bones);
+        if (!SameBits(skipping, everyTrack)) {
+          ADD_FAILURE() << "poses differ: " << label << " " << clip.name << " t=" << state.time;
+          return counts;
+        }
 
-      engine::PoseToPalette(skipping.data(), nullptr, rig.Parents(), engine::AffineIdentity(),
-                            rig.InverseBind(), bones, absoluteA.data(), paletteA.data(), &rest);
-      PaletteOneByOne(rig, everyTrack, absoluteB, paletteB);
-      if (!SameBits(absoluteA, absoluteB)) {
-        ADD_FAILURE() << "model-space matrices differ: " << label << " " << clip.name
-                      << " t=" << state.time;
-        return counts;
+        engine::PoseToPalette(skipping.data(), nullptr, rig.Parents(), engine::AffineIdentity(),
+                              rig.InverseBind(), bones, absoluteA.data(), paletteA.data(), &rest);
+        PaletteOneByOne(rig, everyTrack, absoluteB, paletteB);
+        if (!SameBits(absoluteA, absoluteB)) {
+          ADD_FAILURE() << "model-space matrices differ: " << label << " " << clip.name
+                        << " t=" << state.time;
+          return counts;
+        }
+        if (!SameBits(paletteA, paletteB)) {
+          ADD_FAILURE() << "palettes differ: " << label << " " << clip.name << " t=" << state.time;
+          return counts;
+        }
+        ++counts.samples;
+        state.Advance(1.0f / 60.0f);
       }
-      if (!SameBits(paletteA, paletteB)) {
-        ADD_FAILURE() << "palettes differ: " << label << " " << clip.name << " t=" << state.time;
-        return counts;
-      }
-      ++counts.samples;
-      state.Advance(1.0f / 60.0f);
     }
   }
   std::printf("%s: %zu of %zu tracks sampled, %zu samples compared\n", label.c_str(),

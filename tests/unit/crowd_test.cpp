@@ -153,10 +153,12 @@ TEST(Crowd, RefusesMissingModelsAndUnknownClipsOrInstances) {
 
 TEST(Crowd, BytesPerInstanceCountsPaletteWorldAndCursors) {
   engine::Crowd crowd(rig::ArmModel());
-  // 3 bones of 3x4 palette, one world matrix, three tracks in the largest clip.
-  EXPECT_EQ(crowd.BytesPerInstance(), sizeof(engine::CrowdInstance) +
-                                          3 * sizeof(engine::AffineTransform) + sizeof(glm::mat4) +
-                                          sizeof(uint32_t) * 3);
+  // 3 bones of 3x4 palette, one world matrix, three tracks in the largest clip (a cursor each,
+  // and room to list them), and two lane groups (a rotation, and a translation with a scale).
+  EXPECT_EQ(crowd.BytesPerInstance(),
+            sizeof(engine::CrowdInstance) + 3 * sizeof(engine::AffineTransform) +
+                sizeof(glm::mat4) + sizeof(uint32_t) * 3 * 2 +
+                2 * (sizeof(engine::TrackLaneGroup) + sizeof(engine::TrackLaneValues)));
 }
 
 TEST(CrowdWorkers, EveryItemRunsExactlyOnce) {
