@@ -1,7 +1,12 @@
 // Cross-fades and masked layers on the arm rig: a fade starts as the old clip and ends as the new
-// one, a masked layer changes only the bones in its mask.
+// one, a masked layer changes only the bones in its mask; BlendPoses' four-bone SSE2 blend gives
+// the bits of BlendBone.
 
 #include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "engine/animation/animated_model.h"
 #include "engine/animation/pose_blend.h"
@@ -42,6 +47,41 @@ TEST(AnimationBlend, BlendBoneEndpointsAndHemisphere) {
   negated.rotation = -b.rotation;
   const engine::BoneTransform viaNegated = engine::BlendBone(a, negated, 0.5f);
   EXPECT_LT(rig::MaxDifference(viaNegated.ToMatrix(), out.ToMatrix()), 1e-5f);
+}
+
+TEST(AnimationBlend, BlendPosesGivesTheBitsOfBlendBoneFourAtATime) {
+  // 23 bones: five groups of four on the SSE2 path and three blended one by one. Rotations in
+  // both hemispheres, two zero ones (whose blend is zero for the weight 0.5), weights in and out
+  // of [0, 1] through the mask, and the output aliasing either input.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  const size_t count = 23;
+  std::vector<engine::BoneTransform> a(count), b(count);
+  std::vector<float> mask(count);
+  const float weights[] = {0.0f, 1.0f, -0.25f, 1.5f, 0.3f, 0.5f, 0.999f, 1e-7f};
+  for (size_t i = 0; i < count; ++i) {
+    for (engine::BoneTransform* pose : {&a[i], &b[i]}) {
+      pose->translation = glm::vec3(unit(random), unit(random), unit(random)) * 3.0f;
+      pose->rotation =
+          glm::normalize(glm::vec4(unit(random), unit(random), unit(random), unit(random)));
+      pose->scale = glm::vec3(1.0f + unit(random), 1.0f, 2.0f);
+    }
+    mask[i] = weights[i % 8] * 2.0f;
+  }
+  a[6].rotation = glm::vec4(0.0f);
+  b[6].rotation = glm::vec4(0.0f);
+  std::vector<engine::BoneTransform> expected(count), got(count);
+  for (size_t i = 0; i < count; ++i) expected[i] = engine::BlendBone(a[i], b[i], 0.5f * mask[i]);
+  engine::BlendPoses(a.data(), b.data(), mask.data(), 0.5f, count, got.data());
+  EXPECT_EQ(std::memcmp(got.data(), expected.data(), sizeof(engine::BoneTransform) * count), 0);
+  std::vector<engine::BoneTransform> intoA = a, intoB = b;
+  engine::BlendPoses(intoA.data(), b.data(), mask.data(), 0.5f, count, intoA.data());
+  engine::BlendPoses(a.data(), intoB.data(), mask.data(), 0.5f, count, intoB.data());
+  EXPECT_EQ(std::memcmp(intoA.data(), expected.data(), sizeof(engine::BoneTransform) * count), 0);
+  EXPECT_EQ(std::memcmp(intoB.data(), expected.data(), sizeof(engine::BoneTransform) * count), 0);
+  EXPECT_EQ(got[6].rotation, glm::vec4(0.0f));  // a zero blend keeps the first pose's
+  EXPECT_EQ(got[0].rotation, a[0].rotation);    // weight 0
+  EXPECT_EQ(got[1].rotation, b[1].rotation);    // weight 1
 }
 
 TEST(AnimationBlend, CrossFadeEndpointsEqualThePureClips) {
