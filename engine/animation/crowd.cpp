@@ -92,9 +92,7 @@ void Crowd::Update(float elapsedSeconds, CrowdWorkers* workers) {
 }
 
 size_t Crowd::BytesPerInstance() const {
-  return sizeof(CrowdInstance) +
-         TrackSampler::ReservedBytes(rig_.MaxTracks(), rig_.MaxDecodedSlots(),
-                                     rig_.MaxLaneGroups()) +
+  return sizeof(CrowdInstance) + rig_.SamplerCapacity().Bytes() +
          boneCount_ * sizeof(AffineTransform) + sizeof(glm::mat4);
 }
 

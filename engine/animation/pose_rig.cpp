@@ -25,11 +25,8 @@ PoseRig PoseRig::Build(const AnimatedModelData& skeleton) {
   rig.rests_.reserve(skeleton.Animations().size());
   for (const AnimationData& clip : skeleton.Animations()) {
     rig.rests_.push_back(ClipRestPose::Build(clip, skeleton.BonesBindPose().data(), count));
-    rig.maxLaneGroups_ =
-        std::max(rig.maxLaneGroups_,
-                 TrackSampler::LaneGroups(clip, rig.rests_.back().SampledTracks(), false));
-    rig.maxTracks_ = std::max(rig.maxTracks_, clip.tracks.size());
-    rig.maxDecodedSlots_ = std::max(rig.maxDecodedSlots_, TrackSampler::DecodedSlots(clip));
+    rig.samplerCapacity_ = rig.samplerCapacity_.Max(
+        TrackSampler::Capacity::For(clip, rig.rests_.back().SampledTracks(), false));
   }
   return rig;
 }

@@ -5,9 +5,9 @@
 // Layout: per bone, in the skeleton's depth-first order, its parent, its bind pose (TRS), its
 // inverse bind matrix in 3x4 form and one past the last bone of its subtree (a subtree is a range,
 // since bones are depth-first); per clip, its rest pose (clip_rest_pose.h: what of the clip holds
-// one value, applied once); plus the largest clip's track count, so that samplers reserve their
-// cursors once. The skeleton was validated when it was built (AnimatedModelData::Build), so making
-// a rig checks nothing, and neither do the jobs that read it per frame.
+// one value, applied once); plus what a sampler keeps for the largest clip, so that samplers
+// reserve it once. The skeleton was validated when it was built (AnimatedModelData::Build), so
+// making a rig checks nothing, and neither do the jobs that read it per frame.
 //
 // The pose pipeline, shared by AnimatedModel and each Crowd instance: SampleClipPose (below) gives
 // the clip's local pose, then PoseToPalette (pose.h) turns it into model-space matrices and the
@@ -43,24 +43,16 @@ class PoseRig {
   // Binds `sampler` to clip `clip` (none when out of range), evaluating only the tracks that the
   // clip's rest pose does not hold.
   void BindSampler(TrackSampler& sampler, int clip) const;
-  size_t MaxTracks() const { return maxTracks_; }
-  // The most decoded-key slots any clip's sampler needs (TrackSampler::DecodedSlots).
-  size_t MaxDecodedSlots() const { return maxDecodedSlots_; }
-  // The most lane groups a sampler bound by BindSampler keeps (TrackSampler::LaneGroups).
-  size_t MaxLaneGroups() const { return maxLaneGroups_; }
-  // Reserves what `sampler` needs for any clip BindSampler binds it to.
-  void Reserve(TrackSampler& sampler) const {
-    sampler.Reserve(maxTracks_, maxDecodedSlots_, maxLaneGroups_);
-  }
+  // What a sampler needs for any clip BindSampler binds it to; Reserve reserves it.
+  const TrackSampler::Capacity& SamplerCapacity() const { return samplerCapacity_; }
+  void Reserve(TrackSampler& sampler) const { sampler.Reserve(samplerCapacity_); }
 
  private:
   const AnimatedModelData* skeleton_ = nullptr;
   std::vector<AffineTransform> inverseBind_;
   std::vector<int> subtreeEnd_;
   std::vector<ClipRestPose> rests_;
-  size_t maxTracks_ = 0;
-  size_t maxDecodedSlots_ = 0;
-  size_t maxLaneGroups_ = 0;
+  TrackSampler::Capacity samplerCapacity_;
 };
 
 // The pose job: pose = the rig's bind pose with every channel that clip `state.clip` animates

@@ -93,24 +93,46 @@ static uint32_t MoveCursor(const float* times, uint32_t count, float time, uint3
   return key;
 }
 
-size_t TrackSampler::LaneGroups(const AnimationData& clip, Span<const uint32_t> tracks,
-                                bool everyTrack) {
+TrackSampler::Capacity TrackSampler::Capacity::For(const AnimationData& clip,
+                                                   Span<const uint32_t> tracks, bool everyTrack) {
   size_t rotations = 0, vectors = 0;
+  Capacity capacity;
+  capacity.tracks = clip.tracks.size();
+  capacity.decodedSlots = DecodedSlots(clip);
   ForBoundTracks(clip, tracks, everyTrack, [&](uint32_t i) {
     const AnimationTrack& track = clip.tracks[i];
-    if (!InLanes(track)) return;
+    if (!InLanes(track)) {
+      if (track.keyCount > 0) ++capacity.lanelessTracks;
+      return;
+    }
     ++(track.target == TrackTarget::kRotation ? rotations : vectors);
   });
   constexpr size_t kLanes = TrackLaneGroup::kLanes;
-  return (rotations + kLanes - 1) / kLanes + (vectors + kLanes - 1) / kLanes;
+  capacity.laneGroups = (rotations + kLanes - 1) / kLanes + (vectors + kLanes - 1) / kLanes;
+  return capacity;
 }
 
-void TrackSampler::Reserve(size_t tracks, size_t decodedSlots, size_t laneGroups) {
-  cursors_.reserve(tracks);
-  laneless_.reserve(tracks);
-  decoded_.reserve(decodedSlots);
-  lanes_.reserve(laneGroups);
-  blended_.reserve(laneGroups);
+TrackSampler::Capacity TrackSampler::Capacity::Max(const Capacity& other) const {
+  Capacity both;
+  both.tracks = std::max(tracks, other.tracks);
+  both.decodedSlots = std::max(decodedSlots, other.decodedSlots);
+  both.laneGroups = std::max(laneGroups, other.laneGroups);
+  both.lanelessTracks = std::max(lanelessTracks, other.lanelessTracks);
+  return both;
+}
+
+size_t TrackSampler::Capacity::Bytes() const {
+  return tracks * sizeof(uint32_t) + decodedSlots * sizeof(DecodedKeys) +
+         laneGroups * (sizeof(TrackLaneGroup) + sizeof(TrackLaneValues)) +
+         lanelessTracks * sizeof(uint32_t);
+}
+
+void TrackSampler::Reserve(const Capacity& capacity) {
+  cursors_.reserve(capacity.tracks);
+  decoded_.reserve(capacity.decodedSlots);
+  lanes_.reserve(capacity.laneGroups);
+  blended_.reserve(capacity.laneGroups);
+  laneless_.reserve(capacity.lanelessTracks);
 }
 
 void TrackSampler::Bind(const AnimationData* clip) {

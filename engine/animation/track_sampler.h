@@ -45,18 +45,23 @@ class TrackSampler {
   void Bind(const AnimationData* clip);
   void Bind(const AnimationData* clip, Span<const uint32_t> tracks);
   const AnimationData* Clip() const { return clip_; }
-  // Sizes the cursor storage for clips of up to `tracks` tracks, `decodedSlots` decoded-key slots
-  // (DecodedSlots) and `laneGroups` lane groups (LaneGroups), so later Bind() calls do not
-  // allocate.
-  void Reserve(size_t tracks, size_t decodedSlots, size_t laneGroups);
-  // The bytes Reserve(tracks, decodedSlots, laneGroups) takes beyond the sampler itself.
-  static size_t ReservedBytes(size_t tracks, size_t decodedSlots, size_t laneGroups) {
-    return tracks * 2 * sizeof(uint32_t) + decodedSlots * sizeof(DecodedKeys) +
-           laneGroups * (sizeof(TrackLaneGroup) + sizeof(TrackLaneValues));
-  }
-  // How many lane groups a sampler bound to `tracks` of `clip` (every track when empty and
-  // `everyTrack`) keeps.
-  static size_t LaneGroups(const AnimationData& clip, Span<const uint32_t> tracks, bool everyTrack);
+  // What a sampler keeps for the tracks it is bound to: a cursor per track of the clip, a
+  // decoded-key slot per quantised track (DecodedSlots), its lane groups, and the list of the
+  // tracks no lane holds.
+  struct Capacity {
+    size_t tracks = 0;
+    size_t decodedSlots = 0;
+    size_t laneGroups = 0;
+    size_t lanelessTracks = 0;
+    // For `tracks` of `clip`, or every track when `everyTrack`.
+    static Capacity For(const AnimationData& clip, Span<const uint32_t> tracks, bool everyTrack);
+    // Enough for both.
+    Capacity Max(const Capacity& other) const;
+    // The bytes it takes, beyond the sampler itself.
+    size_t Bytes() const;
+  };
+  // Sizes the storage so that binding to tracks within `capacity` does not allocate.
+  void Reserve(const Capacity& capacity);
   // How many decoded-key slots a sampler bound to `clip` keeps: one per pair of the quantised
   // tracks' ranges (a Step or Linear track has one pair), so a clip of float tracks needs none.
   static size_t DecodedSlots(const AnimationData& clip) { return clip.keyRanges.size() / 2; }

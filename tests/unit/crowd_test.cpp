@@ -153,12 +153,14 @@ TEST(Crowd, RefusesMissingModelsAndUnknownClipsOrInstances) {
 
 TEST(Crowd, BytesPerInstanceCountsPaletteWorldAndCursors) {
   engine::Crowd crowd(rig::ArmModel());
-  // 3 bones of 3x4 palette, one world matrix, three tracks in the largest clip (a cursor each,
-  // and room to list them), and two lane groups (a rotation, and a translation with a scale).
+  // 3 bones of 3x4 palette, one world matrix, three tracks in the largest clip (a cursor each),
+  // two lane groups (a rotation, and a translation with a scale) and the step clip's three tracks,
+  // which no lane holds, listed.
   EXPECT_EQ(crowd.BytesPerInstance(),
             sizeof(engine::CrowdInstance) + 3 * sizeof(engine::AffineTransform) +
-                sizeof(glm::mat4) + sizeof(uint32_t) * 3 * 2 +
-                2 * (sizeof(engine::TrackLaneGroup) + sizeof(engine::TrackLaneValues)));
+                sizeof(glm::mat4) + sizeof(uint32_t) * 3 +
+                2 * (sizeof(engine::TrackLaneGroup) + sizeof(engine::TrackLaneValues)) +
+                sizeof(uint32_t) * 3);
 }
 
 TEST(CrowdWorkers, EveryItemRunsExactlyOnce) {
