@@ -112,57 +112,6 @@ inline glm::vec4 DecodeRotation(const uint16_t* words, const glm::vec4* range) {
 #endif
 }
 
-// Four rotation values at once, from four tracks' words and values ranges, into `out`: the same
-// operations as DecodeRotation lane by lane (so the same bits), with each quaternion component in
-// a lane of its own. The fields come out of two 32-bit views of each key: its words 0-1 (kept
-// components 2 and 1, and 2 bits of 0) and 1-2 (kept component 0, the dropped index and sign).
-inline void DecodeRotations4(const uint16_t* const words[4], const glm::vec4* const ranges[4],
-                             glm::vec4* const out[4]) {
-#ifdef WALKER_KEY_QUANTISATION_SSE2
-  uint32_t low[4], high[4];
-  for (int i = 0; i < 4; ++i) {
-    low[i] = uint32_t(words[i][0]) | uint32_t(words[i][1]) << 16;
-    high[i] = uint32_t(words[i][1]) | uint32_t(words[i][2]) << 16;
-  }
-  const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(low));
-  const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(high));
-  const __m128i quantum = _mm_set1_epi32(int(kRotationQuantumMax));
-  const __m128 k0 = _mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(hi, 14), quantum));
-  const __m128 k1 = _mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(lo, 15), quantum));
-  const __m128 k2 = _mm_cvtepi32_ps(_mm_and_si128(lo, quantum));
-  const __m128i dropped = _mm_and_si128(_mm_srli_epi32(hi, 29), _mm_set1_epi32(3));
-  const __m128 sign = _mm_castsi128_ps(_mm_and_si128(hi, _mm_set1_epi32(INT32_MIN)));
-  __m128 is[4];  // lane i: component c is the dropped one
-  for (int c = 0; c < 4; ++c) is[c] = _mm_castsi128_ps(_mm_cmpeq_epi32(dropped, _mm_set1_epi32(c)));
-  const __m128 after1 = _mm_castsi128_ps(_mm_cmpgt_epi32(dropped, _mm_set1_epi32(1)));
-  // The quanta spread round the dropped component (0 there), as DecodeRotation spreads them.
-  const __m128 q[4] = {
-      _mm_andnot_ps(is[0], k0), _mm_or_ps(_mm_and_ps(is[0], k0), _mm_and_ps(after1, k1)),
-      _mm_or_ps(_mm_andnot_ps(after1, k1), _mm_and_ps(is[3], k2)), _mm_andnot_ps(is[3], k2)};
-  __m128 min[4], step[4];
-  for (int i = 0; i < 4; ++i) {
-    min[i] = _mm_loadu_ps(&ranges[i][0].x);
-    step[i] = _mm_loadu_ps(&ranges[i][1].x);
-  }
-  _MM_TRANSPOSE4_PS(min[0], min[1], min[2], min[3]);
-  _MM_TRANSPOSE4_PS(step[0], step[1], step[2], step[3]);
-  __m128 v[4], squares[4];
-  for (int c = 0; c < 4; ++c) {
-    v[c] = _mm_andnot_ps(is[c], _mm_add_ps(min[c], _mm_mul_ps(q[c], step[c])));
-    squares[c] = _mm_mul_ps(v[c], v[c]);
-  }
-  const __m128 sum =
-      _mm_add_ps(_mm_add_ps(squares[0], squares[1]), _mm_add_ps(squares[2], squares[3]));
-  const __m128 rest = _mm_max_ps(_mm_sub_ps(_mm_set1_ps(1.0f), sum), _mm_setzero_ps());
-  const __m128 rebuilt = _mm_xor_ps(_mm_sqrt_ps(rest), sign);
-  for (int c = 0; c < 4; ++c) v[c] = _mm_or_ps(v[c], _mm_and_ps(is[c], rebuilt));
-  _MM_TRANSPOSE4_PS(v[0], v[1], v[2], v[3]);
-  for (int i = 0; i < 4; ++i) _mm_storeu_ps(&out[i]->x, v[i]);
-#else
-  for (int i = 0; i < 4; ++i) *out[i] = DecodeRotation(words[i], ranges[i]);
-#endif
-}
-
 // One value of `components` plain words (a translation, scale or tangent); w = 0 unless 4.
 inline glm::vec4 DecodeWords(const uint16_t* words, const glm::vec4* range, size_t components) {
 #ifdef WALKER_KEY_QUANTISATION_SSE2

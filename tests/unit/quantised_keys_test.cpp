@@ -54,48 +54,30 @@ TEST(QuantisedKeys, RotationsDecodeWithinAQuantumOfTheirRange) {
   EXPECT_EQ(worst, q.valueError);  // the error it reports is the error it has
 }
 
-TEST(QuantisedKeys, BatchedAndSimdDecodesGiveTheBitsOfTheScalarOnes) {
-  // Any 48 bits are a rotation value (every dropped index and sign), in any range.
+TEST(QuantisedKeys, VectorWordsDecodeAsMinPlusQuantumTimesStep) {
   uint32_t state = 12345u;
   auto next = [&] { return state = state * 1664525u + 1013904223u; };
-  std::vector<uint16_t> words(4 * 3);
-  std::vector<glm::vec4> ranges(4 * 2);
   for (int round = 0; round < 2000; ++round) {
-    const uint16_t* w[4];
-    const glm::vec4* r[4];
-    glm::vec4 batch[4];
-    glm::vec4* out[4];
-    for (int i = 0; i < 4; ++i) {
-      for (int k = 0; k < 3; ++k) words[size_t(i * 3 + k)] = uint16_t(next() >> 16);
-      for (int c = 0; c < 4; ++c) {
-        ranges[size_t(i * 2)][c] = float(int(next() >> 20) - 2048) / 2048.0f;
-        ranges[size_t(i * 2 + 1)][c] = float(next() >> 24) / (256.0f * 32767.0f);
-      }
-      w[i] = &words[size_t(i * 3)];
-      r[i] = &ranges[size_t(i * 2)];
-      out[i] = &batch[i];
+    uint16_t words[3];
+    glm::vec4 range[2];
+    for (uint16_t& word : words) word = uint16_t(next() >> 16);
+    for (int c = 0; c < 4; ++c) {
+      range[0][c] = float(int(next() >> 20) - 2048) / 2048.0f;
+      range[1][c] = float(next() >> 24) / (256.0f * 32767.0f);
     }
-    engine::DecodeRotations4(w, r, out);
     // Translations and scales: min + q * step per component, w 0.
-    const glm::vec4 vector = engine::DecodeWords(w[0], r[0], 3);
-    const glm::vec4 expected(r[0][0].x + float(w[0][0]) * r[0][1].x,
-                             r[0][0].y + float(w[0][1]) * r[0][1].y,
-                             r[0][0].z + float(w[0][2]) * r[0][1].z, 0.0f);
+    const glm::vec4 vector = engine::DecodeWords(words, range, 3);
+    const glm::vec4 expected(range[0].x + float(words[0]) * range[1].x,
+                             range[0].y + float(words[1]) * range[1].y,
+                             range[0].z + float(words[2]) * range[1].z, 0.0f);
     ASSERT_EQ(std::memcmp(&vector, &expected, sizeof(vector)), 0) << "round " << round;
-    for (int i = 0; i < 4; ++i) {
-      const glm::vec4 one = engine::DecodeRotation(w[i], r[i]);
-      ASSERT_EQ(std::memcmp(&one, &batch[i], sizeof(one)), 0)
-          << "round " << round << " lane " << i << ": " << one.x << " " << one.y << " " << one.z
-          << " " << one.w << " against " << batch[i].x << " " << batch[i].y << " " << batch[i].z
-          << " " << batch[i].w;
-    }
   }
 }
 
-// Seven quantised rotation tracks (one batch of four decodes and a short one per move), sampled
+// Seven quantised rotation tracks (a full lane group and one of three), sampled on every path
 // forward at 60 Hz, backwards, and after seeks: every value is the blend of the two keys decoded
 // one at a time, to the bit.
-TEST(QuantisedKeys, SamplerDecodesItsBatchedKeysExactly) {
+TEST(QuantisedKeys, SamplerDecodesItsKeysExactly) {
   constexpr uint32_t kTracks = 7, kKeys = 40;
   engine::AnimationData clip;
   clip.duration = float(kKeys - 1) / 30.0f;
@@ -125,27 +107,33 @@ TEST(QuantisedKeys, SamplerDecodesItsBatchedKeysExactly) {
   for (int s = 0; s <= 90; ++s) times.push_back(s / 60.0f);
   for (int s = 90; s >= 0; s -= 5) times.push_back(s / 60.0f);
   for (float time : {1.0f, 0.2f, 0.7f, 0.71f, 0.72f, 5.0f, 0.0f}) times.push_back(time);
-  engine::TrackSampler sampler;
-  sampler.Bind(&clip);
-  for (float time : times) {
-    std::vector<engine::BoneTransform> pose(kTracks);
-    sampler.Sample(time, pose.data(), kTracks);
-    const uint32_t key = engine::FindKey(clip.keyTimes.data(), kKeys, time, 0);
-    for (const engine::AnimationTrack& track : clip.tracks) {
-      const uint16_t* words = clip.Words(track);
-      const glm::vec4* ranges = clip.Ranges(track);
-      const glm::vec4 a = engine::DecodeRotation(words + key * 3, ranges);
-      glm::vec4 expected = a;
-      if (key + 1 < kKeys && time > clip.keyTimes[key]) {
-        const glm::vec4 b = engine::DecodeRotation(words + (key + 1) * 3, ranges);
-        const float t = (time - clip.keyTimes[key]) / (clip.keyTimes[key + 1] - clip.keyTimes[key]);
-        expected = engine::BlendRotation(a, b, t);
+  using Path = engine::TrackSampler::Path;
+  for (Path path : {Path::kScalar, Path::kSse2, Path::kAvx2}) {
+    if (!engine::TrackSampler::PathAvailable(path)) continue;
+    engine::TrackSampler sampler;
+    sampler.Bind(&clip);
+    sampler.SetPath(path);
+    for (float time : times) {
+      std::vector<engine::BoneTransform> pose(kTracks);
+      sampler.Sample(time, pose.data(), kTracks);
+      const uint32_t key = engine::FindKey(clip.keyTimes.data(), kKeys, time, 0);
+      for (const engine::AnimationTrack& track : clip.tracks) {
+        const uint16_t* words = clip.Words(track);
+        const glm::vec4* ranges = clip.Ranges(track);
+        const glm::vec4 a = engine::DecodeRotation(words + key * 3, ranges);
+        glm::vec4 expected = a;
+        if (key + 1 < kKeys && time > clip.keyTimes[key]) {
+          const glm::vec4 b = engine::DecodeRotation(words + (key + 1) * 3, ranges);
+          const float t =
+              (time - clip.keyTimes[key]) / (clip.keyTimes[key + 1] - clip.keyTimes[key]);
+          expected = engine::BlendRotation(a, b, t);
+        }
+        const glm::vec4& got = pose[track.bone].rotation;
+        ASSERT_EQ(std::memcmp(&got, &expected, sizeof(got)), 0)
+            << "track " << track.bone << " at " << time << ": " << got.x << " " << got.y << " "
+            << got.z << " " << got.w << " against " << expected.x << " " << expected.y << " "
+            << expected.z << " " << expected.w << " on path " << int(path);
       }
-      const glm::vec4& got = pose[track.bone].rotation;
-      ASSERT_EQ(std::memcmp(&got, &expected, sizeof(got)), 0)
-          << "track " << track.bone << " at " << time << ": " << got.x << " " << got.y << " "
-          << got.z << " " << got.w << " against " << expected.x << " " << expected.y << " "
-          << expected.z << " " << expected.w;
     }
   }
 }
