@@ -50,6 +50,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# A multiply and an add stay two roundings, whatever -march a build adds: the sampler's SIMD paths
+# give the scalar path's bits only while the compiler fuses neither (docs/animation.md, Samplers).
+add_compile_options(-ffp-contract=off)
 
 include(GNUInstallDirs)
 include(cmake/EmbedShaders.cmake)

@@ -22,21 +22,23 @@ PoseRig PoseRig::Build(const AnimatedModelData& skeleton) {
     if (parent >= 0)
       rig.subtreeEnd_[parent] = std::max(rig.subtreeEnd_[parent], rig.subtreeEnd_[i]);
   }
-  rig.rests_.reserve(skeleton.Animations().size());
+  auto rests = std::make_shared<std::vector<ClipRestPose>>();
+  rests->reserve(skeleton.Animations().size());
   for (const AnimationData& clip : skeleton.Animations()) {
-    rig.rests_.push_back(ClipRestPose::Build(clip, skeleton.BonesBindPose().data(), count));
+    rests->push_back(ClipRestPose::Build(clip, skeleton.BonesBindPose().data(), count));
     rig.samplerCapacity_ = rig.samplerCapacity_.Max(
-        TrackSampler::Capacity::For(clip, rig.rests_.back().SampledTracks(), false));
+        TrackSampler::Capacity::For(clip, rests->back().SampledTracks(), false));
   }
+  rig.rests_ = std::move(rests);
   return rig;
 }
 
 void PoseRig::BindSampler(TrackSampler& sampler, int clip) const {
-  if (clip < 0 || size_t(clip) >= rests_.size()) {
+  if (!rests_ || clip < 0 || size_t(clip) >= rests_->size()) {
     sampler.Bind(nullptr);
     return;
   }
-  sampler.Bind(&skeleton_->Animations()[size_t(clip)], rests_[size_t(clip)].SampledTracks());
+  sampler.Bind(&skeleton_->Animations()[size_t(clip)], (*rests_)[size_t(clip)].SampledTracks());
 }
 
 void SampleClipPose(const PoseRig& rig, const ClipState& state, TrackSampler& sampler,

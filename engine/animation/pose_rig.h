@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/animation/affine_transform.h"
@@ -39,7 +40,7 @@ class PoseRig {
   const AffineTransform* InverseBind() const { return inverseBind_.data(); }
   const int* SubtreeEnds() const { return subtreeEnd_.data(); }
   // Clip `clip`'s rest pose; `clip` is one of the skeleton's clips.
-  const ClipRestPose& Rest(int clip) const { return rests_[size_t(clip)]; }
+  const ClipRestPose& Rest(int clip) const { return (*rests_)[size_t(clip)]; }
   // Binds `sampler` to clip `clip` (none when out of range), evaluating only the tracks that the
   // clip's rest pose does not hold.
   void BindSampler(TrackSampler& sampler, int clip) const;
@@ -51,7 +52,8 @@ class PoseRig {
   const AnimatedModelData* skeleton_ = nullptr;
   std::vector<AffineTransform> inverseBind_;
   std::vector<int> subtreeEnd_;
-  std::vector<ClipRestPose> rests_;
+  // Shared by copies of the rig, since samplers it binds keep pointers into them.
+  std::shared_ptr<const std::vector<ClipRestPose>> rests_;
   TrackSampler::Capacity samplerCapacity_;
 };
 

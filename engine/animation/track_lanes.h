@@ -1,6 +1,6 @@
 #pragma once
-// TrackLanes: a clip's linear tracks in structure-of-arrays form, four tracks of one kind
-// (rotations, or translations and scales) per lane group, for the sampler's SIMD path.
+// Track lanes (TrackLaneGroup): a clip's linear tracks in structure-of-arrays form, four tracks of
+// one kind (rotations, or translations and scales) per lane group, for the sampler's SIMD path.
 //
 // A group holds, per lane, the two keys the track blends between now and their times, each key
 // component in its own four-float row (x of lanes 0-3, then y, ...), so that a sample loads whole
@@ -19,13 +19,10 @@
 
 #include <cstdint>
 
-#include "engine/content/animation_track.h"
-
 namespace engine {
 
 struct alignas(32) TrackLaneGroup {
   static constexpr int kLanes = 4;
-  static constexpr uint32_t kNoKey = UINT32_MAX;
   float a[4][kLanes];
   float b[4][kLanes];
   float keyTime[kLanes];

@@ -27,17 +27,12 @@ void ForBoundTracks(const AnimationData& clip, Span<const uint32_t> tracks, bool
   for (size_t n = 0; n < count; ++n) visit(everyTrack ? uint32_t(n) : tracks[n]);
 }
 
-// Key `key` of a Linear track into column `lane` of rows (4 floats, or 3 for a vector).
+// Key `key` of a Linear track into column `lane` of the four rows.
 void LoadKey(const AnimationData& clip, const AnimationTrack& track, uint32_t key,
              float (*rows)[TrackLaneGroup::kLanes], int lane) {
-  glm::vec4 v;
-  if (track.Quantised()) {
-    const uint16_t* at = clip.Words(track) + size_t(key) * kValueWords;
-    v = track.target == TrackTarget::kRotation ? DecodeRotation(at, clip.Ranges(track))
-                                               : DecodeWords(at, clip.Ranges(track), 3);
-  } else {
-    v = clip.Values(track)[key];
-  }
+  const glm::vec4 v = track.Quantised()
+                          ? DecodeQuantisedValue(track, clip.Words(track), clip.Ranges(track), key)
+                          : clip.Values(track)[key];
   rows[0][lane] = v.x;
   rows[1][lane] = v.y;
   rows[2][lane] = v.z;
@@ -199,13 +194,10 @@ void TrackSampler::Bind(const AnimationData* clip, Span<const uint32_t> tracks, 
 
 void TrackSampler::DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d,
                                      uint32_t key) const {
-  const uint16_t* words = clip_->Words(track);
-  const glm::vec4* ranges = clip_->Ranges(track);
   const uint32_t last = track.keyCount - 1;
   for (uint32_t k = 0; k < 2; ++k) {
-    const uint16_t* at = words + size_t(std::min(key + k, last)) * kValueWords;
-    d.value[k] = track.target == TrackTarget::kRotation ? DecodeRotation(at, ranges)
-                                                        : DecodeWords(at, ranges, 3);
+    d.value[k] = DecodeQuantisedValue(track, clip_->Words(track), clip_->Ranges(track),
+                                      std::min(key + k, last));
   }
 }
 
@@ -229,7 +221,8 @@ void TrackSampler::LoadLane(TrackLaneGroup& group, int lane, float time) const {
   }
   group.key[lane] = key;
   group.keyTime[lane] = times[key];
-  group.validFrom[lane] = times[key];
+  // Before the first key the cursor stays at 0 too.
+  group.validFrom[lane] = key == 0 ? -kInfinity : times[key];
   if (key + 1 < count) {
     group.validTo[lane] = times[key + 1];
     group.interval[lane] = times[key + 1] - times[key];
@@ -318,11 +311,8 @@ void TrackSampler::SampleOne(size_t i, float time, BoneTransform* pose, size_t b
         DecodeCurrentKeys(track, decoded, key);
       }
       // The key after them, for the next move.
-      const uint16_t* next =
-          clip_->Words(track) + size_t(std::min(key + 2, count - 1)) * kValueWords;
-      const glm::vec4* ranges = clip_->Ranges(track);
-      decoded.value[2] = track.target == TrackTarget::kRotation ? DecodeRotation(next, ranges)
-                                                                : DecodeWords(next, ranges, 3);
+      decoded.value[2] = DecodeQuantisedValue(track, clip_->Words(track), clip_->Ranges(track),
+                                              std::min(key + 2, count - 1));
       decoded.key = key;
     }
     values = decoded.value;

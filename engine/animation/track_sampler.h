@@ -7,15 +7,15 @@
 // corrected normalised lerp on the shorter arc); Step holds the key it has passed; CubicSpline is
 // the glTF Hermite curve (tangents scaled by the key interval; rotations normalised afterwards).
 // Before the first key a track holds its first value, after the last key its last value.
-// Quantised tracks (key_quantisation.h) are decoded here: a Step or Linear track's two current keys
-// when its cursor moves, and the key after them ahead of time (so one decode per key playing
-// forward, off the path of the samples that need it), kept per track until it moves again. The
-// keys decoded ahead are rotations mostly, and those are decoded four at a time.
+// Quantised tracks (key_quantisation.h) are decoded here, when a track's cursor moves, so playing
+// forward each key is decoded once.
 //
 // With SIMD (see SetPath) the Linear tracks are sampled in lane groups (track_lanes.h): four
-// tracks of one kind per group, their current keys kept in structure-of-arrays form, blended four
-// lanes at a time with SSE2 or eight with AVX2; Step and CubicSpline tracks are evaluated one by
-// one. Every path gives the bits of the scalar one.
+// tracks of one kind per group, their current keys kept in structure-of-arrays form and loaded (or
+// decoded) into their lane when the cursor moves, blended four lanes at a time with SSE2 or eight
+// with AVX2; Step and CubicSpline tracks are evaluated one by one. On the scalar path every track
+// is evaluated one by one, a quantised Step or Linear track's two current keys and the one after
+// them decoded into a slot of its own. Every path gives the bits of the scalar one.
 //
 // Layout: one cursor per track of the bound clip (the index of the key at or before the last
 // sampled time). Playing forward moves a cursor a key or two at most, so a sample costs amortised
@@ -92,7 +92,7 @@ class TrackSampler {
     glm::vec4 value[3];
   };
   // Decodes keys `key` and key + 1 of the quantised `track` into d.value[0] and [1], after a seek
-  // (Sample decodes key + 2, and shifts the keys along when playing forward).
+  // (SampleOne decodes key + 2, and shifts the keys along when playing forward).
   void DecodeCurrentKeys(const AnimationTrack& track, DecodedKeys& d, uint32_t key) const;
 
   // The scalar path for track `i`: cursor, decode, blend or hold, written into the pose.

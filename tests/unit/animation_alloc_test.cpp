@@ -53,6 +53,13 @@ TEST(AnimationAllocation, UpdateAllocatesNothing) {
     for (int frame = 0; frame < 300; ++frame) {
       model.Update(Step(1.0 / 60.0));
       if (frame == 100) model.Seek(0.1f);  // a seek takes the binary-search path
+      // Clip changes as a game makes them inside its update: samplers rebind in place.
+      if (frame == 150) {
+        ASSERT_TRUE(model.CrossFade("wave", 0.2f));
+      }
+      if (frame == 220) {
+        ASSERT_TRUE(model.Play("step"));
+      }
     }
     EXPECT_EQ(counter.Count(), 0) << "sampler " << static_cast<int>(kind);
     EXPECT_GT(rig::MaxDifference(before, model.BoneAbsolute(2)), 1e-3f);  // it did animate

@@ -51,8 +51,8 @@ TEST(AnimationBlend, BlendBoneEndpointsAndHemisphere) {
 
 TEST(AnimationBlend, BlendPosesGivesTheBitsOfBlendBoneFourAtATime) {
   // 23 bones: five groups of four on the SSE2 path and three blended one by one. Rotations in
-  // both hemispheres, two zero ones (whose blend is zero for the weight 0.5), weights in and out
-  // of [0, 1] through the mask, and the output aliasing either input.
+  // both hemispheres, two zero ones (whose blend is zero, so the first pose's is kept), weights in
+  // and out of [0, 1] through the mask, and the output aliasing either input.
   std::mt19937 random(11);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   const size_t count = 23;

@@ -8,6 +8,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -170,9 +171,55 @@ TEST(ClipRestPose, TwoTracksOfOneChannelAreRefusedWhenTheModelIsBuilt) {
   }
 }
 
+// The arm rig with a clip that holds some tracks at one key: bone 0's rotation turns, its
+// translation and bone 2's are held, bone 1's scale is held at a value of its own.
+engine::ModelData ArmWithHeldTracks() {
+  engine::RawAnimatedModel raw = rig::ArmSkeleton();
+  engine::AnimationData clip;
+  clip.name = "held";
+  const glm::vec4 turned = rig::QuatXyzw(glm::angleAxis(0.7f, glm::vec3(0, 0, 1)));
+  engine::AddTrack(clip, 0, engine::TrackTarget::kTranslation, engine::Interpolation::kLinear,
+                   {0.0f}, {glm::vec4(0, 1, 0, 0)});
+  engine::AddTrack(clip, 0, engine::TrackTarget::kRotation, engine::Interpolation::kLinear,
+                   {0.0f, 0.5f, 1.0f}, {glm::vec4(0, 0, 0, 1), turned, glm::vec4(0, 0, 0, 1)});
+  engine::AddTrack(clip, 1, engine::TrackTarget::kScale, engine::Interpolation::kLinear, {0.0f},
+                   {glm::vec4(1, 2, 1, 0)});
+  engine::AddTrack(clip, 2, engine::TrackTarget::kTranslation, engine::Interpolation::kLinear,
+                   {0.25f}, {glm::vec4(1.5f, 0, 0, 0)});
+  clip.duration = 1.0f;
+  raw.animations.push_back(clip);
+  engine::ModelData model;
+  model.skeleton = engine::AnimatedModelData::Build(raw, "held");
+  return model;
+}
+
 TEST(ClipRestPose, HandMadeClipsKeepTheirBits) {
-  const Counts counts = ExpectRestPoseKeepsTheBits(*rig::ArmModel(), "arm");
-  EXPECT_GT(counts.samples, 100u);
+  EXPECT_GT(ExpectRestPoseKeepsTheBits(*rig::ArmModel(), "arm").samples, 100u);
+  const Counts held = ExpectRestPoseKeepsTheBits(ArmWithHeldTracks(), "arm, held tracks");
+  EXPECT_EQ(held.sampled, 1u);
+  EXPECT_EQ(held.tracks, 4u);
+}
+
+TEST(ClipRestPose, ACopiedSamplerOutlivesTheRigItWasBoundBy) {
+  // A sampler keeps a pointer to its rig's list of tracks to sample; copies of a rig (a copied
+  // Crowd copies its rig and its instances' samplers) share the lists, so the copy keeps working
+  // after the original is gone (the sanitizer build would report a read of freed memory).
+  const engine::ModelData model = ArmWithHeldTracks();
+  auto original = std::make_unique<engine::PoseRig>(engine::PoseRig::Build(model.skeleton));
+  engine::TrackSampler bound;
+  original->BindSampler(bound, 0);
+  bound.SetPath(engine::TrackSampler::Path::kScalar);  // the path that reads the list each sample
+  const engine::PoseRig copy = *original;
+  engine::TrackSampler copied = bound;
+  original.reset();
+  engine::ClipState state;
+  state.clip = 0;
+  state.duration = 1.0f;
+  state.time = 0.5f;
+  std::vector<engine::BoneTransform> pose(copy.BoneCount());
+  engine::SampleClipPose(copy, state, copied, pose.data());
+  EXPECT_EQ(pose[0].rotation, rig::QuatXyzw(glm::angleAxis(0.7f, glm::vec3(0, 0, 1))));
+  EXPECT_EQ(pose[1].scale, glm::vec3(1, 2, 1));
 }
 
 #ifdef WALKER_TEST_HAS_PIPELINE
