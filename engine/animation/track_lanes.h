@@ -4,7 +4,7 @@
 //
 // A group holds, per lane, the two keys the track blends between now and their times, each key
 // component in its own four-float row (x of lanes 0-3, then y, ...), so that a sample loads whole
-// registers: the blend fraction, the slerp-matched rotation blend (BlendRotationLanes) or the lerp,
+// registers: the blend fraction, the slerp-matched rotation blend (rotation_lanes.h) or the lerp,
 // and the choice of the held key run on all four lanes at once, and only the results are
 // transposed back into the pose. The keys are loaded (and a quantised track's decoded) when the
 // sampled time leaves a lane's interval, so playing forward each key is loaded once; a group

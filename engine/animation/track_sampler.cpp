@@ -1,7 +1,6 @@
 #include "engine/animation/track_sampler.h"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 
 #include "engine/content/key_quantisation.h"
@@ -52,7 +51,7 @@ bool TrackSampler::PathAvailable(Path path) {
     case Path::kScalar:
       return true;
     case Path::kSse2:
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
+#ifdef WALKER_ROTATION_LANES_SSE2
       return true;
 #else
       return false;
@@ -233,7 +232,7 @@ void TrackSampler::LoadLane(TrackLaneGroup& group, int lane, float time) const {
 }
 
 void TrackSampler::SampleLanes(float time, BoneTransform* pose, size_t boneCount) {
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
+#ifdef WALKER_ROTATION_LANES_SSE2
   // Lanes whose time left their interval move their cursors and load their keys; a group whose
   // lanes all stay costs one comparison.
   const __m128 now = _mm_set1_ps(time);

@@ -80,7 +80,6 @@ class TrackSampler {
   void SetPath(Path path) { path_ = PathAvailable(path) ? path : BestPath(); }
   Path CurrentPath() const { return path_; }
   // SetSimd(false) is SetPath(kScalar); SetSimd(true) the best path.
-  static bool SimdAvailable() { return PathAvailable(Path::kSse2); }
   void SetSimd(bool enabled) { SetPath(enabled ? BestPath() : Path::kScalar); }
   bool Simd() const { return path_ != Path::kScalar; }
 

@@ -14,8 +14,7 @@
 // Step holds the key passed. CubicSpline is glTF's Hermite form with the tangents scaled by the
 // key interval; rotations are normalised afterwards.
 //
-// BlendRotationLanes is BlendRotation for four pairs of keys in SSE2 registers, one register per
-// quaternion component, with the same operations in the same order, so the same bits.
+// The same rotation rule for whole SIMD registers of keys is rotation_lanes.h's.
 //
 // Layout: no state; key values are vec4 (translation and scale in xyz, rotations x, y, z, w).
 
@@ -27,11 +26,6 @@
 #include "engine/content/animation_data.h"
 #include "engine/content/animation_track.h"
 #include "engine/content/rotation_lanes.h"
-
-#if defined(__SSE2__) || defined(_M_X64)
-#include <emmintrin.h>
-#define WALKER_TRACK_EVALUATOR_SSE2 1
-#endif
 
 namespace engine {
 
@@ -138,15 +132,5 @@ glm::vec4 SampleSegment(const AnimationData& clip, const AnimationTrack& track, 
 // of `clip`'s tracks with its runs in range. For offline and load-time code; the runtime keeps
 // cursors instead of searching (TrackSampler).
 glm::vec4 SampleTrack(const AnimationData& clip, const AnimationTrack& track, float time);
-
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
-// Four quaternions, one register per component.
-using QuatLanes = QuatLanesT<Sse2Ops>;
-
-// BlendRotation for four pairs of keys at the fractions in t, lane by lane.
-inline QuatLanes BlendRotationLanes(const QuatLanes& a, const QuatLanes& b, __m128 t) {
-  return BlendRotationLanesT<Sse2Ops>(a, b, t);
-}
-#endif
 
 }  // namespace engine

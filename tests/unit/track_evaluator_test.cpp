@@ -13,6 +13,7 @@
 
 #include "engine/animation/track_sampler.h"
 #include "engine/content/keyframe_list.h"
+#include "engine/content/rotation_lanes.h"
 #include "engine/content/track_channel.h"
 #include "engine/content/track_evaluator.h"
 
@@ -69,16 +70,18 @@ KeyPair RandomKeys(std::mt19937& random, double degrees, bool flip) {
   return {glm::vec4(a), glm::vec4(b)};
 }
 
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
-// BlendRotationLanes on four pairs at four fractions, transposed in and out.
+#ifdef WALKER_ROTATION_LANES_SSE2
+// The SSE2 rotation lanes (rotation_lanes.h) on four pairs at four fractions, transposed in and
+// out.
 void BlendFour(const KeyPair* keys, const float* t, glm::vec4* out) {
-  engine::QuatLanes a = {_mm_loadu_ps(&keys[0].a.x), _mm_loadu_ps(&keys[1].a.x),
-                         _mm_loadu_ps(&keys[2].a.x), _mm_loadu_ps(&keys[3].a.x)};
-  engine::QuatLanes b = {_mm_loadu_ps(&keys[0].b.x), _mm_loadu_ps(&keys[1].b.x),
-                         _mm_loadu_ps(&keys[2].b.x), _mm_loadu_ps(&keys[3].b.x)};
+  engine::QuatLanesT<engine::Sse2Ops> a = {_mm_loadu_ps(&keys[0].a.x), _mm_loadu_ps(&keys[1].a.x),
+                                           _mm_loadu_ps(&keys[2].a.x), _mm_loadu_ps(&keys[3].a.x)};
+  engine::QuatLanesT<engine::Sse2Ops> b = {_mm_loadu_ps(&keys[0].b.x), _mm_loadu_ps(&keys[1].b.x),
+                                           _mm_loadu_ps(&keys[2].b.x), _mm_loadu_ps(&keys[3].b.x)};
   _MM_TRANSPOSE4_PS(a.x, a.y, a.z, a.w);
   _MM_TRANSPOSE4_PS(b.x, b.y, b.z, b.w);
-  engine::QuatLanes q = engine::BlendRotationLanes(a, b, _mm_loadu_ps(t));
+  engine::QuatLanesT<engine::Sse2Ops> q =
+      engine::BlendRotationLanesT<engine::Sse2Ops>(a, b, _mm_loadu_ps(t));
   _MM_TRANSPOSE4_PS(q.x, q.y, q.z, q.w);
   _mm_storeu_ps(&out[0].x, q.x);
   _mm_storeu_ps(&out[1].x, q.y);
@@ -116,7 +119,7 @@ TEST(TrackEvaluator, LinearRotationFollowsSlerpUpTo170Degrees) {
                                 Slerp(glm::dvec4(keys[i].a), glm::dvec4(keys[i].b), t[i])));
           }
         }
-#ifdef WALKER_TRACK_EVALUATOR_SSE2
+#ifdef WALKER_ROTATION_LANES_SSE2
         glm::vec4 lanes[4];
         BlendFour(keys, t, lanes);
         for (int i = 0; i < 4; ++i)
