@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <libdeflate.h>
+#include <zlib.h>
 
 namespace engine {
 
@@ -50,10 +51,12 @@ struct DecompressorDeleter {
   void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
 };
 
-// What the chunk walk found: the channels per pixel and the image data's zlib stream (pointing into
+// What the chunk walk found: the header's fields and the image data's zlib stream (pointing into
 // the file when there is one IDAT chunk, as is usual, else into `joined`).
 struct PngLayout {
-  size_t channels = 0;
+  uint8_t depth = 0, colour = 0, interlace = 0;
+  size_t samples = 0;     // per pixel: 1 grey or palette index, 2 grey and alpha, 3 RGB, 4 RGBA
+  bool fastKind = false;  // 8-bit RGB or RGBA, not interlaced, no critical chunk beyond the usual
   const uint8_t* stream = nullptr;
   size_t streamSize = 0;
   std::vector<uint8_t> joined;
@@ -64,8 +67,50 @@ PngFastPathResult Damaged(std::string& problem, const std::string& what) {
   return PngFastPathResult::kDamaged;
 }
 
-// Walks the chunks from IHDR to IEND, checking the header against the expected size and keeping
-// the image data.
+size_t SamplesOfColourType(uint8_t colour) {
+  switch (colour) {
+    case 0:
+      return 1;
+    case 2:
+      return 3;
+    case 3:
+      return 1;
+    case 4:
+      return 2;
+    case 6:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+// Reads IHDR's fields, refusing those stb_image refuses as well.
+PngFastPathResult ReadHeader(const uint8_t* data, uint32_t width, uint32_t height,
+                             PngLayout& layout, std::string& problem) {
+  if (LoadBigEndian32(data) != width || LoadBigEndian32(data + 4) != height)
+    return Damaged(problem, "the IHDR size is not the texture's");
+  layout.depth = data[8];
+  layout.colour = data[9];
+  layout.interlace = data[12];
+  if (data[10] != 0 || data[11] != 0) return Damaged(problem, "unknown compression or filter");
+  layout.samples = SamplesOfColourType(layout.colour);
+  if (layout.samples == 0)
+    return Damaged(problem, "unknown colour type " + std::to_string(layout.colour));
+  const uint8_t depth = layout.depth;
+  if ((depth != 1 && depth != 2 && depth != 4 && depth != 8 && depth != 16) ||
+      (layout.colour == 3 && depth == 16)) {
+    return Damaged(problem, "bit depth " + std::to_string(depth) + " with colour type " +
+                                std::to_string(layout.colour));
+  }
+  if (layout.interlace > 1)
+    return Damaged(problem, "unknown interlace method " + std::to_string(layout.interlace));
+  layout.fastKind =
+      depth == 8 && (layout.colour == 2 || layout.colour == 6) && layout.interlace == 0;
+  return PngFastPathResult::kDecoded;
+}
+
+// Walks every chunk from IHDR to IEND, checking that each lies inside the file and the header
+// against the expected size, and keeps the image data.
 PngFastPathResult ReadChunks(const uint8_t* bytes, size_t size, uint32_t width, uint32_t height,
                              PngLayout& layout, std::string& problem) {
   size_t idatChunks = 0;
@@ -77,18 +122,13 @@ PngFastPathResult ReadChunks(const uint8_t* bytes, size_t size, uint32_t width, 
     const uint8_t* type = bytes + at + 4;
     const uint8_t* data = bytes + at + 8;
     if (!sawHeader) {
+      if (std::memcmp(type, "CgBI", 4) == 0)
+        return Damaged(problem, "an Apple CgBI file, not a standard PNG");
       if (std::memcmp(type, "IHDR", 4) != 0 || length != 13)
         return Damaged(problem, "no IHDR chunk first");
       sawHeader = true;
-      if (LoadBigEndian32(data) != width || LoadBigEndian32(data + 4) != height)
-        return Damaged(problem, "the IHDR size is not the texture's");
-      const uint8_t depth = data[8], colour = data[9];
-      const uint8_t compression = data[10], filterMethod = data[11], interlace = data[12];
-      if (compression != 0 || filterMethod != 0)
-        return Damaged(problem, "unknown compression or filter");
-      if (depth != 8 || (colour != 2 && colour != 6) || interlace != 0)
-        return PngFastPathResult::kNotHandled;
-      layout.channels = colour == 2 ? 3 : 4;
+      const PngFastPathResult header = ReadHeader(data, width, height, layout, problem);
+      if (header != PngFastPathResult::kDecoded) return header;
     } else if (std::memcmp(type, "IDAT", 4) == 0) {
       if (++idatChunks == 1) {
         layout.stream = data;
@@ -102,7 +142,7 @@ PngFastPathResult ReadChunks(const uint8_t* bytes, size_t size, uint32_t width, 
     } else if ((type[0] & 0x20) == 0 && std::memcmp(type, "PLTE", 4) != 0) {
       // A critical chunk that this path does not know (a PLTE beside RGB or RGBA is only a
       // suggestion): leave the file to the general decoder.
-      return PngFastPathResult::kNotHandled;
+      layout.fastKind = false;
     }
     at += 12 + size_t(length);
   }
@@ -112,6 +152,47 @@ PngFastPathResult ReadChunks(const uint8_t* bytes, size_t size, uint32_t width, 
     layout.streamSize = layout.joined.size();
   }
   return PngFastPathResult::kDecoded;
+}
+
+// Bytes of `rows` rows of `pixels` pixels each, every row led by its filter byte.
+uint64_t FilteredRowsBytes(uint64_t pixels, uint64_t rows, uint64_t bitsPerPixel) {
+  if (pixels == 0 || rows == 0) return 0;
+  return rows * (1 + (pixels * bitsPerPixel + 7) / 8);
+}
+
+// What the image data inflates to: the filtered rows of the image, or of Adam7's seven passes,
+// each of which takes every (xStep, yStep)th pixel from (x0, y0).
+uint64_t InflatedImageBytes(uint32_t width, uint32_t height, const PngLayout& layout) {
+  const uint64_t bitsPerPixel = uint64_t(layout.samples) * layout.depth;
+  if (layout.interlace == 0) return FilteredRowsBytes(width, height, bitsPerPixel);
+  static const uint32_t kPasses[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                                         {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+  uint64_t bytes = 0;
+  for (const auto& pass : kPasses) {
+    const uint64_t columns = width > pass[0] ? (width - pass[0] + pass[2] - 1) / pass[2] : 0;
+    const uint64_t rows = height > pass[1] ? (height - pass[1] + pass[3] - 1) / pass[3] : 0;
+    bytes += FilteredRowsBytes(columns, rows, bitsPerPixel);
+  }
+  return bytes;
+}
+
+// Whether the zlib stream inflates to no more than `limit` bytes, counted through a small window
+// (a stream that breaks off counts what it gave until then).
+bool InflatesWithin(const uint8_t* stream, size_t size, uint64_t limit) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return false;
+  std::vector<uint8_t> window(size_t(1) << 16);
+  z.next_in = const_cast<Bytef*>(stream);
+  z.avail_in = uInt(size);  // the caller keeps files under 2 GiB
+  int status = Z_OK;
+  while (status == Z_OK && z.total_out <= limit) {
+    z.next_out = window.data();
+    z.avail_out = uInt(window.size());
+    status = inflate(&z, Z_NO_FLUSH);
+  }
+  const bool within = z.total_out <= limit;
+  inflateEnd(&z);
+  return within;
 }
 
 }  // namespace
@@ -124,13 +205,21 @@ PngFastPathResult DecodePngFastPath(const uint8_t* bytes, size_t size, uint32_t 
   const PngFastPathResult chunks = ReadChunks(bytes, size, width, height, layout, problem);
   if (chunks != PngFastPathResult::kDecoded) return chunks;
 
-  // One zlib stream of exactly `height` filtered rows. Deflate expands at most about 1032 times, so
-  // a stream too short for the rows is refused before their memory is taken.
-  const size_t channels = layout.channels;
-  const size_t rowBytes = size_t(width) * channels;
-  const size_t rowsSize = size_t(height) * (rowBytes + 1);
+  // Deflate expands at most about 1032 times, so a stream too short for the rows is refused before
+  // their memory is taken.
+  const uint64_t rowsSize = InflatedImageBytes(width, height, layout);
   if (rowsSize / 1032 > layout.streamSize + 64)
     return Damaged(problem, "too little image data for its size");
+  // stb_image reads the rows and ignores what follows them in the stream, but grows its buffer to
+  // hold it all: twice the rows' bytes is as far as it is let go.
+  auto leaveToStbImage = [&]() {
+    if (!InflatesWithin(layout.stream, layout.streamSize, 2 * rowsSize))
+      return Damaged(problem, "its image data inflates to more than twice the " +
+                                  std::to_string(rowsSize) + " bytes of its rows");
+    return PngFastPathResult::kNotHandled;
+  };
+  if (!layout.fastKind) return leaveToStbImage();
+
   std::vector<uint8_t> rows(rowsSize);
   std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> decompressor(
       libdeflate_alloc_decompressor());
@@ -138,11 +227,20 @@ PngFastPathResult DecodePngFastPath(const uint8_t* bytes, size_t size, uint32_t 
     problem = "no memory to decode a PNG";
     return PngFastPathResult::kDamaged;
   }
-  if (libdeflate_zlib_decompress(decompressor.get(), layout.stream, layout.streamSize, rows.data(),
-                                 rows.size(), nullptr) != LIBDEFLATE_SUCCESS)
-    return Damaged(problem,
-                   "its image data does not inflate to " + std::to_string(height) + " rows");
+  switch (libdeflate_zlib_decompress(decompressor.get(), layout.stream, layout.streamSize,
+                                     rows.data(), rows.size(), nullptr)) {
+    case LIBDEFLATE_SUCCESS:
+      break;
+    case LIBDEFLATE_SHORT_OUTPUT:  // stb_image refuses these too ("not enough pixels")
+      return Damaged(problem,
+                     "its image data inflates to fewer than " + std::to_string(height) + " rows");
+    default:  // bytes after the rows, or a flaw such as a wrong Adler-32
+      problem = "PNG data that libdeflate does not inflate to " + std::to_string(height) + " rows";
+      return leaveToStbImage();
+  }
 
+  const size_t channels = layout.samples;
+  const size_t rowBytes = size_t(width) * channels;
   rgba.resize(size_t(width) * height * 4);
   const std::vector<uint8_t> zeros(rowBytes, 0);
   const uint8_t* above = zeros.data();

@@ -12,6 +12,50 @@ namespace engine {
 
 namespace cf = content_format;
 
+namespace {
+
+bool WithinTextureLimits(uint64_t width, uint64_t height) {
+  return width > 0 && height > 0 && width <= cf::kMaxTextureSize && height <= cf::kMaxTextureSize &&
+         width * height <= cf::kMaxTexturePixels;
+}
+
+std::string SizeInWords(int64_t width, int64_t height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// Decodes an image whose header says it is `width` x `height`, a size within the limits.
+std::string DecodeCheckedSize(const uint8_t* bytes, size_t size, uint32_t width, uint32_t height,
+                              std::vector<uint8_t>& rgba) {
+  const bool png = ImageEncodingOf(bytes, size) == cf::kPngEncoding;
+  if (png) {
+    std::string problem;
+    switch (DecodePngFastPath(bytes, size, width, height, rgba, problem)) {
+      case PngFastPathResult::kDecoded:
+        return std::string();
+      case PngFastPathResult::kDamaged:
+        rgba.clear();
+        return problem;
+      case PngFastPathResult::kNotHandled:
+        break;  // stb_image decides, as it did before the fast path: a wrong Adler-32 still loads
+    }
+  }
+  rgba.clear();
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
+  if (!pixels) {
+    const uint32_t encoding = ImageEncodingOf(bytes, size);
+    const char* kind = png ? "PNG" : encoding == cf::kJpegEncoding ? "JPEG" : "image";
+    return std::string(kind) + " data is damaged (stb_image: " + stbi_failure_reason() + ")";
+  }
+  if (uint32_t(w) == width && uint32_t(h) == height)
+    rgba.assign(pixels, pixels + size_t(width) * height * 4);
+  stbi_image_free(pixels);
+  if (rgba.empty()) return "image decoded to another size";
+  return std::string();
+}
+
+}  // namespace
+
 uint32_t ImageEncodingOf(const uint8_t* bytes, size_t size) {
   static const uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   if (size >= 8 && std::memcmp(bytes, kPng, 8) == 0) return cf::kPngEncoding;
@@ -25,36 +69,36 @@ std::string DecodeImageRgba(const uint8_t* bytes, size_t size, uint32_t width, u
   rgba.clear();
   if (size > size_t(INT_MAX)) return "image file is too large";
   if (ImageEncodingOf(bytes, size) == 0) return "image is neither a PNG nor a JPEG file";
-  if (width == 0 || height == 0 || width > cf::kMaxTextureSize || height > cf::kMaxTextureSize ||
-      uint64_t(width) * height > cf::kMaxTexturePixels) {
-    return "bad size " + std::to_string(width) + "x" + std::to_string(height);
-  }
+  if (!WithinTextureLimits(width, height)) return "bad size " + SizeInWords(width, height);
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels))
     return std::string("image header cannot be read: ") + stbi_failure_reason();
   if (uint32_t(w) != width || uint32_t(h) != height) {
-    return "image is " + std::to_string(w) + "x" + std::to_string(h) + ", the section says " +
-           std::to_string(width) + "x" + std::to_string(height);
+    return "image is " + SizeInWords(w, h) + ", the section says " + SizeInWords(width, height);
   }
-  // A PNG the fast path refuses goes to stb_image as well, which decides as it did before the fast
-  // path: a file that it can read (one with stray bytes after the image data, say) still loads.
-  std::string fastPathProblem;
-  if (ImageEncodingOf(bytes, size) == cf::kPngEncoding &&
-      DecodePngFastPath(bytes, size, width, height, rgba, fastPathProblem) ==
-          PngFastPathResult::kDecoded)
-    return std::string();
+  return DecodeCheckedSize(bytes, size, width, height, rgba);
+}
+
+std::string DecodeImageFile(const uint8_t* bytes, size_t size, uint32_t& width, uint32_t& height,
+                            std::vector<uint8_t>& rgba) {
   rgba.clear();
-  stbi_uc* pixels = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 4);
-  if (!pixels) {
-    const bool png = ImageEncodingOf(bytes, size) == cf::kPngEncoding;
-    return std::string(png ? "PNG" : "JPEG") +
-           " data is damaged (stb_image: " + stbi_failure_reason() + ")";
+  width = height = 0;
+  if (size == 0) return "image file is empty";
+  if (size > size_t(INT_MAX)) return "image file is too large";
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels))
+    return std::string("image header cannot be read: ") + stbi_failure_reason();
+  if (w <= 0 || h <= 0 || !WithinTextureLimits(uint64_t(w), uint64_t(h))) {
+    return "image is " + SizeInWords(w, h) + ", past the texture limits (" +
+           std::to_string(cf::kMaxTextureSize) + " a side, " +
+           std::to_string(cf::kMaxTexturePixels) + " pixels)";
   }
-  if (uint32_t(w) == width && uint32_t(h) == height)
-    rgba.assign(pixels, pixels + size_t(width) * height * 4);
-  stbi_image_free(pixels);
-  if (rgba.empty()) return "image decoded to another size";
-  return std::string();
+  const std::string problem = DecodeCheckedSize(bytes, size, uint32_t(w), uint32_t(h), rgba);
+  if (problem.empty()) {
+    width = uint32_t(w);
+    height = uint32_t(h);
+  }
+  return problem;
 }
 
 }  // namespace engine

@@ -15,13 +15,13 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <stb/stb_image.h>
 #include <assimp/Importer.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
 #include "engine/content/content_error.h"
 #include "engine/content/content_format.h"
+#include "engine/content/texture_codec.h"
 #include "tools/pipeline/influence_reduction.h"
 #include "tools/pipeline/nesting_guard.h"
 #include "tools/pipeline/raw_scene_codec.h"
@@ -494,28 +494,24 @@ class SceneBuilder {
     }
   }
 
-  bool StoreImage(RawImage& image, stbi_uc* pixels, int width, int height) {
-    if (!pixels) return false;
-    if (width > 0 && height > 0 && uint32_t(width) <= cf::kMaxTextureSize &&
-        uint32_t(height) <= cf::kMaxTextureSize) {
-      image.width = uint32_t(width);
-      image.height = uint32_t(height);
-      image.rgba.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
-    }
-    stbi_image_free(pixels);
-    return !image.rgba.empty();
+  // Decodes an image file's bytes; on failure `problem` says why.
+  static bool DecodeFile(const uint8_t* bytes, size_t size, RawImage& image, std::string* problem) {
+    *problem = engine::DecodeImageFile(bytes, size, image.width, image.height, image.rgba);
+    return problem->empty();
   }
 
-  bool DecodeEmbedded(const aiTexture& texture, RawImage& image) {
+  bool DecodeEmbedded(const aiTexture& texture, RawImage& image, std::string* problem) {
+    *problem = "it holds no data";
     if (!texture.pcData) return false;
-    int width = 0, height = 0, channels = 0;
     if (texture.mHeight == 0) {  // a compressed file (PNG, JPEG, ...) of mWidth bytes
-      if (texture.mWidth == 0 || texture.mWidth > unsigned(INT_MAX)) return false;
-      stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(texture.pcData),
-                                              int(texture.mWidth), &width, &height, &channels, 4);
-      return StoreImage(image, pixels, width, height);
+      return DecodeFile(reinterpret_cast<const uint8_t*>(texture.pcData), texture.mWidth, image,
+                        problem);
     }
-    if (texture.mWidth > cf::kMaxTextureSize || texture.mHeight > cf::kMaxTextureSize) return false;
+    if (texture.mWidth > cf::kMaxTextureSize || texture.mHeight > cf::kMaxTextureSize) {
+      *problem = "its " + std::to_string(texture.mWidth) + "x" + std::to_string(texture.mHeight) +
+                 " texels are past the texture limits";
+      return false;
+    }
     image.width = texture.mWidth;
     image.height = texture.mHeight;
     const size_t texels = size_t(texture.mWidth) * texture.mHeight;
@@ -546,14 +542,10 @@ class SceneBuilder {
       std::ifstream in(candidate, std::ios::binary);
       const std::string bytes((std::istreambuf_iterator<char>(in)),
                               std::istreambuf_iterator<char>());
-      int width = 0, height = 0, channels = 0;
-      if (!bytes.empty() && bytes.size() < size_t(INT_MAX)) {
-        // Decode first: the size arguments below must be read after stb has written them.
-        stbi_uc* pixels = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                                                int(bytes.size()), &width, &height, &channels, 4);
-        if (StoreImage(image, pixels, width, height)) return true;
-      }
-      *tried = "the file " + candidate.string() + " cannot be decoded";
+      std::string problem;
+      if (DecodeFile(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), image, &problem))
+        return true;
+      *tried = "the file " + candidate.string() + " cannot be decoded: " + problem;
       return false;
     }
     *tried = "no file was found at " + candidates.front().string();
@@ -568,8 +560,9 @@ class SceneBuilder {
     bool loaded = false;
     std::string where;
     if (const aiTexture* embedded = ai_.GetEmbeddedTexture(reference.c_str())) {
-      loaded = DecodeEmbedded(*embedded, image);
-      where = "the file's embedded image cannot be decoded";
+      std::string problem;
+      loaded = DecodeEmbedded(*embedded, image, &problem);
+      where = "the file's embedded image cannot be decoded: " + problem;
     } else if (!reference.empty() && reference[0] == '*') {
       where = "the file holds no such embedded image";
     } else {

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <map>
 
-#include <stb/stb_image.h>
 #include <tiny_gltf.h>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
@@ -39,23 +38,24 @@ using EncodedImages = std::map<int, std::vector<uint8_t>>;
 
 bool DecodeImage(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int,
                  int, const unsigned char* bytes, int size, void* encodedImages) {
-  int width = 0, height = 0, channels = 0;
-  stbi_uc* pixels = stbi_load_from_memory(bytes, size, &width, &height, &channels, 4);
-  if (!pixels) {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+  const std::string problem =
+      engine::DecodeImageFile(bytes, size_t(std::max(size, 0)), width, height, rgba);
+  if (!problem.empty()) {
     // Not fatal: the importer substitutes a checker texture and warns, so the asset still shows.
     if (warn) {
       *warn += "image " + std::to_string(index) + " ('" + image->name +
-               "') cannot be decoded: " + stbi_failure_reason() + "\n";
+               "') cannot be decoded: " + problem + "\n";
     }
     return true;
   }
-  image->width = width;
-  image->height = height;
+  image->width = int(width);
+  image->height = int(height);
   image->component = 4;
   image->bits = 8;
   image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-  image->image.assign(pixels, pixels + size_t(width) * size_t(height) * 4);
-  stbi_image_free(pixels);
+  image->image = std::move(rgba);
   if (engine::ImageEncodingOf(bytes, size_t(size)) != 0)
     (*static_cast<EncodedImages*>(encodedImages))[index].assign(bytes, bytes + size);
   return true;

@@ -4,9 +4,10 @@
 // Every accessor is decoded with its component type, normalisation, stride and sparse values, and
 // every index and byte range is checked against the document first, so a malformed file gives a
 // ContentError naming the file and the problem instead of undefined behaviour. Images are decoded
-// to RGBA8 with stb_image; an image that is missing or cannot be decoded becomes a magenta checker
-// and a warning naming it, so the asset still shows and the problem is obvious. Things the pipeline
-// ignores (morph targets, non-triangle primitives) are recorded as warnings in the result.
+// to RGBA8 by texture_codec.h (their size and data checked first); an image that is missing or
+// cannot be decoded becomes a magenta checker and a warning naming it, so the asset still shows and
+// the problem is obvious. Things the pipeline ignores (morph targets, non-triangle primitives) are
+// recorded as warnings in the result.
 
 #include <cstddef>
 #include <cstdint>
