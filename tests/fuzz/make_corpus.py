@@ -11,7 +11,7 @@ tests (truncations, bad magic, version, byte order, section count, checksum), th
 cases when the model has quantised tracks (unknown key encoding, a range that is not finite, a
 negative step, a rotation range outside [-1, 1], a bad smallest-three index; valid.gltf's clip is
 too short to be quantised, so none today), from the textured one, the texture section's cases
-(wrong size, unknown encoding, damaged PNG), and, from the dense one built with the mesh codecs,
+(wrong size, unknown encoding, damaged PNG, a PNG chunk past the end), and, from the dense one built with the mesh codecs,
 their decode paths (damaged codec headers, cut streams, a flipped byte).
 Usage: make_corpus.py SOURCE_DIR GLTF_OUT_DIR [MODEL_FILE MODEL_OUT_DIR [TEXTURED_MODEL_FILE
 [KEYED_MODEL_FILE [CODECS_MODEL_FILE]]]] where the model files are `contentc build` of
@@ -211,6 +211,7 @@ def texture_seeds(model_path, out):
     name_length = struct.unpack_from("<I", good, at + 4)[0]
     width_at = at + 8 + name_length         # width, height, encoding, byte count, image
     image_at = width_at + 16
+    image_bytes = struct.unpack_from("<I", good, width_at + 12)[0]
 
     def patched(offset, data):
         return reseal(good[:offset] + data + good[offset + len(data):])
@@ -223,6 +224,9 @@ def texture_seeds(model_path, out):
         "texture_jpeg_header.model": patched(width_at + 8, b"JPEG"),
         "texture_damaged_png.model": patched(image_at + 33, b"\xff\xff"),
         "texture_short_png.model": patched(width_at + 12, struct.pack("<I", 20)),
+        # The PNG's last chunk (IEND) claims 2 GiB: refused before stb_image grows a buffer to it.
+        "texture_chunk_past_end.model": patched(image_at + image_bytes - 12,
+                                                struct.pack(">I", 0x7FFFFF00)),
     }
     for name, data in seeds.items():
         with open(os.path.join(out, name), "wb") as f:
