@@ -65,7 +65,8 @@ void GameCrowd::Draw(const engine::GpuModel& model, const engine::Camera& camera
   for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     const size_t first = shadowPass ? culling_.ShadowFirst(lod) : culling_.ViewFirst(lod);
     const size_t count = shadowPass ? culling_.ShadowCount(lod) : culling_.ViewCount(lod);
-    if (count > 0) effect_->Draw(model, first, count, lod);
+    // The shadow map takes both faces of everything, as for the props.
+    if (count > 0) effect_->Draw(model, first, count, lod, !shadowPass);
   }
 }
 

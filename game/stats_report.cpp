@@ -54,7 +54,8 @@ std::string StatsJson(const StatsReport& report) {
       {"lod",
        {{"enabled", report.levelsOfDetail},
         {"crowd_main", report.crowdMainPerLod},
-        {"triangles", report.trianglesPerLod}}}};
+        {"triangles", report.trianglesPerLod},
+        {"back_face_culled_parts", report.backFaceCulledPartsPerLod}}}};
   nlohmann::json feet = nlohmann::json::array();
   for (const StatsReport::Foot& foot : report.feet) {
     feet.push_back({{"sole", {foot.sole.x, foot.sole.y, foot.sole.z}}, {"ground", foot.ground}});

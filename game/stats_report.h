@@ -11,7 +11,8 @@
 // GL_VERSION, "backend", "software": a CPU rasteriser, "msaa_samples": the frame's samples per
 // pixel}), "culling" ({"enabled", and what the last frame drew: "props_main", "props_shadow" out of
 // "props", "crowd_main", "crowd_shadow"}), "lod" ({"enabled", "crowd_main": members the main pass
-// drew at each level, "triangles": the model's triangles at each level}),
+// drew at each level, "triangles": the model's triangles at each level, "back_face_culled_parts":
+// its parts whose back faces the crowd's main pass culls at each level}),
 // "feet" ([{"sole": [x, y, z], "ground"}...]: each foot's sole point and the ground's height below
 // it at the last step, in metres), "ik" ({"enabled", "weight", "legs": the bones it drives}), and
 // with --crowd "crowd":
@@ -53,7 +54,7 @@ struct StatsReport {
   size_t crowdDrawnShadow = 0, crowdDrawnMain = 0, propsDrawnShadow = 0, propsDrawnMain = 0;
   size_t propCount = 0;
   bool levelsOfDetail = true;
-  std::vector<size_t> crowdMainPerLod, trianglesPerLod;
+  std::vector<size_t> crowdMainPerLod, trianglesPerLod, backFaceCulledPartsPerLod;
   struct Foot {
     glm::vec3 sole{0.0f};  // world space, metres
     float ground = 0.0f;   // the ground's height below it

@@ -325,7 +325,10 @@ void WalkerGame::WriteStatsFile() {
   report.levelsOfDetail = options_.levelsOfDetail;
   for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     report.crowdMainPerLod.push_back(crowd_.DrawnInView(lod));
-    if (scene_.Model()) report.trianglesPerLod.push_back(scene_.Model()->TrianglesAtLod(lod));
+    if (scene_.Model()) {
+      report.trianglesPerLod.push_back(scene_.Model()->TrianglesAtLod(lod));
+      report.backFaceCulledPartsPerLod.push_back(scene_.Model()->PartsCullingBackFacesAtLod(lod));
+    }
   }
   report.crowdDrawnShadow = crowd_.DrawnInShadow();
   report.crowdDrawnMain = crowd_.DrawnInView();

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "engine/graphics/closed_surface.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/skin_influences.h"
 
@@ -13,12 +14,15 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool l
   std::vector<std::array<IndexRange, kLodLevels>> lods;
   for (const MeshPart& part : model.parts) {
     std::array<IndexRange, kLodLevels> levels;
-    levels.fill({part.firstIndex, part.indexCount});
+    levels.fill({part.firstIndex, part.indexCount, false});
     if (levelsOfDetail && PartInRange(model, part)) {
       for (int level = 1; level < kLodLevels; ++level) {
         const std::vector<uint32_t> simplified = PartAtLod(model, part, level);
+        const bool cullsBackFaces =
+            kLodCullsClosedBackFaces[level] &&
+            IsClosedSurface(model, part.firstVertex, simplified.data(), simplified.size());
         levels[level] = {static_cast<uint32_t>(indices.size()),
-                         static_cast<uint32_t>(simplified.size())};
+                         static_cast<uint32_t>(simplified.size()), cullsBackFaces};
         indices.insert(indices.end(), simplified.begin(), simplified.end());
       }
     }
@@ -80,7 +84,7 @@ void GpuModel::Draw(AnimatedModelEffect& effect) const {
 }
 
 size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instances,
-                               int skinVariant, int lod) const {
+                               int skinVariant, int lod, bool cullClosedBackFaces) const {
   lod = lod < 0 ? 0 : (lod >= kLodLevels ? kLodLevels - 1 : lod);
   mesh_->Bind();
   size_t draws = 0;
@@ -90,10 +94,13 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
     lighting.SetMaterial(material.light);
     lighting.SetTexture(material.texture, material.uvTile);
     const IndexRange& range = part.lods[lod];
+    const bool cull = cullClosedBackFaces && range.cullsBackFaces;
+    if (cull) glEnable(GL_CULL_FACE);
     glDrawElementsInstancedBaseVertex(
         GL_TRIANGLES, static_cast<GLsizei>(range.count), GL_UNSIGNED_INT,
         reinterpret_cast<const void*>(static_cast<size_t>(range.first) * sizeof(uint32_t)),
         static_cast<GLsizei>(instances), static_cast<GLint>(part.firstVertex));
+    if (cull) glDisable(GL_CULL_FACE);
     ++draws;
   }
   return draws;
@@ -104,6 +111,13 @@ size_t GpuModel::TrianglesAtLod(int lod) const {
   size_t triangles = 0;
   for (const Part& part : parts_) triangles += part.lods[lod].count / 3;
   return triangles;
+}
+
+size_t GpuModel::PartsCullingBackFacesAtLod(int lod) const {
+  lod = lod < 0 ? 0 : (lod >= kLodLevels ? kLodLevels - 1 : lod);
+  size_t parts = 0;
+  for (const Part& part : parts_) parts += part.lods[lod].cullsBackFaces;
+  return parts;
 }
 
 size_t GpuModel::PartsWithSkinVariant(int skinVariant) const {

@@ -7,8 +7,10 @@
 // hiding. Each part also records its skin variant (skin_influences.h), the blend width the
 // instanced effect draws it with, and kLodLevels index ranges (mesh_lod.h): level 0 is the part
 // as authored; the coarser levels, when asked for (only crowds draw them), are built at load and
-// appended to the same index buffer, and otherwise every level is the authored part. The bone
-// palette is the caller's business: set it on the effect before Draw().
+// appended to the same index buffer, and otherwise every level is the authored part. Each coarser
+// level also records whether its triangles form a closed surface, so that the crowd's main pass
+// may cull their back faces (kLodCullsClosedBackFaces). The bone palette is the caller's business:
+// set it on the effect before Draw().
 
 #include <array>
 #include <memory>
@@ -34,9 +36,13 @@ class GpuModel {
   void Draw(AnimatedModelEffect& effect) const;
   // Draws every part whose skin variant is `skinVariant` (0: every part) `instances` times, one
   // instanced draw per part, setting each part's material through `lighting` (the instanced crowd
-  // effect's, whose program is current), at level of detail `lod` (0: full). Returns the draws.
+  // effect's, whose program is current), at level of detail `lod` (0: full). Parts are drawn
+  // two-sided (face culling off, as the caller leaves it) unless `cullClosedBackFaces` and the
+  // level culls a closed part's back faces. Returns the draws.
   size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances, int skinVariant = 0,
-                       int lod = 0) const;
+                       int lod = 0, bool cullClosedBackFaces = false) const;
+  // Parts whose level `lod` has its back faces culled when asked (closed, at a level that culls).
+  size_t PartsCullingBackFacesAtLod(int lod) const;
   // Triangles drawn per instance at `lod`, summed over the parts.
   size_t TrianglesAtLod(int lod) const;
   // How many parts use each skin variant: PartsWithSkinVariant(1) are the rigid ones.
@@ -54,6 +60,7 @@ class GpuModel {
   };
   struct IndexRange {
     uint32_t first, count;
+    bool cullsBackFaces;  // closed, at a level of kLodCullsClosedBackFaces
   };
   struct Part {
     uint32_t firstIndex, indexCount, firstVertex, material;

@@ -162,8 +162,8 @@ void InstancedModelEffect::SetInstances(const glm::vec4* paletteRows, size_t bon
   if (uploaded_) UploadBatch(0, count);
 }
 
-void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances,
-                                     int lod) {
+void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances, int lod,
+                                     bool cullClosedBackFaces) {
   for (const auto& variant : variants_) {
     if (variant->skinVariant != 0 && model.PartsWithSkinVariant(variant->skinVariant) == 0)
       continue;
@@ -171,7 +171,7 @@ void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t
     glUniform1i(variant->bonesPerInstance, static_cast<GLint>(bonesPerInstanceValue_));
     glUniform1i(variant->firstInstance, static_cast<GLint>(first));
     drawCalls_ += model.DrawInstanced(variant->lighting, static_cast<uint32_t>(instances),
-                                      variant->skinVariant, lod);
+                                      variant->skinVariant, lod, cullClosedBackFaces);
   }
 }
 
@@ -179,13 +179,14 @@ void InstancedModelEffect::Draw(const GpuModel& model) {
   Draw(model, 0, count_);
 }
 
-void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count, int lod) {
+void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count, int lod,
+                                bool cullClosedBackFaces) {
   if (first >= count_) return;
   const size_t end = count > count_ - first ? count_ : first + count;
   if (end == first) return;
   BindBuffers();
   if (uploaded_) {
-    DrawParts(model, first, end - first, lod);
+    DrawParts(model, first, end - first, lod, cullClosedBackFaces);
     return;
   }
   // Too large for one texture buffer: upload and draw the range batch by batch.
@@ -194,7 +195,7 @@ void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t coun
     const size_t batch = end - begin < perBatch ? end - begin : perBatch;
     UploadBatch(begin, batch);
     BindBuffers();
-    DrawParts(model, 0, batch, lod);
+    DrawParts(model, 0, batch, lod, cullClosedBackFaces);
   }
 }
 

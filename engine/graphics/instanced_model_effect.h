@@ -66,8 +66,9 @@ class InstancedModelEffect {
   void Draw(const GpuModel& model);
   // Draws instances first .. first + count - 1 (clamped to the frame's instances) at level of
   // detail `lod`: a pass that culls draws the ranges its visible instances were ordered into,
-  // from the same upload.
-  void Draw(const GpuModel& model, size_t first, size_t count, int lod = 0);
+  // from the same upload. `cullClosedBackFaces`: see GpuModel::DrawInstanced.
+  void Draw(const GpuModel& model, size_t first, size_t count, int lod = 0,
+            bool cullClosedBackFaces = false);
   // SetInstances() then Draw().
   void DrawInstances(const GpuModel& model, const glm::vec4* paletteRows, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
@@ -90,7 +91,8 @@ class InstancedModelEffect {
     LightingUniforms lighting;
     int viewProjection, viewInverse, bonesPerInstance, firstInstance;
   };
-  void DrawParts(const GpuModel& model, size_t first, size_t instances, int lod);
+  void DrawParts(const GpuModel& model, size_t first, size_t instances, int lod,
+                 bool cullClosedBackFaces);
 
   std::vector<std::unique_ptr<Variant>> variants_;
   unsigned paletteBuffer_ = 0, paletteTexture_ = 0;

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/animation/crowd.h"
+#include "engine/content/model_reader.h"
 #include "engine/content/palette_limit.h"
 #include "engine/graphics/affine_rows.h"
 #include "engine/graphics/animated_model_effect.h"
@@ -19,6 +20,7 @@
 #include "engine/graphics/gpu_model.h"
 #include "engine/graphics/graphics_device.h"
 #include "engine/graphics/instanced_model_effect.h"
+#include "engine/graphics/mesh_lod.h"
 #include "support/headless_device.h"
 #include "support/image_compare.h"
 #include "support/synthetic_models.h"
@@ -224,6 +226,67 @@ TEST_P(CrowdInstanced, TwoPassesShareOneUpload) {
   EXPECT_EQ(effect.Uploads(), 1u);
   EXPECT_EQ(effect.DrawCalls(), 2 * model.parts.size());
   EXPECT_EQ(engine::GlErrorString(), "");
+}
+
+// The coarser levels of a closed part cull their back faces when the main pass asks, with the same
+// picture; an open part (the chain is a tube without ends) stays two-sided at every level.
+TEST_P(CrowdInstanced, ClosedLevelsCullBackFacesWithTheSamePicture) {
+  const std::filesystem::path heroPath = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
+  if (!std::filesystem::exists(heroPath)) GTEST_SKIP() << "no hero.model at " << heroPath;
+  auto device = MakeDevice();
+  const auto chain = testing_support::MakeChainTube(4, 0.1f, 0.05f, glm::vec4(1.0f));
+  const engine::GpuModel openGpu(chain, "chain", true);
+  const engine::ModelData hero = engine::ReadModelFile(heroPath.string());
+  const engine::GpuModel gpu(hero, "hero", true);
+  for (int lod = 0; lod < engine::kLodLevels; ++lod) {
+    EXPECT_EQ(openGpu.PartsCullingBackFacesAtLod(lod), 0u) << "level " << lod;
+    EXPECT_EQ(gpu.PartsCullingBackFacesAtLod(lod),
+              engine::kLodCullsClosedBackFaces[lod] ? hero.parts.size() : 0u)
+        << "level " << lod;
+  }
+
+  // Eight heroes in their bind pose, two rows, drawn at level 1 both ways.
+  const std::vector<engine::AffineTransform> palettes(8 * hero.skeleton.BoneCount(),
+                                                      engine::AffineIdentity());
+  std::vector<glm::mat4> worlds;
+  for (int i = 0; i < 8; ++i) {
+    worlds.push_back(glm::rotate(
+        glm::translate(glm::mat4(1.0f), glm::vec3((i % 4 - 1.5f) * 0.7f, 0.0f, -(i / 4) * 1.0f)),
+        0.6f * i, glm::vec3(0, 1, 0)));
+  }
+  engine::Camera camera;
+  camera.position = glm::vec3(0.0f, 1.4f, 3.2f);
+  camera.target = glm::vec3(0.0f, 0.9f, -0.5f);
+  camera.aspect = static_cast<float>(kWidth) / kHeight;
+  engine::SceneLights lights;
+  lights.ambient = glm::vec3(0.25f);
+  lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.8f)};
+  lights.lights[1] = {glm::vec3(-4.0f, 2.0f, 3.0f), glm::vec3(0.3f, 0.35f, 0.5f)};
+  engine::InstancedModelEffect effect;
+  effect.SetView(camera.View());
+  effect.SetProjection(camera.Projection());
+  effect.SetInstances(engine::RowsOf(palettes.data()), hero.skeleton.BoneCount(), worlds.data(),
+                      worlds.size());
+  engine::Image images[2];
+  for (int cull = 0; cull < 2; ++cull) {
+    ClearFrame(*device);
+    effect.Apply();
+    effect.SetLights(lights, camera.position);
+    effect.Draw(gpu, 0, worlds.size(), 1, cull == 1);
+    GLint culling = 1;
+    glGetIntegerv(GL_CULL_FACE, &culling);
+    EXPECT_EQ(culling, 0) << "culling is left off for the next draw";
+    images[cull] = device->ReadPixels();
+  }
+  EXPECT_EQ(engine::GlErrorString(), "");
+  const std::string backend = engine::BackendName(GetParam());
+  engine::SavePng(images[1],
+                  testing_support::TestOutputPath("crowd_culled_lod1_" + backend + ".png"));
+  EXPECT_GT(testing_support::CoveredFraction(images[1]), 0.05);
+  const testing_support::Tolerance tolerance{8, 0.0005};
+  const auto result = testing_support::CompareImages(images[1], images[0], tolerance);
+  EXPECT_TRUE(result.Passed(tolerance))
+      << result.differentFraction * 100.0 << "% of pixels differ with back faces culled";
 }
 
 INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced, testing_support::HeadlessBackends(),

@@ -29,7 +29,10 @@ struct Tube {
   std::vector<Ring> rings;
   UvRect rect;
   int segments = 20;
-  float start_cap = 0.0f;  // pole distance beyond the first ring; < 0 leaves the end open
+  // Pole distance beyond the first and the last ring; 0 closes the end flat, as where it lies
+  // inside another tube. Every end is closed, so the mesh is a closed surface and the crowd's far
+  // levels may cull its back faces (engine/graphics/closed_surface.h).
+  float start_cap = 0.0f;
   float end_cap = 0.0f;
   WeightFn weights;
 };
@@ -65,18 +68,15 @@ class MeshBuilder {
         AddTriangle(b, c, d);
       }
     }
-    if (tube.start_cap >= 0.0f) {
-      const Ring& ring = tube.rings.front();
-      const glm::vec3 pole = tube.start + tube.axis * (ring.along_m - tube.start_cap) + ring.offset;
-      AddCap(pole, -tube.axis, Uv(tube.rect, 0.5f, 0.0f), tube.weights(pole, ring.along_m),
-             first_ring_vertex, tube.segments);
-    }
-    if (tube.end_cap >= 0.0f) {
-      const Ring& ring = tube.rings.back();
-      const glm::vec3 pole = tube.start + tube.axis * (ring.along_m + tube.end_cap) + ring.offset;
-      AddCap(pole, tube.axis, Uv(tube.rect, 0.5f, 1.0f), tube.weights(pole, ring.along_m),
-             first_ring_vertex + (ring_count - 1) * ring_size, tube.segments);
-    }
+    const Ring& first = tube.rings.front();
+    const glm::vec3 startPole =
+        tube.start + tube.axis * (first.along_m - tube.start_cap) + first.offset;
+    AddCap(startPole, -tube.axis, Uv(tube.rect, 0.5f, 0.0f), tube.weights(startPole, first.along_m),
+           first_ring_vertex, tube.segments);
+    const Ring& last = tube.rings.back();
+    const glm::vec3 endPole = tube.start + tube.axis * (last.along_m + tube.end_cap) + last.offset;
+    AddCap(endPole, tube.axis, Uv(tube.rect, 0.5f, 1.0f), tube.weights(endPole, last.along_m),
+           first_ring_vertex + (ring_count - 1) * ring_size, tube.segments);
   }
 
  private:
@@ -148,7 +148,7 @@ void AddTorso(MeshBuilder& b) {
                      {0.55f, 0.170f, 0.108f, {0.0f, 0.0f, -0.005f}},
                      {0.61f, 0.160f, 0.100f, {0.0f, 0.0f, -0.005f}},
                      {0.66f, 0.100f, 0.075f}});
-  t.start_cap = -1.0f;  // the neck covers the top
+  t.start_cap = 0.0f;  // the neck covers the top
   t.end_cap = 0.015f;
   t.weights = [](const glm::vec3& p, float) {
     const int chain[] = {kHips, kSpine, kChest, kNeck};
@@ -186,8 +186,6 @@ void AddNeckAndHead(MeshBuilder& b) {
                         {0.06f, 0.056f, 0.053f},
                         {0.13f, 0.053f, 0.050f},
                         {0.17f, 0.054f, 0.052f}});
-  neck.start_cap = -1.0f;
-  neck.end_cap = -1.0f;
   neck.weights = [](const glm::vec3& p, float) {
     const int chain[] = {kChest, kNeck, kHead};
     const float heights[] = {1.49f, 1.60f};
@@ -237,7 +235,6 @@ void AddNeckAndHead(MeshBuilder& b) {
   nose.rect = kSkinRect;
   nose.segments = 10;
   nose.rings = Profile({{0.0f, 0.014f, 0.016f}, {0.018f, 0.013f, 0.012f}, {0.03f, 0.009f, 0.007f}});
-  nose.start_cap = -1.0f;
   nose.end_cap = 0.006f;
   nose.weights = [](const glm::vec3&, float) { return Only(kHead); };
   b.AddTube(nose);
@@ -252,7 +249,6 @@ void AddNeckAndHead(MeshBuilder& b) {
     ear.rect = kSkinRect;
     ear.segments = 10;
     ear.rings = Profile({{0.0f, 0.014f, 0.026f}, {0.012f, 0.016f, 0.030f}});
-    ear.start_cap = -1.0f;
     ear.end_cap = 0.004f;
     ear.weights = [](const glm::vec3&, float) { return Only(kHead); };
     b.AddTube(ear);
@@ -291,7 +287,6 @@ void AddArm(MeshBuilder& b, float side) {
                        {end - 0.03f, 0.028f, 0.022f},
                        {end, 0.027f, 0.021f}});
   arm.start_cap = 0.03f;
-  arm.end_cap = -1.0f;
   arm.weights = [=](const glm::vec3&, float along) {
     const int chain[] = {shoulder, upper, lower, hand};
     const float at[] = {0.035f, elbow, end - 0.005f};
@@ -313,7 +308,6 @@ void AddArm(MeshBuilder& b, float side) {
                         {0.10f, 0.046f, 0.017f},
                         {0.15f, 0.040f, 0.013f},
                         {0.18f, 0.030f, 0.011f}});
-  palm.start_cap = -1.0f;
   palm.end_cap = 0.015f;
   palm.weights = [=](const glm::vec3&, float along) {
     const int chain[] = {lower, hand, fingers};
@@ -331,7 +325,6 @@ void AddArm(MeshBuilder& b, float side) {
   thumb.rect = kHandRect;
   thumb.segments = 10;
   thumb.rings = Profile({{0.0f, 0.014f, 0.013f}, {0.04f, 0.012f, 0.011f}, {0.06f, 0.010f, 0.009f}});
-  thumb.start_cap = -1.0f;
   thumb.end_cap = 0.008f;
   thumb.weights = [=](const glm::vec3&, float) { return Only(hand); };
   b.AddTube(thumb);
@@ -366,8 +359,6 @@ void AddLeg(MeshBuilder& b, float side) {
                        {knee + 0.27f, 0.040f, 0.042f, {0.0f, 0.0f, -0.004f}},
                        {heel - 0.03f, 0.036f, 0.038f},
                        {heel, 0.036f, 0.040f}});
-  leg.start_cap = -1.0f;
-  leg.end_cap = -1.0f;
   leg.weights = [=](const glm::vec3&, float along) {
     const int chain[] = {kHips, upper, lower, foot};
     const float at[] = {0.03f, knee, heel - 0.02f};

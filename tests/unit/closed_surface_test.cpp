@@ -1,0 +1,77 @@
+// Closed surfaces (engine/graphics/closed_surface.h): a cube with a vertex per face corner, as UV
+// seams split them, is closed; with a face gone, a face wound the wrong way, a face twice or a
+// collapsed triangle it is not. The hero's parts and levels are reported.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "engine/content/model_reader.h"
+#include "engine/graphics/closed_surface.h"
+#include "engine/graphics/mesh_lod.h"
+
+namespace {
+
+// A unit cube: 24 vertices (four per face, unshared) and 12 triangles wound counter-clockwise
+// seen from outside. Each face is (corner, u axis, v axis) with u x v pointing out.
+engine::ModelData Cube(std::vector<uint32_t>& indices) {
+  engine::ModelData model;
+  const glm::vec3 faces[6][3] = {
+      {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+      {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+      {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {0, 1, 0}, {1, 0, 0}}};
+  for (const auto& face : faces) {
+    const uint32_t base = static_cast<uint32_t>(model.vertices.size());
+    for (const glm::vec2 c : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)}) {
+      engine::SkinnedVertex v;
+      v.position = face[0] + c.x * face[1] + c.y * face[2];
+      model.vertices.push_back(v);
+    }
+    indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+  }
+  return model;
+}
+
+TEST(ClosedSurface, ACubeWithSeamsIsClosedAndEveryFlawOpensIt) {
+  std::vector<uint32_t> indices;
+  const engine::ModelData cube = Cube(indices);
+  EXPECT_EQ(engine::CountOpenEdges(cube, 0, indices.data(), indices.size()), 0u);
+  EXPECT_TRUE(engine::IsClosedSurface(cube, 0, indices.data(), indices.size()));
+
+  std::vector<uint32_t> missing(indices.begin(), indices.end() - 6);  // the last face gone
+  EXPECT_EQ(engine::CountOpenEdges(cube, 0, missing.data(), missing.size()), 4u);
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, missing.data(), missing.size()));
+
+  std::vector<uint32_t> flipped = indices;  // one triangle wound the other way
+  std::swap(flipped[1], flipped[2]);
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, flipped.data(), flipped.size()));
+
+  std::vector<uint32_t> twice = indices;  // a face drawn twice: three triangles on its edges
+  twice.insert(twice.end(), indices.begin(), indices.begin() + 6);
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, twice.data(), twice.size()));
+
+  std::vector<uint32_t> collapsed = indices;  // a sliver whose corners weld to one edge
+  collapsed.insert(collapsed.end(), {0, 1, 1});
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, collapsed.data(), collapsed.size()));
+
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, indices.data(), 0));
+}
+
+// The generated hero's parts, at each level GpuModel builds: how many edges are open.
+TEST(ClosedSurface, TheHerosLevels) {
+  const std::filesystem::path hero = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
+  if (!std::filesystem::exists(hero)) GTEST_SKIP() << "no hero.model at " << hero;
+  const engine::ModelData model = engine::ReadModelFile(hero.string());
+  for (const engine::MeshPart& part : model.parts) {
+    for (int level = 0; level < engine::kLodLevels; ++level) {
+      const std::vector<uint32_t> indices = engine::PartAtLod(model, part, level);
+      const size_t open =
+          engine::CountOpenEdges(model, part.firstVertex, indices.data(), indices.size());
+      std::printf("hero part at level %d: %zu triangles, %zu open edges\n", level,
+                  indices.size() / 3, open);
+    }
+  }
+}
+
+}  // namespace
