@@ -1,9 +1,8 @@
 // Closed surfaces (engine/graphics/closed_surface.h): a cube with a vertex per face corner, as UV
 // seams split them, is closed; with a face gone, a face wound the wrong way, a face twice or a
-// collapsed triangle it is not. The hero's parts and levels are reported.
+// collapsed triangle it is not. The generated hero is closed at every level of detail.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <vector>
 
@@ -58,8 +57,9 @@ TEST(ClosedSurface, ACubeWithSeamsIsClosedAndEveryFlawOpensIt) {
   EXPECT_FALSE(engine::IsClosedSurface(cube, 0, indices.data(), 0));
 }
 
-// The generated hero's parts, at each level GpuModel builds: how many edges are open.
-TEST(ClosedSurface, TheHerosLevels) {
+// The generated hero is a closed surface at every level GpuModel builds (herogen caps every tube),
+// so the crowd's far levels cull its back faces.
+TEST(ClosedSurface, TheHeroIsClosedAtEveryLevel) {
   const std::filesystem::path hero = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
   if (!std::filesystem::exists(hero)) GTEST_SKIP() << "no hero.model at " << hero;
   const engine::ModelData model = engine::ReadModelFile(hero.string());
@@ -68,8 +68,7 @@ TEST(ClosedSurface, TheHerosLevels) {
       const std::vector<uint32_t> indices = engine::PartAtLod(model, part, level);
       const size_t open =
           engine::CountOpenEdges(model, part.firstVertex, indices.data(), indices.size());
-      std::printf("hero part at level %d: %zu triangles, %zu open edges\n", level,
-                  indices.size() / 3, open);
+      EXPECT_EQ(open, 0u) << "level " << level << ", " << indices.size() / 3 << " triangles";
     }
   }
 }
