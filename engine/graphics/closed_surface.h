@@ -1,11 +1,15 @@
 #pragma once
-// ClosedSurface: whether a triangle list bounds a solid, that is, whether every edge is shared by
-// exactly two of its triangles, which walk it in opposite directions. Vertices are welded by
-// position first, since a UV seam splits a vertex without opening the surface.
+// ClosedSurface: whether a triangle list bounds a solid seen from outside, that is, whether every
+// edge is shared by exactly two of its triangles, which walk it in opposite directions, and no
+// shell (triangles joined through shared vertices) encloses a negative volume, so its front faces,
+// counter-clockwise, face out. Vertices are welded by position first, since a UV seam splits a
+// vertex without opening the surface.
 //
 // On such a surface, seen from outside, every back face lies behind a front face, so culling back
 // faces changes nothing visible except where skinning folds the surface over itself. An open mesh
 // (a cape, a single-layer skirt, a mirrored half) shows its back faces and must be drawn two-sided.
+// A mesh turned inside out (a mirroring node baked in without flipping its winding) is closed but
+// encloses a negative volume, and is refused: culling would leave only its inside.
 // Edges are kept as pairs of welded vertex numbers in one sorted array; nothing is kept afterwards.
 
 #include <cstddef>
@@ -22,7 +26,8 @@ namespace engine {
 size_t CountOpenEdges(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
                       size_t count);
 
-// Whether those triangles form a closed, consistently wound surface: some, and no open edge.
+// Whether those triangles form a closed surface that faces outward: some, no open edge, and no
+// shell's volume negative.
 bool IsClosedSurface(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
                      size_t count);
 

@@ -38,7 +38,8 @@ class GpuModel {
   // instanced draw per part, setting each part's material through `lighting` (the instanced crowd
   // effect's, whose program is current), at level of detail `lod` (0: full). Parts are drawn
   // two-sided (face culling off, as the caller leaves it) unless `cullClosedBackFaces` and the
-  // level culls a closed part's back faces. Returns the draws.
+  // level culls a closed part's back faces; the instances' world matrices must then not mirror.
+  // Returns the draws.
   size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances, int skinVariant = 0,
                        int lod = 0, bool cullClosedBackFaces = false) const;
   // Parts whose level `lod` has its back faces culled when asked (closed, at a level that culls).

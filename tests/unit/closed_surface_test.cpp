@@ -1,6 +1,7 @@
 // Closed surfaces (engine/graphics/closed_surface.h): a cube with a vertex per face corner, as UV
 // seams split them, is closed; with a face gone, a face wound the wrong way, a face twice or a
-// collapsed triangle it is not. The generated hero is closed at every level of detail.
+// collapsed triangle it is not, nor is it turned inside out. The generated hero is closed at every
+// level of detail.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,6 +56,24 @@ TEST(ClosedSurface, ACubeWithSeamsIsClosedAndEveryFlawOpensIt) {
   EXPECT_FALSE(engine::IsClosedSurface(cube, 0, collapsed.data(), collapsed.size()));
 
   EXPECT_FALSE(engine::IsClosedSurface(cube, 0, indices.data(), 0));
+
+  // Inside out: every triangle wound the other way is closed but faces in, and is refused; so is a
+  // second cube inside out beside a right one (each shell must face out).
+  std::vector<uint32_t> inverted = indices;
+  for (size_t t = 0; t < inverted.size(); t += 3) std::swap(inverted[t + 1], inverted[t + 2]);
+  EXPECT_EQ(engine::CountOpenEdges(cube, 0, inverted.data(), inverted.size()), 0u);
+  EXPECT_FALSE(engine::IsClosedSurface(cube, 0, inverted.data(), inverted.size()));
+  engine::ModelData pair = cube;
+  for (engine::SkinnedVertex v : cube.vertices) {
+    v.position += glm::vec3(3.0f, 0.0f, 0.0f);
+    pair.vertices.push_back(v);
+  }
+  std::vector<uint32_t> both = indices;
+  for (uint32_t index : indices) both.push_back(index + 24);
+  EXPECT_TRUE(engine::IsClosedSurface(pair, 0, both.data(), both.size()));
+  both.resize(indices.size());
+  for (uint32_t index : inverted) both.push_back(index + 24);
+  EXPECT_FALSE(engine::IsClosedSurface(pair, 0, both.data(), both.size()));
 }
 
 // The generated hero is a closed surface at every level GpuModel builds (herogen caps every tube),
@@ -69,6 +88,8 @@ TEST(ClosedSurface, TheHeroIsClosedAtEveryLevel) {
       const size_t open =
           engine::CountOpenEdges(model, part.firstVertex, indices.data(), indices.size());
       EXPECT_EQ(open, 0u) << "level " << level << ", " << indices.size() / 3 << " triangles";
+      EXPECT_TRUE(engine::IsClosedSurface(model, part.firstVertex, indices.data(), indices.size()))
+          << "level " << level << " faces out";
     }
   }
 }
