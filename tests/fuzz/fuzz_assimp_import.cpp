@@ -48,6 +48,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   pipeline::AssimpImportOptions options;
   options.limits.seconds = 5.0;
+  // The import below runs again in this process, beside the fuzzer's corpus, under its 2 GiB: a
+  // file whose import takes more than this in the child is skipped.
+  options.limits.memoryBytes = uint64_t(384) << 20;
   // Debian's Assimp has crashes of its own on hostile files (see docs/reliability.md), which
   // contentc's child process contains. Only files Assimp survives in a child are imported here.
   if (!pipeline::AssimpSurvives(path, options)) return 0;

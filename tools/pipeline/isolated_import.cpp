@@ -61,6 +61,22 @@ void WriteAll(int fd, const std::vector<uint8_t>& bytes) {
   }
 }
 
+// This process's resident memory now, and the most it has had, in bytes.
+uint64_t ResidentBytes() {
+  long pages = 0, resident = 0;
+  if (FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(statm);
+  }
+  return uint64_t(resident) * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+uint64_t PeakResidentBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return uint64_t(usage.ru_maxrss) * 1024;  // kilobytes on Linux
+}
+
 [[noreturn]] void RunChild(int fd, const ChildLimits& limits,
                            const std::function<std::vector<uint8_t>()>& work) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive a parent that was killed itself
@@ -71,12 +87,18 @@ void WriteAll(int fd, const std::vector<uint8_t>& bytes) {
     const rlimit memory{rlim_t(limits.memoryBytes), rlim_t(limits.memoryBytes)};
     setrlimit(RLIMIT_AS, &memory);
   }
+  const uint64_t residentAtStart = ResidentBytes();
   std::vector<uint8_t> answer;
   try {
     std::vector<uint8_t> bytes = work();
     answer.reserve(bytes.size() + 1);
     answer.push_back(kAnswer);
     answer.insert(answer.end(), bytes.begin(), bytes.end());
+    // Without RLIMIT_AS (sanitizer builds) the limit is checked after the fact: the child's peak
+    // resident memory, which starts at the parent's at the fork, may not grow past it.
+    if (!ChildMemoryLimitApplies() && limits.memoryBytes > 0 &&
+        PeakResidentBytes() > residentAtStart + limits.memoryBytes)
+      answer = {kOutOfMemory};
   } catch (const ContentError& e) {
     answer = {kContentError};
     Append(answer, e.File());

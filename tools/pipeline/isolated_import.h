@@ -9,9 +9,10 @@
 // passes, then reaps the child. A signal, a timeout (the child is killed), an exit without an
 // answer or a bad_alloc under the memory limit each become a ContentError naming `file`.
 //
-// The memory limit is RLIMIT_AS, which AddressSanitizer's shadow memory cannot live under, so it
-// is not applied in sanitizer builds; the time limit always is. The child ends with _exit, so it
-// runs no destructors or exit handlers of the parent's state.
+// The memory limit is RLIMIT_AS, which AddressSanitizer's shadow memory cannot live under, so in
+// sanitizer builds it is checked after the work instead: a child whose peak resident memory grew
+// past the limit answers as one that ran out of it. The time limit always applies. The child ends
+// with _exit, so it runs no destructors or exit handlers of the parent's state.
 
 #include <cstdint>
 #include <functional>
@@ -25,7 +26,8 @@ struct ChildLimits {
   uint64_t memoryBytes = uint64_t(4) << 30;  // address space of the child; 0 for none
 };
 
-// True when this build can apply ChildLimits::memoryBytes (not under AddressSanitizer).
+// True when this build can apply ChildLimits::memoryBytes as RLIMIT_AS (not under
+// AddressSanitizer, which checks it after the work instead).
 bool ChildMemoryLimitApplies();
 
 std::vector<uint8_t> RunInChildProcess(const std::string& file, const ChildLimits& limits,
