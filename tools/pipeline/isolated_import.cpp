@@ -61,7 +61,7 @@ void WriteAll(int fd, const std::vector<uint8_t>& bytes) {
   }
 }
 
-// This process's resident memory now, and the most it has had, in bytes.
+// This process's resident memory now, in bytes.
 uint64_t ResidentBytes() {
   long pages = 0, resident = 0;
   if (FILE* statm = std::fopen("/proc/self/statm", "r")) {
@@ -71,6 +71,7 @@ uint64_t ResidentBytes() {
   return uint64_t(resident) * uint64_t(sysconf(_SC_PAGESIZE));
 }
 
+// The most resident memory this process has had, in bytes.
 uint64_t PeakResidentBytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -91,14 +92,14 @@ uint64_t PeakResidentBytes() {
   std::vector<uint8_t> answer;
   try {
     std::vector<uint8_t> bytes = work();
-    answer.reserve(bytes.size() + 1);
-    answer.push_back(kAnswer);
-    answer.insert(answer.end(), bytes.begin(), bytes.end());
     // Without RLIMIT_AS (sanitizer builds) the limit is checked after the fact: the child's peak
     // resident memory, which starts at the parent's at the fork, may not grow past it.
     if (!ChildMemoryLimitApplies() && limits.memoryBytes > 0 &&
         PeakResidentBytes() > residentAtStart + limits.memoryBytes)
-      answer = {kOutOfMemory};
+      throw std::bad_alloc();
+    answer.reserve(bytes.size() + 1);
+    answer.push_back(kAnswer);
+    answer.insert(answer.end(), bytes.begin(), bytes.end());
   } catch (const ContentError& e) {
     answer = {kContentError};
     Append(answer, e.File());
