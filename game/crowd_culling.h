@@ -29,6 +29,10 @@ namespace walker {
 // A member whose box is at least kLodMinPixels[l] pixels tall on screen is drawn at level l (the
 // first level that fits): near characters keep the full mesh.
 constexpr float kLodMinPixels[engine::kLodLevels] = {110.0f, 45.0f, 0.0f};
+// The finest level a member casts its shadow-map shadow with. The map spends about 46 texels on a
+// metre, so level 1 keeps a near member's shadow's outline while its vertex work, repeated for the
+// shadow pass, drops to level 1's.
+constexpr int kShadowCasterMinLod = 1;
 
 // Where the player's camera is and how many pixels one unit at distance one spans vertically.
 struct LodView {

@@ -1,5 +1,6 @@
 #include "game/game_crowd.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -65,8 +66,14 @@ void GameCrowd::Draw(const engine::GpuModel& model, const engine::Camera& camera
   for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     const size_t first = shadowPass ? culling_.ShadowFirst(lod) : culling_.ViewFirst(lod);
     const size_t count = shadowPass ? culling_.ShadowCount(lod) : culling_.ViewCount(lod);
-    // The shadow map takes both faces of everything, as for the props.
-    if (count > 0) effect_->Draw(model, first, count, lod, !shadowPass);
+    if (count == 0) continue;
+    // Closed parts show only their front faces, from the light as from the eye, so both passes
+    // cull their back faces; open parts stay two-sided.
+    if (shadowPass) {
+      effect_->DrawDepth(model, first, count, std::max(lod, kShadowCasterMinLod), true);
+    } else {
+      effect_->Draw(model, first, count, lod, true);
+    }
   }
 }
 

@@ -34,6 +34,7 @@ void SceneRenderer::Load(const CharacterRig& rig, const CharacterController& her
   collision_ = &collision;
   gems_ = &gems;
   staticEffect_ = std::make_unique<engine::StaticModelEffect>();
+  depthStaticEffect_ = std::make_unique<engine::StaticModelEffect>(true);
   animatedEffect_ = std::make_unique<engine::AnimatedModelEffect>();
   gpuModel_ =
       std::make_unique<engine::GpuModel>(rig.Data(), rig.Model().sourceName, crowdLevelsOfDetail);
@@ -52,6 +53,7 @@ void SceneRenderer::Unload() {
   if (crowd_) crowd_->Unload();
   animatedEffect_.reset();
   staticEffect_.reset();
+  depthStaticEffect_.reset();
 }
 
 void SceneRenderer::MoveLights(double gameTime) {
@@ -102,7 +104,7 @@ void SceneRenderer::ShadowPass(const engine::Camera& light, const SceneView& vie
   // thin props still block the light.
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
-  propsShadow_ = world_->DrawProps(*staticEffect_, light, lights_);
+  propsShadow_ = world_->DrawProps(*depthStaticEffect_, light, lights_);
   DrawCharacters(light, view, true);
   shadowMap_->End();
 }

@@ -79,6 +79,7 @@ class SceneRenderer {
 
   engine::SceneLights lights_;
   std::unique_ptr<engine::StaticModelEffect> staticEffect_;
+  std::unique_ptr<engine::StaticModelEffect> depthStaticEffect_;  // the shadow pass's props
   std::unique_ptr<engine::AnimatedModelEffect> animatedEffect_;
   std::unique_ptr<engine::GpuModel> gpuModel_;
   std::unique_ptr<engine::SkyGradient> sky_;

@@ -15,14 +15,18 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool l
   for (const MeshPart& part : model.parts) {
     std::array<IndexRange, kLodLevels> levels;
     levels.fill({part.firstIndex, part.indexCount, false});
+    if (PartInRange(model, part)) {
+      levels.fill({part.firstIndex, part.indexCount,
+                   IsClosedSurface(model, part.firstVertex, model.indices.data() + part.firstIndex,
+                                   part.indexCount)});
+    }
     if (levelsOfDetail && PartInRange(model, part)) {
       for (int level = 1; level < kLodLevels; ++level) {
         const std::vector<uint32_t> simplified = PartAtLod(model, part, level);
-        const bool cullsBackFaces =
-            kLodCullsClosedBackFaces[level] &&
+        const bool closed =
             IsClosedSurface(model, part.firstVertex, simplified.data(), simplified.size());
         levels[level] = {static_cast<uint32_t>(indices.size()),
-                         static_cast<uint32_t>(simplified.size()), cullsBackFaces};
+                         static_cast<uint32_t>(simplified.size()), closed};
         indices.insert(indices.end(), simplified.begin(), simplified.end());
       }
     }
@@ -94,7 +98,7 @@ size_t GpuModel::DrawInstanced(const LightingUniforms& lighting, uint32_t instan
     lighting.SetMaterial(material.light);
     lighting.SetTexture(material.texture, material.uvTile);
     const IndexRange& range = part.lods[lod];
-    const bool cull = cullClosedBackFaces && range.cullsBackFaces;
+    const bool cull = cullClosedBackFaces && range.closed;
     if (cull) glEnable(GL_CULL_FACE);
     glDrawElementsInstancedBaseVertex(
         GL_TRIANGLES, static_cast<GLsizei>(range.count), GL_UNSIGNED_INT,
@@ -116,7 +120,7 @@ size_t GpuModel::TrianglesAtLod(int lod) const {
 size_t GpuModel::PartsCullingBackFacesAtLod(int lod) const {
   lod = lod < 0 ? 0 : (lod >= kLodLevels ? kLodLevels - 1 : lod);
   size_t parts = 0;
-  for (const Part& part : parts_) parts += part.lods[lod].cullsBackFaces;
+  for (const Part& part : parts_) parts += part.lods[lod].closed;
   return parts;
 }
 

@@ -7,10 +7,10 @@
 // hiding. Each part also records its skin variant (skin_influences.h), the blend width the
 // instanced effect draws it with, and kLodLevels index ranges (mesh_lod.h): level 0 is the part
 // as authored; the coarser levels, when asked for (only crowds draw them), are built at load and
-// appended to the same index buffer, and otherwise every level is the authored part. Each coarser
-// level also records whether its triangles form a closed surface, so that the crowd's main pass
-// may cull their back faces (kLodCullsClosedBackFaces). The bone palette is the caller's business:
-// set it on the effect before Draw().
+// appended to the same index buffer, and otherwise every level is the authored part. Each level
+// also records whether its triangles form a closed surface (closed_surface.h), whose back faces
+// are hidden behind its front faces, so that the crowd's passes may cull them. The bone palette is
+// the caller's business: set it on the effect before Draw().
 
 #include <array>
 #include <memory>
@@ -38,11 +38,11 @@ class GpuModel {
   // instanced draw per part, setting each part's material through `lighting` (the instanced crowd
   // effect's, whose program is current), at level of detail `lod` (0: full). Parts are drawn
   // two-sided (face culling off, as the caller leaves it) unless `cullClosedBackFaces` and the
-  // level culls a closed part's back faces; the instances' world matrices must then not mirror.
+  // part is closed at that level; the instances' world matrices must then not mirror.
   // Returns the draws.
   size_t DrawInstanced(const LightingUniforms& lighting, uint32_t instances, int skinVariant = 0,
                        int lod = 0, bool cullClosedBackFaces = false) const;
-  // Parts whose level `lod` has its back faces culled when asked (closed, at a level that culls).
+  // Parts that are closed at level `lod`, whose back faces are culled when asked.
   size_t PartsCullingBackFacesAtLod(int lod) const;
   // Triangles drawn per instance at `lod`, summed over the parts.
   size_t TrianglesAtLod(int lod) const;
@@ -61,7 +61,7 @@ class GpuModel {
   };
   struct IndexRange {
     uint32_t first, count;
-    bool cullsBackFaces;  // closed, at a level of kLodCullsClosedBackFaces
+    bool closed;  // a closed surface: its back faces may be culled
   };
   struct Part {
     uint32_t firstIndex, indexCount, firstVertex, material;

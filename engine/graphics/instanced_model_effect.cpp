@@ -40,9 +40,10 @@ void MakeTextureBuffer(unsigned* buffer, unsigned* texture) {
 
 }  // namespace
 
-InstancedModelEffect::Variant::Variant(InstancedSkinning skinning, int variant)
+InstancedModelEffect::Variant::Variant(InstancedSkinning skinning, int variant, bool depthOnly)
     : skinVariant(variant),
-      program("animated_model_instanced.vert", "animated_model.frag", Defines(skinning, variant)),
+      program("animated_model_instanced.vert",
+              depthOnly ? "depth_only.frag" : "animated_model.frag", Defines(skinning, variant)),
       lighting(program),
       viewProjection(program.Location("matVP")),
       viewInverse(program.Location("matVI")),
@@ -55,11 +56,14 @@ InstancedModelEffect::Variant::Variant(InstancedSkinning skinning, int variant)
 }
 
 InstancedModelEffect::InstancedModelEffect(InstancedSkinning skinning) {
-  if (skinning == InstancedSkinning::kSkinned) {
-    for (int variant : kSkinVariants)
-      variants_.push_back(std::make_unique<Variant>(skinning, variant));
-  } else {
-    variants_.push_back(std::make_unique<Variant>(skinning, 0));
+  for (bool depthOnly : {false, true}) {
+    Variants& variants = depthOnly ? depthVariants_ : variants_;
+    if (skinning == InstancedSkinning::kSkinned) {
+      for (int variant : kSkinVariants)
+        variants.push_back(std::make_unique<Variant>(skinning, variant, depthOnly));
+    } else {
+      variants.push_back(std::make_unique<Variant>(skinning, 0, depthOnly));
+    }
   }
   MakeTextureBuffer(&paletteBuffer_, &paletteTexture_);
   MakeTextureBuffer(&worldBuffer_, &worldTexture_);
@@ -90,10 +94,12 @@ void InstancedModelEffect::Apply() {
   if (cameraDirty_) {
     const glm::mat4 viewProjection = projectionMatrix_ * viewMatrix_;
     const glm::mat4 viewInverse = glm::inverse(viewMatrix_);
-    for (const auto& variant : variants_) {
-      variant->program.Use();
-      glUniformMatrix4fv(variant->viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
-      glUniformMatrix4fv(variant->viewInverse, 1, GL_FALSE, glm::value_ptr(viewInverse));
+    for (const Variants* variants : {&variants_, &depthVariants_}) {
+      for (const auto& variant : *variants) {
+        variant->program.Use();
+        glUniformMatrix4fv(variant->viewProjection, 1, GL_FALSE, glm::value_ptr(viewProjection));
+        glUniformMatrix4fv(variant->viewInverse, 1, GL_FALSE, glm::value_ptr(viewInverse));
+      }
     }
     cameraDirty_ = false;
   }
@@ -162,9 +168,9 @@ void InstancedModelEffect::SetInstances(const glm::vec4* paletteRows, size_t bon
   if (uploaded_) UploadBatch(0, count);
 }
 
-void InstancedModelEffect::DrawParts(const GpuModel& model, size_t first, size_t instances, int lod,
-                                     bool cullClosedBackFaces) {
-  for (const auto& variant : variants_) {
+void InstancedModelEffect::DrawParts(const Variants& variants, const GpuModel& model, size_t first,
+                                     size_t instances, int lod, bool cullClosedBackFaces) {
+  for (const auto& variant : variants) {
     if (variant->skinVariant != 0 && model.PartsWithSkinVariant(variant->skinVariant) == 0)
       continue;
     variant->program.Use();
@@ -181,12 +187,22 @@ void InstancedModelEffect::Draw(const GpuModel& model) {
 
 void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t count, int lod,
                                 bool cullClosedBackFaces) {
+  DrawRange(variants_, model, first, count, lod, cullClosedBackFaces);
+}
+
+void InstancedModelEffect::DrawDepth(const GpuModel& model, size_t first, size_t count, int lod,
+                                     bool cullClosedBackFaces) {
+  DrawRange(depthVariants_, model, first, count, lod, cullClosedBackFaces);
+}
+
+void InstancedModelEffect::DrawRange(const Variants& variants, const GpuModel& model, size_t first,
+                                     size_t count, int lod, bool cullClosedBackFaces) {
   if (first >= count_) return;
   const size_t end = count > count_ - first ? count_ : first + count;
   if (end == first) return;
   BindBuffers();
   if (uploaded_) {
-    DrawParts(model, first, end - first, lod, cullClosedBackFaces);
+    DrawParts(variants, model, first, end - first, lod, cullClosedBackFaces);
     return;
   }
   // Too large for one texture buffer: upload and draw the range batch by batch.
@@ -195,7 +211,7 @@ void InstancedModelEffect::Draw(const GpuModel& model, size_t first, size_t coun
     const size_t batch = end - begin < perBatch ? end - begin : perBatch;
     UploadBatch(begin, batch);
     BindBuffers();
-    DrawParts(model, 0, batch, lod, cullClosedBackFaces);
+    DrawParts(variants, model, 0, batch, lod, cullClosedBackFaces);
   }
 }
 

@@ -17,7 +17,9 @@
 // drawn grouped by variant, each group with its own program. When a crowd's palettes exceed the
 // GPU's texture buffer size, the instances are drawn in as many batches as needed, each Draw()
 // then uploading batch by batch. The single-character AnimatedModelEffect is unchanged; this is a
-// second path.
+// second path. DrawDepth() serves shadow-map passes with the same vertex stages linked to
+// depth_only.frag: the depth is the same, and a software rasterizer then neither shades the
+// pixels nor skins the normals and passes the outputs only lighting reads.
 
 #include <cstddef>
 #include <memory>
@@ -69,6 +71,9 @@ class InstancedModelEffect {
   // from the same upload. `cullClosedBackFaces`: see GpuModel::DrawInstanced.
   void Draw(const GpuModel& model, size_t first, size_t count, int lod = 0,
             bool cullClosedBackFaces = false);
+  // Draw() for a depth-only pass (a shadow map): nothing shaded, the same depth.
+  void DrawDepth(const GpuModel& model, size_t first, size_t count, int lod = 0,
+                 bool cullClosedBackFaces = false);
   // SetInstances() then Draw().
   void DrawInstances(const GpuModel& model, const glm::vec4* paletteRows, size_t bonesPerInstance,
                      const glm::mat4* worlds, size_t count);
@@ -85,16 +90,20 @@ class InstancedModelEffect {
   // One compiled vertex stage and its uniform locations. skinVariant is the blend width of the
   // parts it draws, 0 for every part.
   struct Variant {
-    Variant(InstancedSkinning skinning, int skinVariant);
+    Variant(InstancedSkinning skinning, int skinVariant, bool depthOnly);
     int skinVariant;
     ShaderProgram program;
     LightingUniforms lighting;
     int viewProjection, viewInverse, bonesPerInstance, firstInstance;
   };
-  void DrawParts(const GpuModel& model, size_t first, size_t instances, int lod,
-                 bool cullClosedBackFaces);
+  using Variants = std::vector<std::unique_ptr<Variant>>;
+  void DrawRange(const Variants& variants, const GpuModel& model, size_t first, size_t count,
+                 int lod, bool cullClosedBackFaces);
+  void DrawParts(const Variants& variants, const GpuModel& model, size_t first, size_t instances,
+                 int lod, bool cullClosedBackFaces);
 
-  std::vector<std::unique_ptr<Variant>> variants_;
+  Variants variants_;       // lit, animated_model.frag
+  Variants depthVariants_;  // the same vertex stages, depth_only.frag
   unsigned paletteBuffer_ = 0, paletteTexture_ = 0;
   unsigned worldBuffer_ = 0, worldTexture_ = 0;
   size_t paletteCapacity_ = 0, worldCapacity_ = 0;  // bytes

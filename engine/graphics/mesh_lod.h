@@ -25,12 +25,6 @@ namespace engine {
 constexpr int kLodLevels = 3;
 constexpr float kLodTriangleRatio[kLodLevels] = {1.0f, 0.4f, 0.15f};
 constexpr bool kLodKeepsBoneRegions[kLodLevels] = {true, true, false};
-// Whether a crowd's main pass culls back faces at each level, for parts that are closed surfaces
-// (closed_surface.h). Level 0, near characters, stays two-sided, exactly as the single-character
-// path draws them; at the coarser levels a closed part's back faces are hidden but where skinning
-// folds it over itself, a pixel or two at those sizes, and culling them halves the triangles the
-// rasterizer bins and scans.
-constexpr bool kLodCullsClosedBackFaces[kLodLevels] = {false, true, true};
 
 // The simplified indices of `part` at `triangleRatio` of its triangles, within dominant-bone
 // regions when `boneRegions`. `maxError` is the largest deviation allowed, relative to the part's

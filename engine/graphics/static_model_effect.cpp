@@ -6,8 +6,8 @@
 
 namespace engine {
 
-StaticModelEffect::StaticModelEffect()
-    : program_("static_model.vert", "static_model.frag"),
+StaticModelEffect::StaticModelEffect(bool depthOnly)
+    : program_("static_model.vert", depthOnly ? "depth_only.frag" : "static_model.frag"),
       lighting_(program_),
       world_(program_.Location("matW")),
       worldViewProjection_(program_.Location("matWVP")) {}

@@ -15,7 +15,9 @@ namespace engine {
 
 class StaticModelEffect {
  public:
-  StaticModelEffect();
+  // `depthOnly` links depth_only.frag instead, for shadow-map passes: the same depth, no shading
+  // (lights and materials set on it are ignored).
+  explicit StaticModelEffect(bool depthOnly = false);
 
   // Makes the program current and sets the per-frame inputs.
   void Begin(const Camera& camera, const SceneLights& lights);

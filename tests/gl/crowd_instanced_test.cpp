@@ -228,8 +228,44 @@ TEST_P(CrowdInstanced, TwoPassesShareOneUpload) {
   EXPECT_EQ(engine::GlErrorString(), "");
 }
 
-// The coarser levels of a closed part cull their back faces when the main pass asks, with the same
-// picture; an open part (the chain is a tube without ends) stays two-sided at every level.
+std::vector<float> ReadDepth() {
+  std::vector<float> depth(static_cast<size_t>(kWidth) * kHeight);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, kWidth, kHeight, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  return depth;
+}
+
+size_t CountDifferent(const std::vector<float>& a, const std::vector<float>& b) {
+  size_t different = 0;
+  for (size_t i = 0; i < a.size(); ++i) different += a[i] != b[i];
+  return different;
+}
+
+// Eight heroes in their bind pose, two rows, each turned its own way, seen from the front.
+struct HeroRows {
+  std::vector<engine::AffineTransform> palettes;
+  std::vector<glm::mat4> worlds;
+  engine::Camera camera;
+  engine::SceneLights lights;
+
+  explicit HeroRows(const engine::ModelData& hero)
+      : palettes(8 * hero.skeleton.BoneCount(), engine::AffineIdentity()) {
+    for (int i = 0; i < 8; ++i) {
+      worlds.push_back(glm::rotate(
+          glm::translate(glm::mat4(1.0f), glm::vec3((i % 4 - 1.5f) * 0.7f, 0.0f, -(i / 4) * 1.0f)),
+          0.6f * i, glm::vec3(0, 1, 0)));
+    }
+    camera.position = glm::vec3(0.0f, 1.4f, 3.2f);
+    camera.target = glm::vec3(0.0f, 0.9f, -0.5f);
+    camera.aspect = static_cast<float>(kWidth) / kHeight;
+    lights.ambient = glm::vec3(0.25f);
+    lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.8f)};
+    lights.lights[1] = {glm::vec3(-4.0f, 2.0f, 3.0f), glm::vec3(0.3f, 0.35f, 0.5f)};
+  }
+};
+
+// A closed part culls its back faces at every level when a pass asks, with the same picture; an
+// open part (the chain is a tube without ends) stays two-sided at every level.
 TEST_P(CrowdInstanced, ClosedLevelsCullBackFacesWithTheSamePicture) {
   const std::filesystem::path heroPath = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
   if (!std::filesystem::exists(heroPath)) GTEST_SKIP() << "no hero.model at " << heroPath;
@@ -240,53 +276,74 @@ TEST_P(CrowdInstanced, ClosedLevelsCullBackFacesWithTheSamePicture) {
   const engine::GpuModel gpu(hero, "hero", true);
   for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     EXPECT_EQ(openGpu.PartsCullingBackFacesAtLod(lod), 0u) << "level " << lod;
-    EXPECT_EQ(gpu.PartsCullingBackFacesAtLod(lod),
-              engine::kLodCullsClosedBackFaces[lod] ? hero.parts.size() : 0u)
-        << "level " << lod;
+    EXPECT_EQ(gpu.PartsCullingBackFacesAtLod(lod), hero.parts.size()) << "level " << lod;
   }
 
-  // Eight heroes in their bind pose, two rows, drawn at level 1 both ways.
-  const std::vector<engine::AffineTransform> palettes(8 * hero.skeleton.BoneCount(),
-                                                      engine::AffineIdentity());
-  std::vector<glm::mat4> worlds;
-  for (int i = 0; i < 8; ++i) {
-    worlds.push_back(glm::rotate(
-        glm::translate(glm::mat4(1.0f), glm::vec3((i % 4 - 1.5f) * 0.7f, 0.0f, -(i / 4) * 1.0f)),
-        0.6f * i, glm::vec3(0, 1, 0)));
-  }
-  engine::Camera camera;
-  camera.position = glm::vec3(0.0f, 1.4f, 3.2f);
-  camera.target = glm::vec3(0.0f, 0.9f, -0.5f);
-  camera.aspect = static_cast<float>(kWidth) / kHeight;
-  engine::SceneLights lights;
-  lights.ambient = glm::vec3(0.25f);
-  lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.8f)};
-  lights.lights[1] = {glm::vec3(-4.0f, 2.0f, 3.0f), glm::vec3(0.3f, 0.35f, 0.5f)};
+  const HeroRows rows(hero);
   engine::InstancedModelEffect effect;
-  effect.SetView(camera.View());
-  effect.SetProjection(camera.Projection());
-  effect.SetInstances(engine::RowsOf(palettes.data()), hero.skeleton.BoneCount(), worlds.data(),
-                      worlds.size());
-  engine::Image images[2];
-  for (int cull = 0; cull < 2; ++cull) {
+  effect.SetView(rows.camera.View());
+  effect.SetProjection(rows.camera.Projection());
+  effect.SetInstances(engine::RowsOf(rows.palettes.data()), hero.skeleton.BoneCount(),
+                      rows.worlds.data(), rows.worlds.size());
+  const std::string backend = engine::BackendName(GetParam());
+  for (int lod = 0; lod < 2; ++lod) {
+    engine::Image images[2];
+    for (int cull = 0; cull < 2; ++cull) {
+      ClearFrame(*device);
+      effect.Apply();
+      effect.SetLights(rows.lights, rows.camera.position);
+      effect.Draw(gpu, 0, rows.worlds.size(), lod, cull == 1);
+      GLint culling = 1;
+      glGetIntegerv(GL_CULL_FACE, &culling);
+      EXPECT_EQ(culling, 0) << "culling is left off for the next draw";
+      images[cull] = device->ReadPixels();
+    }
+    EXPECT_EQ(engine::GlErrorString(), "");
+    engine::SavePng(images[1],
+                    testing_support::TestOutputPath("crowd_culled_lod" + std::to_string(lod) + "_" +
+                                                    backend + ".png"));
+    EXPECT_GT(testing_support::CoveredFraction(images[1]), 0.05);
+    const testing_support::Tolerance tolerance{8, 0.0005};
+    const auto result = testing_support::CompareImages(images[1], images[0], tolerance);
+    EXPECT_TRUE(result.Passed(tolerance))
+        << "level " << lod << ": " << result.differentFraction * 100.0
+        << "% of pixels differ with back faces culled";
+  }
+}
+
+// A shadow pass's DrawDepth writes the depth the lit Draw writes, texel for texel, and culling a
+// closed part's back faces there leaves the nearest surface, so the same depth again.
+TEST_P(CrowdInstanced, DepthOnlyDrawWritesTheLitDrawsDepth) {
+  const std::filesystem::path heroPath = std::filesystem::path(WALKER_CONTENT_DIR) / "hero.model";
+  if (!std::filesystem::exists(heroPath)) GTEST_SKIP() << "no hero.model at " << heroPath;
+  auto device = MakeDevice();
+  const engine::ModelData hero = engine::ReadModelFile(heroPath.string());
+  const engine::GpuModel gpu(hero, "hero", true);
+  const HeroRows rows(hero);
+  engine::InstancedModelEffect effect;
+  effect.SetView(rows.camera.View());
+  effect.SetProjection(rows.camera.Projection());
+  effect.SetInstances(engine::RowsOf(rows.palettes.data()), hero.skeleton.BoneCount(),
+                      rows.worlds.data(), rows.worlds.size());
+  for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     ClearFrame(*device);
     effect.Apply();
-    effect.SetLights(lights, camera.position);
-    effect.Draw(gpu, 0, worlds.size(), 1, cull == 1);
-    GLint culling = 1;
-    glGetIntegerv(GL_CULL_FACE, &culling);
-    EXPECT_EQ(culling, 0) << "culling is left off for the next draw";
-    images[cull] = device->ReadPixels();
+    effect.SetLights(rows.lights, rows.camera.position);
+    effect.Draw(gpu, 0, rows.worlds.size(), lod);
+    const std::vector<float> lit = ReadDepth();
+    ClearFrame(*device);
+    effect.DrawDepth(gpu, 0, rows.worlds.size(), lod);
+    const std::vector<float> depthOnly = ReadDepth();
+    ClearFrame(*device);
+    effect.DrawDepth(gpu, 0, rows.worlds.size(), lod, true);
+    const std::vector<float> culled = ReadDepth();
+    EXPECT_EQ(engine::GlErrorString(), "");
+    size_t covered = 0;
+    for (float d : lit) covered += d < 1.0f;
+    EXPECT_GT(covered, lit.size() / 20) << "level " << lod;
+    EXPECT_EQ(CountDifferent(lit, depthOnly), 0u) << "level " << lod;
+    EXPECT_LE(CountDifferent(lit, culled), lit.size() / 2000) << "level " << lod;
   }
-  EXPECT_EQ(engine::GlErrorString(), "");
-  const std::string backend = engine::BackendName(GetParam());
-  engine::SavePng(images[1],
-                  testing_support::TestOutputPath("crowd_culled_lod1_" + backend + ".png"));
-  EXPECT_GT(testing_support::CoveredFraction(images[1]), 0.05);
-  const testing_support::Tolerance tolerance{8, 0.0005};
-  const auto result = testing_support::CompareImages(images[1], images[0], tolerance);
-  EXPECT_TRUE(result.Passed(tolerance))
-      << result.differentFraction * 100.0 << "% of pixels differ with back faces culled";
 }
 
 INSTANTIATE_TEST_SUITE_P(Headless, CrowdInstanced, testing_support::HeadlessBackends(),
