@@ -141,7 +141,9 @@ void World::Load() {
   const engine::Texture2D* stone = texture(256, PaintStone);
   const engine::Texture2D* bark = texture(128, PaintBark);
 
-  const engine::MeshBuffer* ground = AddMesh(engine::MakeGroundPlane(200.0f, 100));
+  // One quad: the ground is lit per pixel and its inputs are linear across the plane, so a grid
+  // would only add triangles, which a software renderer sets up and bins one by one.
+  const engine::MeshBuffer* ground = AddMesh(engine::MakeGroundPlane(200.0f, 1));
   const engine::MeshBuffer* cube = AddMesh(engine::MakeBox(glm::vec3(0.0f), glm::vec3(1.0f)));
   cube_ = cube;
   const engine::MeshBuffer* ball = AddMesh(engine::MakeSphere(glm::vec3(0.0f), 1.0f, 24, 14));
