@@ -100,8 +100,9 @@ void SceneRenderer::StagePalettes(const SceneView& view) {
 }
 
 void SceneRenderer::ShadowPass(const engine::Camera& light, const SceneView& view) {
-  // Props and characters seen from the key light, depth only. Both faces cast, so open meshes and
-  // thin props still block the light.
+  // Props and characters seen from the key light, depth only (depth_only.frag: nothing is shaded).
+  // Both faces cast, so open meshes and thin props still block the light; the crowd culls only the
+  // back faces of closed parts, which its front faces hide from the light.
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
   propsShadow_ = world_->DrawProps(*depthStaticEffect_, light, lights_);
