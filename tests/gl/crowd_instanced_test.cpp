@@ -248,8 +248,11 @@ struct HeroRows {
   engine::Camera camera;
   engine::SceneLights lights;
 
+  size_t bones;
+
   explicit HeroRows(const engine::ModelData& hero)
-      : palettes(8 * hero.skeleton.BoneCount(), engine::AffineIdentity()) {
+      : palettes(8 * hero.skeleton.BoneCount(), engine::AffineIdentity()),
+        bones(hero.skeleton.BoneCount()) {
     for (int i = 0; i < 8; ++i) {
       worlds.push_back(glm::rotate(
           glm::translate(glm::mat4(1.0f), glm::vec3((i % 4 - 1.5f) * 0.7f, 0.0f, -(i / 4) * 1.0f)),
@@ -261,6 +264,13 @@ struct HeroRows {
     lights.ambient = glm::vec3(0.25f);
     lights.lights[0] = {glm::vec3(3.0f, 5.0f, 4.0f), glm::vec3(0.9f, 0.85f, 0.8f)};
     lights.lights[1] = {glm::vec3(-4.0f, 2.0f, 3.0f), glm::vec3(0.3f, 0.35f, 0.5f)};
+  }
+
+  // The camera and the eight instances, uploaded.
+  void SetUp(engine::InstancedModelEffect& effect) const {
+    effect.SetView(camera.View());
+    effect.SetProjection(camera.Projection());
+    effect.SetInstances(engine::RowsOf(palettes.data()), bones, worlds.data(), worlds.size());
   }
 };
 
@@ -281,10 +291,7 @@ TEST_P(CrowdInstanced, ClosedLevelsCullBackFacesWithTheSamePicture) {
 
   const HeroRows rows(hero);
   engine::InstancedModelEffect effect;
-  effect.SetView(rows.camera.View());
-  effect.SetProjection(rows.camera.Projection());
-  effect.SetInstances(engine::RowsOf(rows.palettes.data()), hero.skeleton.BoneCount(),
-                      rows.worlds.data(), rows.worlds.size());
+  rows.SetUp(effect);
   const std::string backend = engine::BackendName(GetParam());
   for (int lod = 0; lod < 2; ++lod) {
     engine::Image images[2];
@@ -321,10 +328,7 @@ TEST_P(CrowdInstanced, DepthOnlyDrawWritesTheLitDrawsDepth) {
   const engine::GpuModel gpu(hero, "hero", true);
   const HeroRows rows(hero);
   engine::InstancedModelEffect effect;
-  effect.SetView(rows.camera.View());
-  effect.SetProjection(rows.camera.Projection());
-  effect.SetInstances(engine::RowsOf(rows.palettes.data()), hero.skeleton.BoneCount(),
-                      rows.worlds.data(), rows.worlds.size());
+  rows.SetUp(effect);
   for (int lod = 0; lod < engine::kLodLevels; ++lod) {
     ClearFrame(*device);
     effect.Apply();
