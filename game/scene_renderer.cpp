@@ -101,11 +101,12 @@ void SceneRenderer::StagePalettes(const SceneView& view) {
 
 void SceneRenderer::ShadowPass(const engine::Camera& light, const SceneView& view) {
   // Props and characters seen from the key light, depth only (depth_only.frag: nothing is shaded).
-  // Both faces cast, so open meshes and thin props still block the light; the crowd culls only the
-  // back faces of closed parts, which its front faces hide from the light.
+  // Both faces cast, so open meshes still block the light, except on closed surfaces (the props'
+  // boxes and spheres, the crowd's closed parts), whose front faces hide their back faces from the
+  // light as from the eye.
   shadowMap_->Begin();
   glDisable(GL_CULL_FACE);
-  propsShadow_ = world_->DrawProps(*depthStaticEffect_, light, lights_);
+  propsShadow_ = world_->DrawProps(*depthStaticEffect_, light, lights_, true);
   DrawCharacters(light, view, true);
   shadowMap_->End();
 }

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/graphics/closed_surface.h"
 #include "engine/graphics/frustum.h"
 #include "engine/graphics/gl.h"
 #include "engine/graphics/primitives.h"
@@ -111,6 +112,10 @@ const engine::MeshBuffer* World::AddMesh(const engine::MeshGeometry& geometry) {
     bounds.max = glm::max(bounds.max, vertex.position);
   }
   meshBounds_.push_back(bounds);
+  engine::ModelData positions;
+  positions.vertices = geometry.vertices;
+  meshClosed_.push_back(
+      engine::IsClosedSurface(positions, 0, geometry.indices.data(), geometry.indices.size()));
   return meshes_.back().get();
 }
 
@@ -125,7 +130,10 @@ void World::AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, cons
   prop.texture = texture;
   prop.uvTile = uvTile;
   for (size_t i = 0; i < meshes_.size(); ++i) {
-    if (meshes_[i].get() == mesh) prop.bounds = engine::TransformBox(world, meshBounds_[i]);
+    if (meshes_[i].get() != mesh) continue;
+    prop.bounds = engine::TransformBox(world, meshBounds_[i]);
+    // A mirroring matrix would turn the surface inside out.
+    prop.closed = meshClosed_[i] && glm::determinant(glm::mat3(world)) > 0.0f;
   }
   props_.push_back(prop);
 }
@@ -188,7 +196,7 @@ void World::DrawGround(const engine::Camera& camera, const engine::SceneLights& 
 }
 
 size_t World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
-                        const engine::SceneLights& lights) const {
+                        const engine::SceneLights& lights, bool cullClosedBackFaces) const {
   const engine::Frustum frustum(camera.Projection() * camera.View());
   size_t drawn = 0;
   effect.Begin(camera, lights);
@@ -198,9 +206,17 @@ size_t World::DrawProps(engine::StaticModelEffect& effect, const engine::Camera&
     effect.SetWorld(prop.world);
     effect.Lighting().SetMaterial(prop.material);
     effect.Lighting().SetTexture(prop.texture, prop.uvTile);
+    if (cullClosedBackFaces) {
+      if (prop.closed) {
+        glEnable(GL_CULL_FACE);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+    }
     prop.mesh->Bind();
     prop.mesh->DrawAll();
   }
+  if (cullClosedBackFaces) glDisable(GL_CULL_FACE);
   return drawn;
 }
 
@@ -236,6 +252,7 @@ void World::Unload() {
   layout_ = WorldLayout{};
   meshes_.clear();
   meshBounds_.clear();
+  meshClosed_.clear();
   textures_.clear();
 }
 

@@ -37,9 +37,11 @@ class World {
   void Load();
   // The props, through the static-model effect (also used for the shadow pass: give it the
   // light's camera). With culling on, props whose box lies outside `camera`'s frustum are
-  // skipped. Returns how many were drawn.
+  // skipped. Face culling is the caller's, unless `cullClosedBackFaces`: then the back faces of
+  // props whose mesh is a closed surface are culled and the rest drawn two-sided, culling left off
+  // (the shadow pass). Returns how many were drawn.
   size_t DrawProps(engine::StaticModelEffect& effect, const engine::Camera& camera,
-                   const engine::SceneLights& lights) const;
+                   const engine::SceneLights& lights, bool cullClosedBackFaces = false) const;
   // The gems not yet taken: small gold cubes, turning and bobbing with `time` (seconds).
   void DrawGems(engine::StaticModelEffect& effect, const engine::Camera& camera,
                 const engine::SceneLights& lights, const Collectibles& gems, float time) const;
@@ -64,7 +66,8 @@ class World {
     engine::LightMaterial material;
     const engine::Texture2D* texture = nullptr;
     glm::vec2 uvTile{1.0f};
-    engine::Box bounds;  // world space, for culling
+    engine::Box bounds;   // world space, for culling
+    bool closed = false;  // its mesh is a closed surface (closed_surface.h)
   };
   const engine::MeshBuffer* AddMesh(const engine::MeshGeometry& geometry);
   void AddProp(const engine::MeshBuffer* mesh, const glm::mat4& world, const glm::vec3& color,
@@ -84,6 +87,7 @@ class World {
   Prop groundProp_;
   std::vector<std::unique_ptr<engine::MeshBuffer>> meshes_;
   std::vector<engine::Box> meshBounds_;  // model space, one per mesh in meshes_
+  std::vector<bool> meshClosed_;         // one per mesh in meshes_
   bool culling_ = true;
   std::vector<std::unique_ptr<engine::Texture2D>> textures_;
   std::vector<Prop> props_;

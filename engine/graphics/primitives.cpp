@@ -59,22 +59,32 @@ MeshGeometry MakeGroundPlane(float size, int divisions) {
 }
 
 MeshGeometry MakeSphere(const glm::vec3& center, float radius, int slices, int stacks) {
+  // A closed surface (closed_surface.h): the seam's last column repeats the first one's positions
+  // bit for bit (only its UVs differ), each pole is one position, and the pole rows leave out the
+  // triangles that would collapse onto it.
   MeshGeometry mesh;
   for (int stack = 0; stack <= stacks; ++stack) {
     const float v = static_cast<float>(stack) / stacks;
     const float phi = v * glm::pi<float>();
+    const bool pole = stack == 0 || stack == stacks;
     for (int slice = 0; slice <= slices; ++slice) {
       const float u = static_cast<float>(slice) / slices;
-      const float theta = u * glm::two_pi<float>();
-      const glm::vec3 n(std::sin(phi) * std::cos(theta), std::cos(phi),
-                        std::sin(phi) * std::sin(theta));
+      const float theta = slice == slices ? 0.0f : u * glm::two_pi<float>();
+      const glm::vec3 n = pole ? glm::vec3(0.0f, stack == 0 ? 1.0f : -1.0f, 0.0f)
+                               : glm::vec3(std::sin(phi) * std::cos(theta), std::cos(phi),
+                                           std::sin(phi) * std::sin(theta));
       mesh.vertices.push_back(MakeVertex(center + radius * n, n, {u, v}));
     }
   }
   for (int stack = 0; stack < stacks; ++stack) {
     for (int slice = 0; slice < slices; ++slice) {
       const uint32_t a = stack * (slices + 1) + slice, b = a + 1, c = a + (slices + 1), d = c + 1;
-      for (uint32_t i : {a, b, c, b, d, c}) mesh.indices.push_back(i);
+      if (stack > 0) {
+        for (uint32_t i : {a, b, c}) mesh.indices.push_back(i);
+      }
+      if (stack < stacks - 1) {
+        for (uint32_t i : {b, d, c}) mesh.indices.push_back(i);
+      }
     }
   }
   return mesh;

@@ -10,6 +10,7 @@
 #include "engine/content/model_reader.h"
 #include "engine/graphics/closed_surface.h"
 #include "engine/graphics/mesh_lod.h"
+#include "engine/graphics/primitives.h"
 
 namespace {
 
@@ -95,3 +96,18 @@ TEST(ClosedSurface, TheHeroIsClosedAtEveryLevel) {
 }
 
 }  // namespace
+
+// The world's props are boxes and spheres, whose shadow-map draws cull their back faces when
+// their meshes are closed; the ground plane is open.
+TEST(ClosedSurface, TheWorldsPrimitivesAreClosedAndTheGroundIsNot) {
+  const auto closed = [](const engine::MeshGeometry& geometry) {
+    engine::ModelData positions;
+    positions.vertices = geometry.vertices;
+    return engine::IsClosedSurface(positions, 0, geometry.indices.data(), geometry.indices.size());
+  };
+  EXPECT_TRUE(closed(engine::MakeBox(glm::vec3(0.0f), glm::vec3(1.0f))));
+  EXPECT_TRUE(closed(engine::MakeSphere(glm::vec3(0.0f), 1.0f, 24, 14)));
+  EXPECT_TRUE(closed(engine::MakeSphere(glm::vec3(1.0f), 0.5f, 8, 5)));
+  EXPECT_FALSE(closed(engine::MakeGroundPlane(10.0f, 1)));
+  EXPECT_FALSE(closed(engine::MakeGroundPlane(10.0f, 4)));
+}
