@@ -14,13 +14,12 @@ GpuModel::GpuModel(const ModelData& model, const std::string& sourceName, bool l
   std::vector<std::array<IndexRange, kLodLevels>> lods;
   for (const MeshPart& part : model.parts) {
     std::array<IndexRange, kLodLevels> levels;
-    levels.fill({part.firstIndex, part.indexCount, false});
-    if (PartInRange(model, part)) {
-      levels.fill({part.firstIndex, part.indexCount,
-                   IsClosedSurface(model, part.firstVertex, model.indices.data() + part.firstIndex,
-                                   part.indexCount)});
-    }
-    if (levelsOfDetail && PartInRange(model, part)) {
+    const bool inRange = PartInRange(model, part);
+    const bool closed =
+        inRange && IsClosedSurface(model, part.firstVertex, model.indices.data() + part.firstIndex,
+                                   part.indexCount);
+    levels.fill({part.firstIndex, part.indexCount, closed});
+    if (levelsOfDetail && inRange) {
       for (int level = 1; level < kLodLevels; ++level) {
         const std::vector<uint32_t> simplified = PartAtLod(model, part, level);
         const bool closed =
