@@ -112,10 +112,8 @@ const engine::MeshBuffer* World::AddMesh(const engine::MeshGeometry& geometry) {
     bounds.max = glm::max(bounds.max, vertex.position);
   }
   meshBounds_.push_back(bounds);
-  engine::ModelData positions;
-  positions.vertices = geometry.vertices;
-  meshClosed_.push_back(
-      engine::IsClosedSurface(positions, 0, geometry.indices.data(), geometry.indices.size()));
+  meshClosed_.push_back(engine::IsClosedSurface(geometry.vertices.data(), geometry.indices.data(),
+                                                geometry.indices.size()));
   return meshes_.back().get();
 }
 

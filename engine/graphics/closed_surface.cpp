@@ -44,13 +44,13 @@ size_t CountOpenEdges(const std::vector<uint32_t>& corners) {
 }
 
 // The welded vertex number of each of the `count` corners; returns how many welded vertices.
-uint32_t WeldCorners(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
-                     size_t count, std::vector<uint32_t>& corners) {
+uint32_t WeldCorners(const SkinnedVertex* vertices, const uint32_t* indices, size_t count,
+                     std::vector<uint32_t>& corners) {
   std::map<PositionKey, uint32_t> welded;
   corners.resize(count);
   for (size_t i = 0; i < count; ++i) {
     PositionKey key;
-    std::memcpy(key.bits, &model.vertices[firstVertex + indices[i]].position, sizeof(key.bits));
+    std::memcpy(key.bits, &vertices[indices[i]].position, sizeof(key.bits));
     corners[i] = welded.emplace(key, static_cast<uint32_t>(welded.size())).first->second;
   }
   return static_cast<uint32_t>(welded.size());
@@ -60,10 +60,10 @@ uint32_t WeldCorners(const ModelData& model, uint32_t firstVertex, const uint32_
 // i.e. faces inward: the sum over its triangles of p0 . (p1 x p2) is six times it. A shell the
 // simplifier flattened (two triangles back to back) encloses none, and culling shows one of them
 // from either side, so it passes; the tolerance is relative to the sum's terms.
-bool ShellsFaceOutward(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
-                       size_t count, const std::vector<uint32_t>& corners, uint32_t vertices) {
-  std::vector<uint32_t> parent(vertices);
-  for (uint32_t v = 0; v < vertices; ++v) parent[v] = v;
+bool ShellsFaceOutward(const SkinnedVertex* vertices, const uint32_t* indices, size_t count,
+                       const std::vector<uint32_t>& corners, uint32_t welded) {
+  std::vector<uint32_t> parent(welded);
+  for (uint32_t v = 0; v < welded; ++v) parent[v] = v;
   const auto root = [&parent](uint32_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
@@ -72,17 +72,17 @@ bool ShellsFaceOutward(const ModelData& model, uint32_t firstVertex, const uint3
     parent[root(corners[t + 1])] = root(corners[t]);
     parent[root(corners[t + 2])] = root(corners[t]);
   }
-  std::vector<double> volume(vertices, 0.0), magnitude(vertices, 0.0);
+  std::vector<double> volume(welded, 0.0), magnitude(welded, 0.0);
   for (size_t t = 0; t < count; t += 3) {
-    const glm::dvec3 p0(model.vertices[firstVertex + indices[t]].position);
-    const glm::dvec3 p1(model.vertices[firstVertex + indices[t + 1]].position);
-    const glm::dvec3 p2(model.vertices[firstVertex + indices[t + 2]].position);
+    const glm::dvec3 p0(vertices[indices[t]].position);
+    const glm::dvec3 p1(vertices[indices[t + 1]].position);
+    const glm::dvec3 p2(vertices[indices[t + 2]].position);
     const double term = glm::dot(p0, glm::cross(p1, p2));
     const uint32_t shell = root(corners[t]);
     volume[shell] += term;
     magnitude[shell] += std::abs(term);
   }
-  for (uint32_t v = 0; v < vertices; ++v) {
+  for (uint32_t v = 0; v < welded; ++v) {
     if (root(v) == v && volume[v] < -1e-6 * magnitude[v]) return false;
   }
   return true;
@@ -94,17 +94,21 @@ size_t CountOpenEdges(const ModelData& model, uint32_t firstVertex, const uint32
                       size_t count) {
   count -= count % 3;
   std::vector<uint32_t> corners;
-  WeldCorners(model, firstVertex, indices, count, corners);
+  WeldCorners(model.vertices.data() + firstVertex, indices, count, corners);
   return CountOpenEdges(corners);
+}
+
+bool IsClosedSurface(const SkinnedVertex* vertices, const uint32_t* indices, size_t count) {
+  if (count < 3 || count % 3 != 0) return false;
+  std::vector<uint32_t> corners;
+  const uint32_t welded = WeldCorners(vertices, indices, count, corners);
+  return CountOpenEdges(corners) == 0 &&
+         ShellsFaceOutward(vertices, indices, count, corners, welded);
 }
 
 bool IsClosedSurface(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
                      size_t count) {
-  if (count < 3 || count % 3 != 0) return false;
-  std::vector<uint32_t> corners;
-  const uint32_t vertices = WeldCorners(model, firstVertex, indices, count, corners);
-  return CountOpenEdges(corners) == 0 &&
-         ShellsFaceOutward(model, firstVertex, indices, count, corners, vertices);
+  return IsClosedSurface(model.vertices.data() + firstVertex, indices, count);
 }
 
 }  // namespace engine

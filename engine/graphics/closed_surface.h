@@ -30,5 +30,8 @@ size_t CountOpenEdges(const ModelData& model, uint32_t firstVertex, const uint32
 // shell's volume negative.
 bool IsClosedSurface(const ModelData& model, uint32_t firstVertex, const uint32_t* indices,
                      size_t count);
+// The same for triangles indexing `vertices` directly (a generated mesh's); the indices must lie
+// inside them.
+bool IsClosedSurface(const SkinnedVertex* vertices, const uint32_t* indices, size_t count);
 
 }  // namespace engine

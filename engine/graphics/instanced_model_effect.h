@@ -18,8 +18,8 @@
 // GPU's texture buffer size, the instances are drawn in as many batches as needed, each Draw()
 // then uploading batch by batch. The single-character AnimatedModelEffect is unchanged; this is a
 // second path. DrawDepth() serves shadow-map passes with the same vertex stages linked to
-// depth_only.frag: the depth is the same, and a software rasterizer then neither shades the
-// pixels nor skins the normals and passes the outputs only lighting reads.
+// depth_only.frag: the depth is the same, and a software rasterizer then shades no pixels (and the
+// linker may drop the vertex outputs only lighting reads).
 
 #include <cstddef>
 #include <memory>

@@ -101,9 +101,8 @@ TEST(ClosedSurface, TheHeroIsClosedAtEveryLevel) {
 // their meshes are closed; the ground plane is open.
 TEST(ClosedSurface, TheWorldsPrimitivesAreClosedAndTheGroundIsNot) {
   const auto closed = [](const engine::MeshGeometry& geometry) {
-    engine::ModelData positions;
-    positions.vertices = geometry.vertices;
-    return engine::IsClosedSurface(positions, 0, geometry.indices.data(), geometry.indices.size());
+    return engine::IsClosedSurface(geometry.vertices.data(), geometry.indices.data(),
+                                   geometry.indices.size());
   };
   EXPECT_TRUE(closed(engine::MakeBox(glm::vec3(0.0f), glm::vec3(1.0f))));
   EXPECT_TRUE(closed(engine::MakeSphere(glm::vec3(0.0f), 1.0f, 24, 14)));
