@@ -20,7 +20,7 @@ build="${1:-$root/build-gpu}"
 if [[ ! -x "$build/bin/bench_crowd_draw" || ! -x "$build/bin/bench_crowd_update" ||
       ! -x "$build/bin/walker" ]]; then
   # The project's Debian packages, as for every build; a machine without a package mirror may
-  # still have what the two benchmarks need, so a failed install does not stop the build.
+  # still have what the benchmarks and the game need, so a failed install does not stop the build.
   bash "$root/tools/setup.sh" || echo "crowd_check: tools/setup.sh failed; building anyway" >&2
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DWALKER_BUILD_BENCHMARKS=ON >/dev/null
   cmake --build "$build" -j"$(nproc)" --target bench_crowd_draw bench_crowd_update walker content
