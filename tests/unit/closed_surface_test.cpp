@@ -95,8 +95,6 @@ TEST(ClosedSurface, TheHeroIsClosedAtEveryLevel) {
   }
 }
 
-}  // namespace
-
 // The world's props are boxes and spheres, whose shadow-map draws cull their back faces when
 // their meshes are closed; the ground plane is open.
 TEST(ClosedSurface, TheWorldsPrimitivesAreClosedAndTheGroundIsNot) {
@@ -110,3 +108,5 @@ TEST(ClosedSurface, TheWorldsPrimitivesAreClosedAndTheGroundIsNot) {
   EXPECT_FALSE(closed(engine::MakeGroundPlane(10.0f, 1)));
   EXPECT_FALSE(closed(engine::MakeGroundPlane(10.0f, 4)));
 }
+
+}  // namespace
